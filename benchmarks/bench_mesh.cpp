@@ -1,7 +1,7 @@
 // Benchmarks of the foundation (issue 2): topology build, one Dijkstra search, and the
 // protrusion function (exact and sampled), on geodesic spheres of about 2k, 10k and 50k
-// vertices. Targets: make_topology under 50 ms and protrusion::sampled under 1 s on one core,
-// both at 50k vertices.
+// vertices. Targets: make_topology under 50 ms (a fresh build, bm_make_topology) and
+// protrusion::sampled under 1 s on one core, both at 50k vertices.
 //
 // The meshes are class-I geodesic spheres (each icosahedron face cut into n^2 triangles,
 // 10 n^2 + 2 vertices) rather than creatures (cgal/creature.hpp): this target links the core
@@ -88,12 +88,31 @@ const topology& topology_of(std::int64_t vertices) {
   return it->second;
 }
 
+// A fresh topology per iteration, as `make_topology(mesh)` is used: the target's case. Its
+// arrays are freed at the end of each iteration and glibc returns them to the system, so every
+// build also pays for faulting its memory in again.
 void bm_make_topology(benchmark::State& state) {
   const eigen_mesh& m = mesh_of(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(make_topology(m));
   state.counters["vertices"] = static_cast<double>(m.V.rows());
 }
 BENCHMARK(bm_make_topology)->Arg(2000)->Arg(10000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+// One topology rebuilt in place, as a loop over many meshes does: the computation alone.
+void bm_make_topology_reuse(benchmark::State& state) {
+  const eigen_mesh& m = mesh_of(state.range(0));
+  topology t;
+  for (auto _ : state) {
+    make_topology(m, t);
+    benchmark::DoNotOptimize(t.area);
+  }
+  state.counters["vertices"] = static_cast<double>(m.V.rows());
+}
+BENCHMARK(bm_make_topology_reuse)
+    ->Arg(2000)
+    ->Arg(10000)
+    ->Arg(50000)
+    ->Unit(benchmark::kMillisecond);
 
 void bm_dijkstra(benchmark::State& state) {
   const topology& t = topology_of(state.range(0));

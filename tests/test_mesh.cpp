@@ -70,16 +70,54 @@ TEST_CASE("topology of a tetrahedron") {
     }
 }
 
+namespace {
+
+// Every array and measure of `a` and `b` equal, bit for bit.
+void check_same_topology(const topology& a, const topology& b) {
+  CHECK(a.positions == b.positions);
+  CHECK(a.faces == b.faces);
+  CHECK(a.vertex_offsets == b.vertex_offsets);
+  CHECK(a.neighbors == b.neighbors);
+  CHECK(a.neighbor_edge == b.neighbor_edge);
+  CHECK(a.edge_vertices == b.edge_vertices);
+  CHECK(a.edge_faces == b.edge_faces);
+  CHECK(a.edge_length == b.edge_length);
+  CHECK(a.edge_dihedral == b.edge_dihedral);
+  CHECK(a.face_edges == b.face_edges);
+  CHECK(a.face_neighbors == b.face_neighbors);
+  CHECK(a.face_normals == b.face_normals);
+  CHECK(a.face_areas == b.face_areas);
+  CHECK(a.vertex_areas == b.vertex_areas);
+  CHECK(a.area == b.area);
+  CHECK(a.mean_edge_length == b.mean_edge_length);
+  CHECK(a.bounding_box.min() == b.bounding_box.min());
+  CHECK(a.bounding_box.max() == b.bounding_box.max());
+}
+
+}  // namespace
+
 TEST_CASE("the archetype and the Eigen model give the same topology") {
   const eigen_mesh m = test::icosphere(3);
   const topology a = make_topology(m);
-  const topology b = make_topology(test::to_archetype(m));
-  CHECK(a.neighbors == b.neighbors);
-  CHECK(a.neighbor_length == b.neighbor_length);
-  CHECK(a.face_neighbors == b.face_neighbors);
-  CHECK(a.edge_dihedral == b.edge_dihedral);
-  CHECK(a.vertex_areas == b.vertex_areas);
-  CHECK(a.area == b.area);
+  check_same_topology(a, make_topology(test::to_archetype(m)));
+  for (std::size_t s = 0; s < a.neighbors.size(); ++s) {
+    const auto slot = static_cast<index_t>(s);
+    const auto [u, v] = a.edge_vertices[a.neighbor_edge[s]];
+    CHECK(a.neighbor_length(slot) == (a.positions[u] - a.positions[v]).norm());
+  }
+}
+
+TEST_CASE("a topology rebuilt in place equals a fresh one") {
+  // Left over in `t`: a larger mesh, then a build that threw half-way (an open boundary).
+  const eigen_mesh small = test::renumbered(test::icosphere(2));
+  topology t = make_topology(test::icosphere(4));
+  eigen_mesh open = test::icosphere(3);
+  open.F.conservativeResize(open.F.rows() - 1, 3);
+  CHECK_THROWS_AS(make_topology(open, t), invalid_mesh);
+  make_topology(small, t);
+  check_same_topology(t, make_topology(small));
+  make_topology(test::icosphere(3), t);  // and larger again
+  check_same_topology(t, make_topology(test::icosphere(3)));
 }
 
 TEST_CASE("icosphere area and concave edges") {
@@ -242,7 +280,8 @@ TEST_CASE("Dijkstra: radius, multi-source and paths") {
   CHECK(path.front() == 5);
   CHECK(path.back() == 0);
   double len = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) len += (t.positions[path[i]] - t.positions[path[i - 1]]).norm();
+  for (std::size_t i = 1; i < path.size(); ++i)
+    len += (t.positions[path[i]] - t.positions[path[i - 1]]).norm();
   CHECK(len == doctest::Approx(search.distance(0)));
   // Multi-source: the distance is the minimum over sources, and the source label is right.
   const index_t sources[] = {0, 5};
@@ -286,7 +325,7 @@ TEST_CASE("protrusion function: maxima at the tips, sampled close to exact") {
   for (const auto* pf : {&exact, &sampled}) {
     const index_t top = argmax(*pf);
     CHECK(std::abs(t.positions[top].x()) > 2.9);  // a tip of the long axis
-    const index_t low = static_cast<index_t>(std::min_element(pf->begin(), pf->end()) - pf->begin());
+    const auto low = static_cast<index_t>(std::min_element(pf->begin(), pf->end()) - pf->begin());
     CHECK(std::abs(t.positions[low].x()) < 0.6);  // the waist, within two edges
   }
   CHECK(max_relative_difference(sampled, exact) < 0.02);

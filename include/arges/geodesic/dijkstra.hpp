@@ -31,7 +31,7 @@ concept edge_cost = requires(const C& c, const topology& t, index_t u, index_t v
 /// The default cost: Euclidean edge length.
 struct edge_length {
   double operator()(const topology& t, index_t, index_t, index_t slot) const {
-    return t.neighbor_length[slot];
+    return t.neighbor_length(slot);
   }
 };
 
@@ -82,7 +82,9 @@ class dijkstra_search {
       }
     }
   }
-  void run(index_t source, double radius = unreached) { run(std::span<const index_t>(&source, 1), radius); }
+  void run(index_t source, double radius = unreached) {
+    run(std::span<const index_t>(&source, 1), radius);
+  }
 
   double distance(index_t v) const { return dist_[v]; }
   index_t predecessor(index_t v) const { return pred_[v]; }

@@ -39,7 +39,6 @@ struct topology {
   std::vector<index_t> vertex_offsets;           // V + 1
   std::vector<index_t> neighbors;                // 2E
   std::vector<index_t> neighbor_edge;            // 2E
-  std::vector<double> neighbor_length;         // 2E, Euclidean length of the edge
 
   // Edges, numbered in order of (smaller vertex, larger vertex).
   std::vector<std::array<index_t, 2>> edge_vertices;  // E, first < second
@@ -64,6 +63,8 @@ struct topology {
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t face_count() const { return faces.size(); }
   std::size_t edge_count() const { return edge_vertices.size(); }
+  /// Length of the edge of CSR entry `slot` (an entry of `neighbors`).
+  double neighbor_length(index_t slot) const { return edge_length[neighbor_edge[slot]]; }
 
   /// Area-weighted centroid of the surface.
   Eigen::Vector3d centroid() const {
@@ -88,27 +89,35 @@ inline double signed_dihedral(const Eigen::Vector3d& n0, const Eigen::Vector3d& 
 
 }  // namespace detail
 
-/// Builds the topology of `mesh` after validating it (throws `invalid_mesh`).
-/// Cost: O(V + F) with a bucket sort of the half-edges by their smaller vertex.
+/// Builds the topology of `mesh` into `out` after validating it (throws `invalid_mesh`; `out`
+/// is then left valid but unspecified). `out`'s arrays are cleared, not freed: for a caller that
+/// builds many topologies in a loop (the retrieval index), reusing one `topology` keeps its
+/// memory instead of having the allocator return it to the system and fault it in again
+/// (three quarters of a fresh 50k-vertex build, benchmarks/bench_mesh.cpp). The result is
+/// identical to `make_topology(mesh)`.
+/// Cost: O(V + F) with a bucket sort of the half-edges by their smaller vertex; no scratch
+/// beyond a few O(V) and O(F) bytes for validation (the CSR arrays serve as the sort buffers).
 template <triangle_mesh M>
-topology make_topology(const M& mesh) {
+void make_topology(const M& mesh, topology& t) {
   using traits = mesh_traits<M>;
-  topology t;
   const std::size_t nv = traits::vertex_count(mesh);
   const std::size_t nf = traits::face_count(mesh);
-  t.positions.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) t.positions[v] = traits::position(mesh, v);
-  t.faces.resize(nf);
-  std::vector<std::array<std::size_t, 3>> raw(nf);
-  for (std::size_t f = 0; f < nf; ++f) raw[f] = traits::face(mesh, f);
-
-  detail::check_elements(t.positions, raw);  // sizes, indices, coordinates, repeated vertices
+  detail::check_counts(nv, nf);
+  // clear + reserve + push_back: nothing is value-initialised only to be overwritten.
+  t.positions.clear();
+  t.positions.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v) t.positions.push_back(traits::position(mesh, v));
+  detail::check_positions(t.positions);
+  t.faces.clear();
+  t.faces.reserve(nf);
   for (std::size_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) t.faces[f][k] = static_cast<index_t>(raw[f][k]);
+    t.faces.push_back(detail::checked_face(traits::face(mesh, f), f, nv));
 
   // Face normals and areas; a zero-area face has no normal and is rejected.
-  t.face_normals.resize(nf);
-  t.face_areas.resize(nf);
+  t.face_normals.clear();
+  t.face_normals.reserve(nf);
+  t.face_areas.clear();
+  t.face_areas.reserve(nf);
   t.bounding_box.setEmpty();
   for (const auto& p : t.positions) t.bounding_box.extend(p);
   const double diag = t.bounding_box.diagonal().norm();
@@ -119,60 +128,63 @@ topology make_topology(const M& mesh) {
     const double len = n.norm();
     // Relative to the bounding box: an area below 1e-14 diag^2 is rounding noise, not a face.
     if (!(len > 1e-14 * diag * diag)) detail::degenerate_area(f, q);
-    t.face_normals[f] = n / len;
-    t.face_areas[f] = 0.5 * len;
+    t.face_normals.push_back(n / len);
+    t.face_areas.push_back(0.5 * len);
   }
 
-  // Half-edges bucketed by smaller vertex: CSR of (other vertex, face, direction).
-  struct half {
-    index_t other, face;
-    int k;  // the half-edge is faces[face][k] -> faces[face][k+1]
-  };
-  std::vector<index_t> start(nv + 1, 0);
-  for (const auto& q : t.faces)
-    for (int k = 0; k < 3; ++k) ++start[std::min(q[k], q[(k + 1) % 3]) + 1];
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<half> halves(3 * nf);
-  {
-    std::vector<index_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) {
-        const index_t a = t.faces[f][k], b = t.faces[f][(k + 1) % 3];
-        halves[fill[std::min(a, b)]++] = {std::max(a, b), static_cast<index_t>(f), k};
-      }
-  }
+  // Half-edges bucketed by their smaller vertex, each as its corner c = 3 f + k (the half-edge
+  // faces[f][k] -> faces[f][k+1]). The buckets live in the arrays of the vertex graph, which
+  // are rebuilt below: vertex_offsets[v] ends bucket v, `neighbors` holds the corners (3F =
+  // 2E entries on a closed mesh, its final size).
+  const auto tail = [&](index_t c) { return t.faces[c / 3][c % 3]; };
+  const auto head = [&](index_t c) { return t.faces[c / 3][(c % 3 + 1) % 3]; };
+  const auto larger = [&](index_t c) { return std::max(tail(c), head(c)); };
+  auto& bucket_end = t.vertex_offsets;
+  auto& corners = t.neighbors;
+  bucket_end.assign(nv + 1, 0);
+  const auto nc = static_cast<index_t>(3 * nf);  // below 2^31: check_counts
+  for (index_t c = 0; c < nc; ++c) ++bucket_end[std::min(tail(c), head(c)) + 1];
+  for (std::size_t v = 0; v < nv; ++v) bucket_end[v + 1] += bucket_end[v];
+  corners.resize(3 * nf);
+  for (index_t c = 0; c < nc; ++c) corners[bucket_end[std::min(tail(c), head(c))]++] = c;
 
   // Pair the half-edges of each vertex pair into edges, checking the manifold conditions.
-  t.face_edges.assign(nf, {-1, -1, -1});
-  t.face_neighbors.assign(nf, {-1, -1, -1});
+  // Sorted by (larger vertex, corner), the half-edges of an edge are adjacent and in order of
+  // face; every face side is paired before the fan check reads face_neighbors.
+  t.edge_vertices.clear();
+  t.edge_vertices.reserve(3 * nf / 2);
+  t.edge_faces.clear();
+  t.edge_faces.reserve(3 * nf / 2);
+  t.face_edges.resize(nf);
+  t.face_neighbors.resize(nf);
+  std::vector<index_t> on_edge;
   for (std::size_t v = 0; v < nv; ++v) {
-    auto* first = halves.data() + start[v];
-    auto* last = halves.data() + start[v + 1];
-    std::sort(first, last, [](const half& x, const half& y) {
-      return x.other != y.other ? x.other < y.other : x.face < y.face;
+    index_t* first = corners.data() + (v == 0 ? 0 : bucket_end[v - 1]);
+    index_t* last = corners.data() + bucket_end[v];
+    std::sort(first, last, [&](index_t x, index_t y) {
+      const index_t lx = larger(x), ly = larger(y);
+      return lx != ly ? lx < ly : x < y;
     });
-    for (auto* h = first; h != last;) {
-      auto* g = h;
-      while (g != last && g->other == h->other) ++g;
-      const auto count = g - h;
-      const std::array<index_t, 2> ev{static_cast<index_t>(v), h->other};
-      if (count == 1) detail::open_edge(ev, h->face);
-      if (count > 2) {
-        std::vector<index_t> fs;
-        for (auto* x = h; x != g; ++x) fs.push_back(x->face);
-        detail::non_manifold_edge(ev, fs, t.faces);
+    for (index_t* h = first; h != last;) {
+      const index_t other = larger(*h);
+      index_t* g = h;
+      while (g != last && larger(*g) == other) ++g;
+      const std::array<index_t, 2> ev{static_cast<index_t>(v), other};
+      if (g - h == 1) detail::open_edge(ev, h[0] / 3);
+      if (g - h > 2) {
+        on_edge.clear();
+        for (index_t* x = h; x != g; ++x) on_edge.push_back(*x / 3);
+        detail::non_manifold_edge(ev, on_edge, t.faces);
       }
-      const half& h0 = h[0];
-      const half& h1 = h[1];
-      if (t.faces[h0.face][h0.k] == t.faces[h1.face][h1.k])
-        detail::same_direction(ev, h0.face, h1.face, t.faces);
+      const index_t f0 = h[0] / 3, k0 = h[0] % 3, f1 = h[1] / 3, k1 = h[1] % 3;
+      if (tail(h[0]) == tail(h[1])) detail::same_direction(ev, f0, f1, t.faces);
       const auto e = static_cast<index_t>(t.edge_vertices.size());
       t.edge_vertices.push_back(ev);
-      t.edge_faces.push_back({h0.face, h1.face});
-      t.face_edges[h0.face][h0.k] = e;
-      t.face_edges[h1.face][h1.k] = e;
-      t.face_neighbors[h0.face][h0.k] = h1.face;
-      t.face_neighbors[h1.face][h1.k] = h0.face;
+      t.edge_faces.push_back({f0, f1});
+      t.face_edges[f0][k0] = e;
+      t.face_edges[f1][k1] = e;
+      t.face_neighbors[f0][k0] = f1;
+      t.face_neighbors[f1][k1] = f0;
       h = g;
     }
   }
@@ -181,47 +193,48 @@ topology make_topology(const M& mesh) {
 
   // Edge measures.
   const std::size_t ne = t.edge_vertices.size();
-  t.edge_length.resize(ne);
-  t.edge_dihedral.resize(ne);
+  t.edge_length.clear();
+  t.edge_length.reserve(ne);
+  t.edge_dihedral.clear();
+  t.edge_dihedral.reserve(ne);
   double total_length = 0;
   for (std::size_t e = 0; e < ne; ++e) {
     const auto [a, b] = t.edge_vertices[e];
-    t.edge_length[e] = (t.positions[a] - t.positions[b]).norm();
-    total_length += t.edge_length[e];
+    const double length = (t.positions[a] - t.positions[b]).norm();
+    t.edge_length.push_back(length);
+    total_length += length;
     const auto [f0, f1] = t.edge_faces[e];
     index_t far = 0;
     for (index_t w : t.faces[f1])
       if (w != a && w != b) far = w;
-    t.edge_dihedral[e] = detail::signed_dihedral(t.face_normals[f0], t.face_normals[f1],
-                                                 t.positions[a], t.positions[far]);
+    t.edge_dihedral.push_back(detail::signed_dihedral(t.face_normals[f0], t.face_normals[f1],
+                                                      t.positions[a], t.positions[far]));
   }
   t.mean_edge_length = total_length / static_cast<double>(ne);
 
   // Vertex graph in CSR, neighbours sorted by index_t.
-  t.vertex_offsets.assign(nv + 1, 0);
+  auto& offsets = t.vertex_offsets;
+  offsets.assign(nv + 1, 0);
   for (const auto& [a, b] : t.edge_vertices) {
-    ++t.vertex_offsets[a + 1];
-    ++t.vertex_offsets[b + 1];
+    ++offsets[a + 1];
+    ++offsets[b + 1];
   }
-  for (std::size_t v = 0; v < nv; ++v) t.vertex_offsets[v + 1] += t.vertex_offsets[v];
+  for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
   t.neighbors.resize(2 * ne);
   t.neighbor_edge.resize(2 * ne);
-  t.neighbor_length.resize(2 * ne);
-  {
-    std::vector<index_t> fill(t.vertex_offsets.begin(), t.vertex_offsets.end() - 1);
-    // Edges are ordered by (a, b) with a < b: visiting them in order fills every row sorted
-    // for its larger neighbours; the smaller ones come first because edge (c, v) with c < v
-    // precedes every edge (v, w).
-    for (std::size_t e = 0; e < ne; ++e) {
-      const auto [a, b] = t.edge_vertices[e];
-      for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-        const index_t slot = fill[from]++;
-        t.neighbors[slot] = to;
-        t.neighbor_edge[slot] = static_cast<index_t>(e);
-        t.neighbor_length[slot] = t.edge_length[e];
-      }
+  // Edges are ordered by (a, b) with a < b: visiting them in order fills every row sorted for
+  // its larger neighbours; the smaller ones come first because edge (c, v) with c < v precedes
+  // every edge (v, w). offsets[v] serves as row v's cursor and ends at the start of row v + 1.
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto [a, b] = t.edge_vertices[e];
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      const index_t slot = offsets[from]++;
+      t.neighbors[slot] = to;
+      t.neighbor_edge[slot] = static_cast<index_t>(e);
     }
   }
+  std::copy_backward(offsets.begin(), offsets.end() - 1, offsets.end());
+  offsets[0] = 0;
 
   // Outward orientation: the concave/convex sign of the dihedral angles (Katz-Tal capacities)
   // depends on it. The enclosed volume, by signed tetrahedra from the box centre, is positive.
@@ -234,10 +247,18 @@ topology make_topology(const M& mesh) {
   }
 
   t.vertex_areas.assign(nv, 0.0);
+  t.area = 0;
   for (std::size_t f = 0; f < nf; ++f) {
     t.area += t.face_areas[f];
     for (index_t v : t.faces[f]) t.vertex_areas[v] += t.face_areas[f] / 3.0;
   }
+}
+
+/// Builds the topology of `mesh` after validating it (throws `invalid_mesh`).
+template <triangle_mesh M>
+topology make_topology(const M& mesh) {
+  topology t;
+  make_topology(mesh, t);
   return t;
 }
 

@@ -3,8 +3,8 @@
 // arges works on single closed, consistently oriented 2-manifolds with finite coordinates and
 // non-degenerate faces, the objects the paper's segmentation is defined on (section 3.1).
 // `make_topology` runs these checks as it builds the adjacency, so a mesh is validated exactly
-// once; `validate(mesh)` (mesh/topology.hpp) runs them alone. Each throws `invalid_mesh` naming the defect and the
-// vertices or faces where it is (0-based indices, as in the file).
+// once; `validate(mesh)` (mesh/topology.hpp) runs them alone. Each throws `invalid_mesh` naming
+// the defect and the vertices or faces where it is (0-based indices, as in the file).
 //
 // Several connected components are rejected rather than reduced to the largest: dropping
 // geometry silently would change retrieval results, and a user who wants the largest component
@@ -35,14 +35,17 @@ inline std::string edge_text(const std::array<index_t, 2>& e) {
   return "edge (" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + ")";
 }
 
-inline void check_elements(const std::vector<Eigen::Vector3d>& positions,
-                           const std::vector<std::array<std::size_t, 3>>& faces) {
-  if (positions.empty() || faces.empty())
-    throw invalid_mesh(mesh_defect::empty, "empty mesh: " + std::to_string(positions.size()) +
-                                               " vertices, " + std::to_string(faces.size()) +
-                                               " faces");
-  if (positions.size() >= (std::size_t{1} << 31) || 3 * faces.size() >= (std::size_t{1} << 31))
+// The checks of the mesh's elements, in the order make_topology runs them as it reads the mesh:
+// the counts, every position, then each face (its indices, before narrowing to index_t).
+inline void check_counts(std::size_t nv, std::size_t nf) {
+  if (nv == 0 || nf == 0)
+    throw invalid_mesh(mesh_defect::empty, "empty mesh: " + std::to_string(nv) +
+                                               " vertices, " + std::to_string(nf) + " faces");
+  if (nv >= (std::size_t{1} << 31) || 3 * nf >= (std::size_t{1} << 31))
     throw invalid_mesh(mesh_defect::index_out_of_range, "mesh too large for 32-bit indices");
+}
+
+inline void check_positions(const std::vector<Eigen::Vector3d>& positions) {
   for (std::size_t v = 0; v < positions.size(); ++v)
     if (!positions[v].allFinite())
       throw invalid_mesh(mesh_defect::non_finite_coordinate,
@@ -50,20 +53,23 @@ inline void check_elements(const std::vector<Eigen::Vector3d>& positions,
                              std::to_string(positions[v].x()) + ", " +
                              std::to_string(positions[v].y()) + ", " +
                              std::to_string(positions[v].z()) + ")");
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const auto& q = faces[f];
-    for (int k = 0; k < 3; ++k)
-      if (q[k] >= positions.size())
-        throw invalid_mesh(mesh_defect::index_out_of_range,
-                           "face index out of range: face " + std::to_string(f) +
-                               " names vertex " + std::to_string(static_cast<long long>(q[k])) +
-                               " of " + std::to_string(positions.size()));
-    if (q[0] == q[1] || q[1] == q[2] || q[0] == q[2])
-      throw invalid_mesh(mesh_defect::degenerate_face,
-                         "degenerate face: face " + std::to_string(f) + " repeats a vertex (" +
-                             std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " +
-                             std::to_string(q[2]) + ")");
-  }
+}
+
+// Face `f` of a mesh of `nv` vertices, checked and narrowed to index_t.
+inline std::array<index_t, 3> checked_face(const std::array<std::size_t, 3>& q, std::size_t f,
+                                           std::size_t nv) {
+  for (int k = 0; k < 3; ++k)
+    if (q[k] >= nv)
+      throw invalid_mesh(mesh_defect::index_out_of_range,
+                         "face index out of range: face " + std::to_string(f) +
+                             " names vertex " + std::to_string(static_cast<long long>(q[k])) +
+                             " of " + std::to_string(nv));
+  if (q[0] == q[1] || q[1] == q[2] || q[0] == q[2])
+    throw invalid_mesh(mesh_defect::degenerate_face,
+                       "degenerate face: face " + std::to_string(f) + " repeats a vertex (" +
+                           std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " +
+                           std::to_string(q[2]) + ")");
+  return {static_cast<index_t>(q[0]), static_cast<index_t>(q[1]), static_cast<index_t>(q[2])};
 }
 
 [[noreturn]] inline void degenerate_area(std::size_t f, const std::array<index_t, 3>& q) {
@@ -84,7 +90,8 @@ inline bool same_vertices(const std::array<index_t, 3>& a, const std::array<inde
   return x == y;
 }
 
-[[noreturn]] inline void duplicated(index_t f, index_t g, const std::vector<std::array<index_t, 3>>& fs) {
+[[noreturn]] inline void duplicated(index_t f, index_t g,
+                                    const std::vector<std::array<index_t, 3>>& fs) {
   throw invalid_mesh(mesh_defect::duplicated_face, "duplicated face: " + face_text(f, fs[f]) +
                                                        " and " + face_text(g, fs[g]) +
                                                        " have the same vertices");

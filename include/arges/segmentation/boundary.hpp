@@ -73,7 +73,7 @@ struct protrusion_cost {
   double avg_length = 1, avg_prot = 1;
 
   double operator()(const topology& t, index_t u, index_t v, index_t slot) const {
-    return delta * t.neighbor_length[slot] / avg_length +
+    return delta * t.neighbor_length(slot) / avg_length +
            (1 - delta) * std::abs(pf[u] - pf[v]) / avg_prot;
   }
 };
