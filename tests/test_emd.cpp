@@ -398,6 +398,97 @@ TEST_CASE("the paper's ground distance on ARGs (eqs. 3-5)") {
 }
 
 namespace {
+
+// An amplifier that forbids matches beyond a distance: the structured assignment path must
+// hand such costs to the generic one.
+struct forbid_far {
+  double matched(double x) const { return x > 1.2 ? inf : x; }
+  double deleted(double x) const { return 2 * x; }
+};
+
+// The structured path of arg_distance (assignment) against the generic padded solve (the
+// assignment and simplex solvers on the n x n padded signatures), for ground distance `d`.
+template <class D>
+void check_structured(std::mt19937_64& rng, const D& d, int trials, bool coarse) {
+  std::uniform_int_distribution<std::size_t> nodes(1, 16);
+  std::uniform_int_distribution<int> level(0, 2);
+  emd_workspace<assignment> structured, generic;
+  emd_workspace<transportation_simplex> simplex;
+  int unequal = 0, g_larger = 0, infeasible = 0;
+  for (int t = 0; t < trials; ++t) {
+    auto g = random_arg(rng, nodes(rng)), h = random_arg(rng, nodes(rng));
+    if (coarse)  // attributes on a grid of 3 values: ties between matchings
+      for (auto* x : {&g, &h}) {
+        for (auto& u : x->unary)
+          for (auto& v : u) v = level(rng) * 0.5;
+        for (std::size_t i = 1; i < x->node_count(); ++i)
+          for (auto& v : x->binary[i]) v = level(rng) * 0.5;
+      }
+    const std::size_t n = std::max(g.node_count(), h.node_count());
+    unequal += g.node_count() != h.node_count();
+    g_larger += g.node_count() > h.node_count();
+    CAPTURE(t);
+    CAPTURE(g.node_count());
+    CAPTURE(h.node_count());
+    const auto sg = arg_signature(g, n), sh = arg_signature(h, n);
+    const emd_result& r = arg_distance(g, h, d, structured);
+    const emd_result& e = generic(sg, sh, d);
+    REQUIRE(r.status == e.status);
+    if (e.status == emd_status::infeasible) {  // only with forbid_far, if the cores are far
+      ++infeasible;
+      CHECK(std::isinf(r.distance));
+      continue;
+    }
+    CHECK(std::abs(r.distance - e.distance) <= 1e-12 * (1 + e.distance));
+    if (t % 8 == 0)
+      CHECK(std::abs(r.distance - simplex(sg, sh, d).distance) <= 1e-9 * (1 + e.distance));
+    // A permutation of the padded nodes, cores paired, each pair carrying 1/n.
+    std::vector<int> out(n, 0), in(n, 0);
+    bool cores = false;
+    for (const auto& f : r.flows) {
+      ++out[static_cast<std::size_t>(f.from)];
+      ++in[static_cast<std::size_t>(f.to)];
+      cores = cores || (f.from == 0 && f.to == 0);
+      CHECK(f.amount == 1.0 / static_cast<double>(n));
+    }
+    CHECK(cores);
+    CHECK(std::all_of(out.begin(), out.end(), [](int c) { return c == 1; }));
+    CHECK(std::all_of(in.begin(), in.end(), [](int c) { return c == 1; }));
+    // The potentials certify optimality on the padded problem.
+    instance p{n, n, {}, {}, {}};
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) p.cost.push_back(d(sg.features[i], sh.features[j]));
+    p.a = sg.weights;
+    p.b = sh.weights;
+    const std::string violation = certificate_violation(p, r);
+    CHECK_MESSAGE(violation.empty(), violation);
+  }
+  CHECK(unequal > trials / 2);
+  CHECK(g_larger > trials / 4);
+  CHECK(infeasible < trials / 4);
+}
+
+}  // namespace
+
+TEST_CASE("arg_distance with assignment: the structured path equals the generic padded solve") {
+  std::mt19937_64 rng(4);
+  check_structured(rng, arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}}, 2000, false);
+  check_structured(rng, arg_ground_distance<>{}, 500, true);
+  check_structured(rng, arg_ground_distance<amplify::coefficient, norm::l1>{}, 1000, false);
+  check_structured(rng, arg_ground_distance<amplify::coefficient, norm::l1>{}, 500, true);
+    // Infinite costs: the generic path solves them.
+  check_structured(rng, arg_ground_distance<forbid_far>{}, 500, false);
+  // NaN attributes: the same error as the generic path.
+  mpeg7_like g = random_arg(rng, 5), h = random_arg(rng, 3);
+  g.unary[2][1] = std::numeric_limits<double>::quiet_NaN();
+  emd_workspace<assignment> ws;
+  CHECK_THROWS_AS((void)arg_distance(g, h, arg_ground_distance<>{}, ws), invalid_argument);
+  CHECK_THROWS_AS((void)arg_distance(h, g, arg_ground_distance<>{}, ws), invalid_argument);
+  // The workspace still works after the exception.
+  CHECK(arg_distance(h, h, arg_ground_distance<>{}, ws).distance == 0);
+}
+
+namespace {
 // A feature type with nothing but copy: what `emd` may ask of features.
 struct archetype_feature {
   int id;

@@ -26,10 +26,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <limits>
 #include <span>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "arges/emd/emd.hpp"
 #include "arges/emd/ground_distance.hpp"
@@ -67,6 +72,18 @@ concept amplifier = requires(const A& a, double x) {
   { a.matched(x) } -> std::convertible_to<double>;
   { a.deleted(x) } -> std::convertible_to<double>;
 };
+
+namespace detail {
+
+// `size` zeros: u_delete of long attributes (CRSP) when none is given. Out of line and kept per
+// thread, so a delete cost allocates at most once.
+[[gnu::noinline]] inline std::span<const double> zeros(std::size_t size) {
+  thread_local std::vector<double> z;
+  if (z.size() < size) z.resize(size, 0.0);
+  return {z.data(), size};
+}
+
+}  // namespace detail
 
 /// A node of an ARG as a feature of its signature: its kind and attributes (null for delete
 /// nodes). Refers into the ARG, which must outlive it.
@@ -121,8 +138,7 @@ struct arg_ground_distance {
       static constexpr std::array<double, small> zeros{};
       return amplify.deleted(norm(values, std::span<const double>(zeros.data(), values.size())));
     }
-    const std::vector<double> zeros(values.size(), 0.0);
-    return amplify.deleted(norm(values, zeros));
+    return amplify.deleted(norm(values, detail::zeros(values.size())));
   }
 };
 
@@ -142,19 +158,15 @@ signature<arg_node<U, B>> arg_signature(const arg<U, B>& g, std::size_t n) {
   return s;
 }
 
-/// The EMD of two ARGs (eq. 3) under ground distance `d`, with workspace `ws` (no allocation
-/// once warm). Flows go from the nodes of `g` (rows; padding indices >= g.node_count()) to those
-/// of `h`. Same result as `emd(arg_signature(g, n), arg_signature(h, n), d)`, n the larger node
-/// count, but each row's delete cost is computed once.
+namespace detail {
+
+// arg_distance on the n x n padded problem, n the larger node count: any solver.
 template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
-const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h,
-                               const arg_ground_distance<Amplifier, Norm>& d,
-                               emd_workspace<Solver>& ws) {
+const emd_result& arg_padded(const arg<U, B>& g, const arg<U, B>& h,
+                             const arg_ground_distance<Amplifier, Norm>& d,
+                             emd_workspace<Solver>& ws) {
   constexpr double forbidden = std::numeric_limits<double>::infinity();
   const std::size_t ng = g.node_count(), nh = h.node_count(), n = std::max(ng, nh);
-  if (ng == 0 || nh == 0 || g.binary.size() != ng || h.binary.size() != nh)
-    throw invalid_argument("arg_distance: ARGs of " + std::to_string(ng) + " and " +
-                           std::to_string(nh) + " nodes, or unary and binary sizes differ");
   const auto weights = ws.uniform_weights(n);
   return ws.solve_with(
       n, n,
@@ -184,6 +196,196 @@ const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h,
         }
       },
       weights, weights);
+}
+
+// Square roots of x[0..n) in place, two at a time with SSE2: std::sqrt's errno handling keeps
+// the compiler from vectorising the loop. Correctly rounded either way, so the same values.
+inline void sqrt_in_place(double* x, std::size_t n) {
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  for (; k + 2 <= n; k += 2) _mm_storeu_pd(x + k, _mm_sqrt_pd(_mm_loadu_pd(x + k)));
+#endif
+  for (; k < n; ++k) x[k] = std::sqrt(x[k]);
+}
+
+// The norms whose sums protrusion_costs evaluates itself, in the policy's order of operations.
+template <class Norm>
+inline constexpr bool known_norm = std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>;
+
+// A(D_normal) of protrusion i + 1 of s against j + 1 of l, into buffer[i * q + j] (p x q; the
+// buffer may grow). For L2 and L1 the attributes of l's protrusions are first packed column by
+// column, so that each of s's protrusions meets all of l's in loops the compiler vectorises;
+// the sums are those of the policy, term by term, so the costs are bit-identical to the generic
+// path's (both norms are symmetric to the bit). False if attribute lengths differ (the generic
+// path then throws).
+template <class U, class B, class Amplifier, class Norm>
+bool protrusion_costs(const arg<U, B>& s, const arg<U, B>& l,
+                      const arg_ground_distance<Amplifier, Norm>& d, std::vector<double>& buffer) {
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
+  if (p == 0) return true;
+  double* matched = buffer.data();
+  if constexpr (known_norm<Norm>) {
+    const std::size_t du = attribute_values(l.unary[1]).size();
+    const std::size_t db = attribute_values(l.binary[1]).size();
+    for (const auto* g : {&s, &l})
+      for (std::size_t i = 1; i < g->node_count(); ++i)
+        if (attribute_values(g->unary[i]).size() != du ||
+            attribute_values(g->binary[i]).size() != db)
+          return false;
+    // After the p x q costs and the q delete costs: l's attributes (du + db rows of q), then
+    // the unary and binary sums of one row of s (q each).
+    buffer.resize(cells + q + (du + db + 2) * q);
+    matched = buffer.data();
+    double* packed = matched + cells + q;
+    double* sum_u = packed + (du + db) * q;
+    double* sum_b = sum_u + q;
+    for (std::size_t j = 0; j < q; ++j) {
+      const auto u = attribute_values(l.unary[j + 1]);
+      const auto b = attribute_values(l.binary[j + 1]);
+      for (std::size_t k = 0; k < du; ++k) packed[k * q + j] = u[k];
+      for (std::size_t k = 0; k < db; ++k) packed[(du + k) * q + j] = b[k];
+    }
+    auto accumulate = [&](std::span<const double> x, const double* columns, double* sum) {
+      std::fill(sum, sum + q, 0.0);
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        const double xk = x[k];
+        const double* column = columns + k * q;
+        for (std::size_t j = 0; j < q; ++j) {
+          const double t = xk - column[j];
+          if constexpr (std::same_as<Norm, norm::l2>)
+            sum[j] += t * t;
+          else
+            sum[j] += std::abs(t);
+        }
+      }
+    };
+    for (std::size_t i = 0; i < p; ++i) {
+      accumulate(attribute_values(s.unary[i + 1]), packed, sum_u);
+      accumulate(attribute_values(s.binary[i + 1]), packed + du * q, sum_b);
+      double* row = matched + i * q;
+      for (std::size_t j = 0; j < q; ++j) {
+        if constexpr (std::same_as<Norm, norm::l2>)
+          row[j] = sum_u[j] + sum_b[j];
+        else
+          row[j] = sum_u[j] * sum_u[j] + sum_b[j] * sum_b[j];
+      }
+    }
+  } else {
+    for (std::size_t i = 0; i < p; ++i)
+      for (std::size_t j = 0; j < q; ++j)
+        matched[i * q + j] =
+            d.normal_squared(s.unary[i + 1], s.binary[i + 1], l.unary[j + 1], l.binary[j + 1]);
+  }
+  sqrt_in_place(matched, cells);
+  // Apart from the roots, so that the amplifier's divisions vectorise.
+  for (std::size_t k = 0; k < cells; ++k) matched[k] = d.amplify.matched(matched[k]);
+  return true;
+}
+
+// arg_distance with `assignment`, on the structure of the padded problem: s, the graph with
+// fewer nodes (g when equal), has p protrusions, l has q >= p, n = q + 1. The cores can only
+// match each other, so that pair is forced; the n - 1 - p delete nodes padding s are identical,
+// so the rest is a p x q rectangular assignment of s's protrusions to l's, where a protrusion
+// of l left free is matched to a delete node at its delete cost (assignment::
+// solve_rectangular). Its potentials, with 0 for the delete nodes, 0 for g's core and the core
+// cost for h's, are optimal potentials of the padded problem. False, with `w` and `r`
+// untouched, if a cost is negative, NaN or infinite: the generic path then throws or solves it.
+template <class U, class B, class Amplifier, class Norm>
+bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
+                    const arg_ground_distance<Amplifier, Norm>& d, std::vector<double>& buffer,
+                    assignment::workspace& w, emd_result& r) {
+  const bool g_smaller = g.node_count() <= h.node_count();
+  const arg<U, B>& s = g_smaller ? g : h;
+  const arg<U, B>& l = g_smaller ? h : g;
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, n = q + 1;
+  buffer.resize(p * q + q);
+  const double core = d.amplify.matched(d.fixed(g.unary[0], h.unary[0]));
+  double* deleted = buffer.data() + p * q;  // q: B(D_delete) of l's protrusion j
+  for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
+  if (!protrusion_costs(s, l, d, buffer)) return false;
+  double* matched = buffer.data();  // p x q: A(D_normal) of s's protrusion i, l's j
+  deleted = matched + p * q;        // the buffer may have moved
+  // Costs >= 0 and finite, else the generic path; & rather than && keeps the loop branch-free.
+  bool valid = core >= 0 && core < std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < p * q + q; ++k)
+    valid &= (matched[k] >= 0) & (matched[k] < std::numeric_limits<double>::infinity());
+  if (!valid) return false;
+  assignment::solve_rectangular(p, q, {matched, p * q}, {deleted, q}, w);
+
+  const double amount = 1.0 / static_cast<double>(n);
+  auto& pot_s = g_smaller ? r.potentials_a : r.potentials_b;
+  auto& pot_l = g_smaller ? r.potentials_b : r.potentials_a;
+  pot_s.assign(n, 0.0);  // the delete nodes' potentials stay 0
+  pot_l.resize(n);
+  std::copy(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(p), pot_s.begin() + 1);
+  std::copy(w.v.begin(), w.v.begin() + static_cast<std::ptrdiff_t>(q), pot_l.begin() + 1);
+  r.potentials_a[0] = 0;  // the cores' pair is tight whatever the split
+  r.potentials_b[0] = core;
+  // Flows in the order of g's nodes, as the generic path; the delete nodes in index order.
+  r.flows.clear();
+  r.flows.push_back({0, 0, amount});
+  r.total_cost = amount * core;
+  const auto node = [](std::size_t k) { return static_cast<index_t>(k + 1); };
+  if (g_smaller) {
+    for (std::size_t i = 0; i < p; ++i) {
+      const auto j = static_cast<std::size_t>(w.col_of[i]);
+      r.flows.push_back({node(i), node(j), amount});
+      r.total_cost += amount * matched[i * q + j];
+    }
+    std::size_t pad = p;  // delete node p + 1 + k is the k-th padding node of g
+    for (std::size_t j = 0; j < q; ++j)
+      if (w.row_of[j] < 0) {
+        r.flows.push_back({node(pad++), node(j), amount});
+        r.total_cost += amount * deleted[j];
+      }
+  } else {
+    std::size_t pad = p;
+    for (std::size_t j = 0; j < q; ++j) {
+      if (w.row_of[j] >= 0) {
+        const auto i = static_cast<std::size_t>(w.row_of[j]);
+        r.flows.push_back({node(j), node(i), amount});
+        r.total_cost += amount * matched[i * q + j];
+      } else {
+        r.flows.push_back({node(j), node(pad++), amount});
+        r.total_cost += amount * deleted[j];
+      }
+    }
+  }
+  r.total_flow = 0;
+  for (std::size_t k = 0; k < n; ++k) r.total_flow += amount;
+  r.status = emd_status::optimal;
+  r.distance = r.total_cost / r.total_flow;
+  return true;
+}
+
+}  // namespace detail
+
+/// The EMD of two ARGs (eq. 3) under ground distance `d`, with workspace `ws` (no allocation
+/// once warm). Flows go from the nodes of `g` (rows; padding indices >= g.node_count()) to those
+/// of `h`. Same result as `emd(arg_signature(g, n), arg_signature(h, n), d)`, n the larger node
+/// count (the same distance, an optimal flow among the optimal ones).
+/// With `assignment` the solve uses the structure of the padded problem (detail::
+/// arg_assignment: the cores' pair forced, the smaller graph's protrusions assigned into the
+/// larger one's, O(p q) costs instead of n^2); it returns optimal potentials of the padded
+/// problem: 0 for g's core, the core cost for h's, 0 for every delete node. Other solvers get
+/// the n x n padded problem, each row's delete cost computed once.
+template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
+const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h,
+                               const arg_ground_distance<Amplifier, Norm>& d,
+                               emd_workspace<Solver>& ws) {
+  const std::size_t ng = g.node_count(), nh = h.node_count();
+  if (ng == 0 || nh == 0 || g.binary.size() != ng || h.binary.size() != nh)
+    throw invalid_argument("arg_distance: ARGs of " + std::to_string(ng) + " and " +
+                           std::to_string(nh) + " nodes, or unary and binary sizes differ");
+  if constexpr (std::same_as<Solver, assignment>) {
+    bool solved = false;
+    const emd_result& r = ws.solve_structured(
+        [&](std::vector<double>& buffer, assignment::workspace& w, emd_result& result) {
+          solved = detail::arg_assignment(g, h, d, buffer, w, result);
+        });
+    if (solved) return r;
+  }
+  return detail::arg_padded(g, h, d, ws);
 }
 
 /// One-shot EMD of two ARGs (see the workspace overload).

@@ -9,10 +9,16 @@
 // linear_sum_assignment). O(n^3) worst case, no allocation once the workspace is warm.
 // Infinite costs are arcs no path uses: a row that reaches no free column, or a column with no
 // allowed arc, proves the problem infeasible. The potentials are an optimal dual solution.
+// `solve_rectangular` is the same augmentation on a rows x cols problem (rows <= cols, each row
+// to its own column, a price for each column left free), started from a row reduction instead:
+// arg_distance's structured path.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,7 +31,9 @@ namespace arges {
 /// both signatures are equal (to 1e-12 relative); throws `invalid_argument` otherwise.
 /// Satisfies `emd_solver`.
 struct assignment {
-  /// Buffers kept between solves (no allocation once they are large enough).
+  /// Buffers kept between solves (no allocation once they are large enough). After a solve,
+  /// col_of[i] is the column of row i, row_of[j] the row of column j (-1: unmatched), u and v
+  /// the row and column potentials.
   struct workspace {
     std::vector<double> u, v, path_cost;
     std::vector<index_t> row_of, col_of, path, remaining;  // -1: unmatched
@@ -50,24 +58,10 @@ struct assignment {
                              " with unequal weights or sizes); use transportation_simplex");
     constexpr double inf = std::numeric_limits<double>::infinity();
     const std::size_t n = p.n;
-    w.u.assign(n, 0);
-    w.v.resize(n);
-    w.path_cost.resize(n);
-    w.row_of.assign(n, -1);
-    w.col_of.assign(n, -1);
-    w.path.resize(n);
-    w.remaining.resize(n);
-    w.row_seen.resize(n);
-    w.col_seen.resize(n);
-    double* u = w.u.data();
+    prepare(n, n, w);
     double* v = w.v.data();
-    double* path_cost = w.path_cost.data();
     index_t* row_of = w.row_of.data();
     index_t* col_of = w.col_of.data();
-    index_t* path = w.path.data();
-    index_t* remaining = w.remaining.data();
-    char* row_seen = w.row_seen.data();
-    char* col_seen = w.col_seen.data();
     const double* cost = p.cost.data();
     r.flows.clear();
     auto infeasible = [&] {
@@ -92,68 +86,135 @@ struct assignment {
         row_of[j] = static_cast<index_t>(bi);
       }
     }
-    for (std::size_t start = 0; start < n; ++start) {
-      if (col_of[start] >= 0) continue;
-      // Dijkstra from row `start` over reduced costs until it settles a free column (`sink`).
-      std::size_t left = n;
-      for (std::size_t j = 0; j < n; ++j) {
-        remaining[j] = static_cast<index_t>(n - 1 - j);
-        path_cost[j] = inf;
-        col_seen[j] = 0;
-        row_seen[j] = 0;
-      }
-      double settled = 0;  // length of the path to the last settled column
-      std::size_t i = start, sink = n;
-      while (sink == n) {
-        row_seen[i] = 1;
-        const double* row = cost + i * n;
-        const double base = settled - u[i];
-        std::size_t index = n;
-        double lowest = inf;
-        for (std::size_t it = 0; it < left; ++it) {
-          const auto j = static_cast<std::size_t>(remaining[it]);
-          const double rc = base + row[j] - v[j];
-          if (rc < path_cost[j]) {
-            path[j] = static_cast<index_t>(i);
-            path_cost[j] = rc;
-          }
-          // Ties prefer a free column: the path ends sooner.
-          if (path_cost[j] < lowest || (path_cost[j] == lowest && row_of[j] < 0)) {
-            lowest = path_cost[j];
-            index = it;
-          }
-        }
-        if (lowest == inf) return infeasible();  // no free column in reach: no perfect matching
-        settled = lowest;
-        const auto j = static_cast<std::size_t>(remaining[index]);
-        col_seen[j] = 1;
-        remaining[index] = remaining[--left];
-        if (row_of[j] < 0)
-          sink = j;
-        else
-          i = static_cast<std::size_t>(row_of[j]);
-      }
-      // Potentials from the path lengths, then flip the path.
-      u[start] += settled;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (row_seen[k] && k != start) u[k] += settled - path_cost[col_of[k]];
-        if (col_seen[k]) v[k] -= settled - path_cost[k];
-      }
-      for (std::size_t j = sink;;) {
-        const auto ri = static_cast<std::size_t>(path[j]);
-        row_of[j] = static_cast<index_t>(ri);
-        const auto next = static_cast<std::size_t>(col_of[ri]);
-        col_of[ri] = static_cast<index_t>(j);
-        if (ri == start) break;
-        j = next;
-      }
-    }
+    for (std::size_t start = 0; start < n; ++start)
+      if (col_of[start] < 0 && !augment(start, n, n, cost, w)) return infeasible();
     const double amount = p.a[0];
     r.status = emd_status::optimal;
     for (std::size_t i = 0; i < n; ++i)
       r.flows.push_back({static_cast<index_t>(i), col_of[i], amount});
     r.potentials_a.assign(w.u.begin(), w.u.end());
     r.potentials_b.assign(w.v.begin(), w.v.end());
+  }
+
+  /// Rectangular assignment with a price for leaving a column free: each of `rows` <= `cols`
+  /// rows to its own column, column j either taken by one row i at `cost`(i, j) (rows x cols,
+  /// row-major) or left free at `free_cost`[j] (size cols), at the least total. All finite, any
+  /// sign: always feasible. Afterwards `w` holds the matching (col_of, row_of) and optimal
+  /// potentials of this problem: u_i + v_j <= cost(i, j) with equality on the matching, and
+  /// v_j <= free_cost[j] with equality at the free columns. It is the square assignment padded
+  /// with cols - rows identical rows of costs `free_cost` and potentials 0 (arg_distance's
+  /// delete nodes), solved in rows augmentations instead of cols.
+  static void solve_rectangular(std::size_t rows, std::size_t cols, std::span<const double> cost,
+                                std::span<const double> free_cost, workspace& w) {
+    prepare(rows, cols, w);
+    // v = free_cost is feasible for the padding rows and tight on each, as the free columns'
+    // potentials stay: augmentations only lower the potentials of columns they match.
+    std::copy(free_cost.begin(), free_cost.begin() + static_cast<std::ptrdiff_t>(cols),
+              w.v.begin());
+    // Row reduction: u_i = least reduced cost of row i, whose column it takes if still free;
+    // ties by index.
+    const double* v = w.v.data();
+    for (std::size_t i = 0; i < rows; ++i) {
+      const double* row = cost.data() + i * cols;
+      std::size_t bj = 0;
+      double best = row[0] - v[0];
+      for (std::size_t j = 1; j < cols; ++j)
+        if (row[j] - v[j] < best) {
+          best = row[j] - v[j];
+          bj = j;
+        }
+      w.u[i] = best;
+      if (w.row_of[bj] < 0) {
+        w.row_of[bj] = static_cast<index_t>(i);
+        w.col_of[i] = static_cast<index_t>(bj);
+      }
+    }
+    for (std::size_t start = 0; start < rows; ++start)
+      if (w.col_of[start] < 0) augment(start, rows, cols, cost.data(), w);
+  }
+
+ private:
+  static void prepare(std::size_t rows, std::size_t cols, workspace& w) {
+    w.u.assign(rows, 0);
+    w.v.resize(cols);
+    w.path_cost.resize(cols);
+    w.row_of.assign(cols, -1);
+    w.col_of.assign(rows, -1);
+    w.path.resize(cols);
+    w.remaining.resize(cols);
+    w.row_seen.resize(rows);
+    w.col_seen.resize(cols);
+  }
+
+  // Augments the matching along the cheapest path from the free row `start` to a free column:
+  // a Dijkstra on the reduced costs (>= 0 while the potentials are feasible), then the
+  // potentials are updated from the path lengths, which keeps them feasible and the matched arcs
+  // tight. False if no free column is in reach (no matching of every row exists).
+  static bool augment(std::size_t start, std::size_t rows, std::size_t cols, const double* cost,
+                      workspace& w) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double* u = w.u.data();
+    double* v = w.v.data();
+    double* path_cost = w.path_cost.data();
+    index_t* row_of = w.row_of.data();
+    index_t* col_of = w.col_of.data();
+    index_t* path = w.path.data();
+    index_t* remaining = w.remaining.data();
+    char* row_seen = w.row_seen.data();
+    char* col_seen = w.col_seen.data();
+    std::size_t left = cols;
+    for (std::size_t j = 0; j < cols; ++j) {
+      remaining[j] = static_cast<index_t>(cols - 1 - j);
+      path_cost[j] = inf;
+      col_seen[j] = 0;
+    }
+    std::fill(row_seen, row_seen + rows, char{0});
+    double settled = 0;  // length of the path to the last settled column
+    std::size_t i = start, sink = cols;
+    while (sink == cols) {
+      row_seen[i] = 1;
+      const double* row = cost + i * cols;
+      const double base = settled - u[i];
+      std::size_t index = cols;
+      double lowest = inf;
+      for (std::size_t it = 0; it < left; ++it) {
+        const auto j = static_cast<std::size_t>(remaining[it]);
+        const double rc = base + row[j] - v[j];
+        if (rc < path_cost[j]) {
+          path[j] = static_cast<index_t>(i);
+          path_cost[j] = rc;
+        }
+        // Ties prefer a free column: the path ends sooner.
+        if (path_cost[j] < lowest || (path_cost[j] == lowest && row_of[j] < 0)) {
+          lowest = path_cost[j];
+          index = it;
+        }
+      }
+      if (lowest == inf) return false;
+      settled = lowest;
+      const auto j = static_cast<std::size_t>(remaining[index]);
+      col_seen[j] = 1;
+      remaining[index] = remaining[--left];
+      if (row_of[j] < 0)
+        sink = j;
+      else
+        i = static_cast<std::size_t>(row_of[j]);
+    }
+    // Potentials from the path lengths, then flip the path.
+    u[start] += settled;
+    for (std::size_t k = 0; k < rows; ++k)
+      if (row_seen[k] && k != start) u[k] += settled - path_cost[col_of[k]];
+    for (std::size_t k = 0; k < cols; ++k)
+      if (col_seen[k]) v[k] -= settled - path_cost[k];
+    for (std::size_t j = sink;;) {
+      const auto ri = static_cast<std::size_t>(path[j]);
+      row_of[j] = static_cast<index_t>(ri);
+      const auto next = static_cast<std::size_t>(col_of[ri]);
+      col_of[ri] = static_cast<index_t>(j);
+      if (ri == start) break;
+      j = next;
+    }
+    return true;
   }
 };
 

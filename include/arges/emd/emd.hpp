@@ -110,6 +110,15 @@ class emd_workspace {
     return result_;
   }
 
+  /// Low level, for an algorithm that solves a structured problem itself (`arg_distance` with
+  /// `assignment`): calls `f(cost_buffer, solver_workspace, result)`, where `cost_buffer` is a
+  /// `std::vector<double>&` to use as scratch and `f` must set every field of the result.
+  template <class F>
+  const emd_result& solve_structured(F&& f) {
+    f(cost_, state_, result_);
+    return result_;
+  }
+
   /// n weights of 1/n from a buffer of the workspace (valid until the next call with another n).
   std::span<const double> uniform_weights(std::size_t n) {
     if (uniform_.size() != n) uniform_.assign(n, 1.0 / static_cast<double>(n));
