@@ -133,24 +133,32 @@ void make_topology(const M& mesh, topology& t) {
   }
 
   // Half-edges bucketed by their smaller vertex, each as its corner c = 3 f + k (the half-edge
-  // faces[f][k] -> faces[f][k+1]). The buckets live in the arrays of the vertex graph, which
-  // are rebuilt below: vertex_offsets[v] ends bucket v, `neighbors` holds the corners (3F =
-  // 2E entries on a closed mesh, its final size).
-  const auto tail = [&](index_t c) { return t.faces[c / 3][c % 3]; };
-  const auto head = [&](index_t c) { return t.faces[c / 3][(c % 3 + 1) % 3]; };
-  const auto larger = [&](index_t c) { return std::max(tail(c), head(c)); };
+  // faces[f][k] -> faces[f][k+1]). The arrays of the vertex graph, rebuilt below, serve as the
+  // buffers (3F = 2E entries on a closed mesh, their final size): vertex_offsets[v] ends
+  // bucket v, `neighbors` holds the corners bucket by bucket, neighbor_edge[c] the larger
+  // vertex of corner c.
   auto& bucket_end = t.vertex_offsets;
   auto& corners = t.neighbors;
+  auto& larger = t.neighbor_edge;
   bucket_end.assign(nv + 1, 0);
-  const auto nc = static_cast<index_t>(3 * nf);  // below 2^31: check_counts
-  for (index_t c = 0; c < nc; ++c) ++bucket_end[std::min(tail(c), head(c)) + 1];
+  larger.resize(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const index_t a = t.faces[f][k], b = t.faces[f][(k + 1) % 3];
+      ++bucket_end[std::min(a, b) + 1];
+      larger[3 * f + static_cast<std::size_t>(k)] = std::max(a, b);
+    }
   for (std::size_t v = 0; v < nv; ++v) bucket_end[v + 1] += bucket_end[v];
   corners.resize(3 * nf);
-  for (index_t c = 0; c < nc; ++c) corners[bucket_end[std::min(tail(c), head(c))]++] = c;
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const index_t a = t.faces[f][k], b = t.faces[f][(k + 1) % 3];
+      corners[bucket_end[std::min(a, b)]++] = static_cast<index_t>(3 * f) + k;  // < 2^31
+    }
 
   // Pair the half-edges of each vertex pair into edges, checking the manifold conditions.
   // Sorted by (larger vertex, corner), the half-edges of an edge are adjacent and in order of
-  // face; every face side is paired before the fan check reads face_neighbors.
+  // face.
   t.edge_vertices.clear();
   t.edge_vertices.reserve(3 * nf / 2);
   t.edge_faces.clear();
@@ -162,13 +170,12 @@ void make_topology(const M& mesh, topology& t) {
     index_t* first = corners.data() + (v == 0 ? 0 : bucket_end[v - 1]);
     index_t* last = corners.data() + bucket_end[v];
     std::sort(first, last, [&](index_t x, index_t y) {
-      const index_t lx = larger(x), ly = larger(y);
-      return lx != ly ? lx < ly : x < y;
+      return larger[x] != larger[y] ? larger[x] < larger[y] : x < y;
     });
     for (index_t* h = first; h != last;) {
-      const index_t other = larger(*h);
+      const index_t other = larger[*h];
       index_t* g = h;
-      while (g != last && larger(*g) == other) ++g;
+      while (g != last && larger[*g] == other) ++g;
       const std::array<index_t, 2> ev{static_cast<index_t>(v), other};
       if (g - h == 1) detail::open_edge(ev, h[0] / 3);
       if (g - h > 2) {
@@ -177,7 +184,7 @@ void make_topology(const M& mesh, topology& t) {
         detail::non_manifold_edge(ev, on_edge, t.faces);
       }
       const index_t f0 = h[0] / 3, k0 = h[0] % 3, f1 = h[1] / 3, k1 = h[1] % 3;
-      if (tail(h[0]) == tail(h[1])) detail::same_direction(ev, f0, f1, t.faces);
+      if (t.faces[f0][k0] == t.faces[f1][k1]) detail::same_direction(ev, f0, f1, t.faces);
       const auto e = static_cast<index_t>(t.edge_vertices.size());
       t.edge_vertices.push_back(ev);
       t.edge_faces.push_back({f0, f1});
@@ -188,8 +195,6 @@ void make_topology(const M& mesh, topology& t) {
       h = g;
     }
   }
-
-  detail::check_fans_components_and_duplicates(t.faces, t.face_neighbors, nv);
 
   // Edge measures.
   const std::size_t ne = t.edge_vertices.size();
@@ -235,6 +240,11 @@ void make_topology(const M& mesh, topology& t) {
   }
   std::copy_backward(offsets.begin(), offsets.end() - 1, offsets.end());
   offsets[0] = 0;
+
+  // Nothing above throws from the pairing on: the defects are reported in the same order as
+  // if these checks ran right after it.
+  detail::check_fans_components_and_duplicates(t.faces, t.face_neighbors, t.vertex_offsets,
+                                               t.neighbor_edge, t.edge_faces);
 
   // Outward orientation: the concave/convex sign of the dihedral angles (Katz-Tal capacities)
   // depends on it. The enclosed volume, by signed tetrahedra from the box centre, is positive.

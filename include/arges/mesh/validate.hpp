@@ -125,41 +125,48 @@ inline bool same_vertices(const std::array<index_t, 3>& a, const std::array<inde
                      "volume " + std::to_string(volume) + ")");
 }
 
-// After the edges are paired: two faces on the same three vertices with opposite orientation
-// (a closed "pillow"), a vertex whose faces form several fans, a vertex with no face, and
+// After the edges are paired (every edge has two faces, traversed in opposite directions) and
+// the vertex graph is built: two faces on the same three vertices with opposite orientation
+// (a closed "pillow"), a vertex with no face, a vertex whose faces form several fans, and
 // several connected components.
 inline void check_fans_components_and_duplicates(
     const std::vector<std::array<index_t, 3>>& faces,
-    const std::vector<std::array<index_t, 3>>& face_neighbors, std::size_t nv) {
+    const std::vector<std::array<index_t, 3>>& face_neighbors,
+    const std::vector<index_t>& vertex_offsets, const std::vector<index_t>& neighbor_edge,
+    const std::vector<std::array<index_t, 2>>& edge_faces) {
   const std::size_t nf = faces.size();
+  // Face g across side k of f shares that side's two vertices: the same three vertices iff
+  // it also holds the corner of f opposite the side.
   for (std::size_t f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const index_t g = face_neighbors[f][k];
-      if (g > static_cast<index_t>(f) && same_vertices(faces[f], faces[g]))
+      const index_t opposite = faces[f][(k + 2) % 3];
+      if (g > static_cast<index_t>(f) &&
+          std::find(faces[g].begin(), faces[g].end(), opposite) != faces[g].end())
         duplicated(static_cast<index_t>(f), g, faces);
     }
 
-  std::vector<index_t> degree(nv, 0), some_face(nv, -1);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (index_t v : faces[f]) {
-      ++degree[v];
-      some_face[v] = static_cast<index_t>(f);
-    }
+  const std::size_t nv = vertex_offsets.size() - 1;
   for (std::size_t v = 0; v < nv; ++v) {
-    if (degree[v] == 0)
+    // With two faces on every edge, a vertex has as many faces as edges.
+    const index_t degree = vertex_offsets[v + 1] - vertex_offsets[v];
+    if (degree == 0)
       throw invalid_mesh(mesh_defect::unreferenced_vertex,
                          "unreferenced vertex: vertex " + std::to_string(v) + " is in no face");
-    // Walk the fan of v: from a face, cross the edge that ends at v to the next face.
-    index_t f = some_face[v], steps = 0;
+    // Walk the fan of v from its last face: cross the edge that ends at v to the next face.
+    index_t start = 0;
+    for (index_t slot = vertex_offsets[v]; slot < vertex_offsets[v + 1]; ++slot)
+      for (index_t g : edge_faces[neighbor_edge[slot]]) start = std::max(start, g);
+    index_t f = start, steps = 0;
     do {
       int k = 0;
       while (faces[f][k] != static_cast<index_t>(v)) ++k;
       f = face_neighbors[f][(k + 2) % 3];
       ++steps;
-    } while (f != some_face[v] && steps <= degree[v]);
-    if (steps != degree[v])
+    } while (f != start && steps <= degree);
+    if (steps != degree)
       throw invalid_mesh(mesh_defect::non_manifold_vertex,
-                         "non-manifold vertex: the " + std::to_string(degree[v]) +
+                         "non-manifold vertex: the " + std::to_string(degree) +
                              " faces around vertex " + std::to_string(v) +
                              " form more than one fan (one fan has " + std::to_string(steps) +
                              ")");
