@@ -31,6 +31,20 @@ grep -q '"c2_1.off"' query.json || fail "query: the object itself is not in its 
 grep -q '"queries": 6' eval.json || fail "eval: not 6 queries: $(cat eval.json)"
 grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
 
+# The global baseline beside the paper's parts: one table, one row per method and class.
+"$arges" index labels.tsv -o global.arges --method whole --attributes crsp >global.txt 2>&1 ||
+  fail "index --method whole: $(cat global.txt)"
+"$arges" index labels.tsv -o global.arges --method paper >mixed.txt 2>&1 &&
+  fail "index accepted another segmentation for an existing database"
+grep -q "built with the segmentation whole" mixed.txt || fail "index: $(cat mixed.txt)"
+"$arges" eval db.arges global.arges --classes limbs5 --pr both.svg >both.txt 2>/dev/null ||
+  fail "eval of two databases"
+[[ $(grep -c '^limbs5 ' both.txt) -eq 2 ]] || fail "eval: not one row per method: $(cat both.txt)"
+grep -q '^Selected *EMD-MPEG7 *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
+grep -q '^Selected *CRSP global *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
+grep -q 'limbs2' both.txt && fail "eval --classes kept another class: $(cat both.txt)"
+[[ $(grep -c '<polyline' both.svg) -eq 2 ]] || fail "eval --pr: not one curve per database"
+
 printf 'OFF\n100 4 0\n0 0 0\n1 0 0\n' >broken.off
 if "$arges" segment broken.off 2>err.txt >/dev/null; then fail "a truncated file was accepted"; fi
 grep -q "broken.off" err.txt || fail "the error does not name the file: $(cat err.txt)"

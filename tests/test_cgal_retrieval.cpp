@@ -7,11 +7,16 @@
 
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/io.hpp>
+#include <arges/cgal/sdf_segmentation.hpp>
+#include <arges/graph/crsp.hpp>
 #include <arges/graph/mpeg7.hpp>
 #include <arges/retrieval/database.hpp>
 #include <arges/retrieval/database_file.hpp>
 #include <arges/retrieval/labels.hpp>
+#include <arges/segmentation/whole_object.hpp>
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -214,6 +219,8 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK(h.version == database_file_version);
   CHECK(h.policy_name == "mpeg7");
   CHECK(h.policy_parameters == attributes::mpeg7{}.parameters());
+  CHECK(h.segmentation_name == "paper");
+  CHECK(h.segmentation_parameters == segmenter<>{}.parameters());
 
   const std::string bytes = read_bytes(file);
   const fs::path bad = c.folder / "bad.arges";
@@ -237,15 +244,22 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "labels.tsv"); })
             .find("bad magic") != std::string::npos);
   std::string other_version = bytes;
-  other_version[8] = 2;
+  other_version[8] = 7;
   write_bytes(bad, other_version);
-  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 2") !=
+  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 7") !=
         std::string::npos);
   // Mismatched attribute policy: other parameters, other name.
   CHECK(format_error_of([&] { load_database<mpeg7_other_parameters>(file); })
             .find("not mpeg7 (other)") != std::string::npos);
   CHECK(format_error_of([&] { load_database<renamed_mpeg7>(file); }).find("not renamed") !=
         std::string::npos);
+  // Mismatched segmentation: another policy, or the paper's with other options.
+  CHECK(format_error_of([&] { load_database<attributes::mpeg7, whole_object>(file); })
+            .find("built with the segmentation paper") != std::string::npos);
+  segmenter<> fewer_steps;
+  fewer_steps.boundary.opt.steps = 3;
+  CHECK(format_error_of([&] { load_database(file, attributes::mpeg7{}, fewer_steps); })
+            .find("steps=3") != std::string::npos);
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "none.arges"); })
             .find("cannot open") != std::string::npos);
 }
@@ -355,4 +369,63 @@ TEST_CASE("the distance matrix is symmetric, deterministic at 1 and 2 threads, a
   CHECK((c.array() != one.array()).any());
   CHECK(db.query(db[0].graph, 2).size() == 2);
   CHECK(db.query(db[0].graph, 100).size() == db.size());
+}
+
+TEST_CASE("the global CRSP baseline: one node per object, ranked as the L1 distance of descriptors") {
+  const auto& c = shared_collection();
+  database<attributes::crsp, whole_object> db;
+  db.add_meshes(c.items, read_topology);
+  REQUIRE(db.size() == 6);
+  const topology t = read_topology(c.items[0].path);
+  const auto whole = build_arg(t, std::vector<int>(t.face_count(), 0), attributes::crsp{});
+  CHECK(db[0].graph == whole);  // the descriptor of the whole surface, nothing else
+  for (const auto& e : db.entries()) CHECK(e.graph.node_count() == 1);
+
+  const Eigen::MatrixXd d = db.distance_matrix();
+  const auto l1 = [&](std::size_t i, std::size_t j) {
+    double sum = 0;
+    for (std::size_t k = 0; k < db[i].graph.unary[0].size(); ++k)
+      sum += std::abs(db[i].graph.unary[0][k] - db[j].graph.unary[0][k]);
+    return sum;
+  };
+  for (std::size_t q = 0; q < db.size(); ++q) {
+    // Each distance is the amplified L1 distance (one fixed node, weight 1: eqs. 3-5) ...
+    for (std::size_t o = 0; o < db.size(); ++o)
+      if (o != q)
+        CHECK(d(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(o)) ==
+              doctest::Approx(amplify::power{}.matched(l1(q, o))).epsilon(1e-12));
+    // ... so the ranking is the L1 ranking.
+    std::vector<std::size_t> by_l1(db.size());
+    std::iota(by_l1.begin(), by_l1.end(), std::size_t{0});
+    std::stable_sort(by_l1.begin(), by_l1.end(),
+                     [&](std::size_t a, std::size_t b) { return l1(q, a) < l1(q, b); });
+    const auto answers = db.query(db[q].graph, db.size());
+    for (std::size_t k = 0; k < answers.size(); ++k) CHECK(answers[k].index == by_l1[k]);
+  }
+
+  // The file records the segmentation; another segmentation refuses it.
+  const fs::path file = c.folder / "global.arges";
+  save_database(db, file);
+  CHECK(read_database_header(file).segmentation_name == "whole");
+  const auto back = load_database<attributes::crsp, whole_object>(file);
+  REQUIRE(back.size() == db.size());
+  for (std::size_t i = 0; i < db.size(); ++i) CHECK(back[i] == db[i]);
+  CHECK(format_error_of([&] { load_database<attributes::crsp>(file); })
+            .find("built with the segmentation whole") != std::string::npos);
+}
+
+TEST_CASE("a database over CGAL's SDF parts: one node per SDF segment, the same on every run") {
+  const auto& c = shared_collection();
+  const std::vector<labelled_mesh> two(c.items.begin(), c.items.begin() + 2);
+  database<attributes::mpeg7, sdf_segmenter> db, again;
+  db.add_meshes(two, read_topology);
+  again.add_meshes(two, read_topology);
+  REQUIRE(db.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const topology t = read_topology(two[i].path);
+    CHECK(db[i].graph.node_count() == sdf_segmenter{}(t).parts.size());
+    CHECK(db[i].graph == again[i].graph);
+  }
+  const Eigen::MatrixXd d = db.distance_matrix();
+  CHECK(d(0, 1) > 0);
 }

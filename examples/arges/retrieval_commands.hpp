@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -29,6 +31,7 @@
 
 #include "arges/cgal/io.hpp"
 #include "arges/cgal/repair.hpp"
+#include "arges/cgal/sdf_segmentation.hpp"
 #include "arges/emd/arg_ground_distance.hpp"
 #include "arges/graph/mpeg7.hpp"
 #include "arges/retrieval/database.hpp"
@@ -36,6 +39,7 @@
 #include "arges/retrieval/labels.hpp"
 #include "arges/retrieval/measures.hpp"
 #include "arges/graph/crsp.hpp"
+#include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
 
 namespace arges::tool {
@@ -72,6 +76,35 @@ int with_policy(const std::string& name, F&& f) {
   if (name == attributes::mpeg7::name) return f(attributes::mpeg7{});
   if (name == attributes::crsp::name) return f(attributes::crsp{});
   throw usage_error("unknown attribute set \"" + name + "\" (mpeg7 or crsp)");
+}
+
+// Calls f with a default-constructed segmentation policy named `name`.
+template <class F>
+int with_segmentation(const std::string& name, F&& f) {
+  if (name == segmenter<>::name) return f(segmenter<>{});
+  if (name == sdf_segmenter::name) return f(sdf_segmenter{});
+  if (name == whole_object::name) return f(whole_object{});
+  throw usage_error("unknown segmentation \"" + name + "\" (paper, sdf or whole)");
+}
+
+// Calls f with the attribute and segmentation policies a database file was built with.
+template <class F>
+int with_policies(const database_header& h, F&& f) {
+  return with_policy(h.policy_name, [&]<class P>(P policy) {
+    return with_segmentation(h.segmentation_name, [&]<class S>(S segmentation) {
+      return f(std::move(policy), std::move(segmentation));
+    });
+  });
+}
+
+// A method's name as the paper's Table 1 writes it: "EMD-CRSP" (the paper's parts),
+// "EMD-CRSP/SDF" (CGAL's parts), "CRSP global" (the whole object).
+inline std::string method_name(const database_header& h) {
+  std::string a = h.policy_name;
+  for (char& c : a) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (h.segmentation_name == whole_object::name) return a + " global";
+  if (h.segmentation_name == sdf_segmenter::name) return "EMD-" + a + "/SDF";
+  return "EMD-" + a;
 }
 
 // Calls f with the amplifier of eq. 4 named `name` (emd/arg_ground_distance.hpp).
@@ -182,14 +215,14 @@ inline topology read_input(const std::filesystem::path& path, bool strict) {
 }  // namespace detail
 
 inline constexpr const char* index_usage =
-    "arges index LABELS -o DB [--attributes mpeg7|crsp] [--threads N] [--shard I/N] "
-    "[--save-every N] [--strict]";
+    "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole] "
+    "[--threads N] [--shard I/N] [--save-every N] [--strict]";
 
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--threads N] [--shard I/N]\n"
-      "                   [--save-every N] [--strict]\n"
+      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole]\n"
+      "                   [--threads N] [--shard I/N] [--save-every N] [--strict]\n"
       "\n"
       "Segments every mesh listed in LABELS, builds its attributed relational graph and stores\n"
       "it with its class in the database file DB.\n"
@@ -198,6 +231,10 @@ inline int run_index(int argc, char** argv) {
       "  -o DB             the database file; when it exists, only the meshes it lacks are\n"
       "                    computed (a stopped run started again continues)\n"
       "  --attributes A    mpeg7 (default) or crsp; an existing DB keeps its own\n"
+      "  --method M        the parts: paper (default: core and protrusions, section 3.1),\n"
+      "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
+      "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
+      "                    baseline with --attributes crsp); an existing DB keeps its own\n"
       "  --threads N       worker threads (default: all cores)\n"
       "  --shard I/N       index only the objects I, I+N, I+2N, ... (0 <= I < N) of LABELS, to\n"
       "                    split a large collection over N jobs; join them with arges merge\n"
@@ -211,13 +248,14 @@ inline int run_index(int argc, char** argv) {
   if (detail::wants_help(argc, argv, help)) return 0;
   return detail::guarded(index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
-    std::optional<std::string> labels, output, attributes;
+    std::optional<std::string> labels, output, attributes, method;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "-o") output = args.value(a);
       else if (a == "--attributes") attributes = args.value(a);
+      else if (a == "--method") method = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
@@ -237,13 +275,17 @@ inline int run_index(int argc, char** argv) {
     if (!output) throw detail::usage_error("no output database (-o DB)");
     const std::filesystem::path db_file = *output;
     const bool exists = std::filesystem::exists(db_file);
-    std::string policy_name = attributes.value_or("mpeg7");
+    database_header h;
+    h.policy_name = attributes.value_or("mpeg7");
+    h.segmentation_name = method.value_or("paper");
     if (exists) {
-      const database_header h = read_database_header(db_file);
+      h = read_database_header(db_file);
       if (attributes && *attributes != h.policy_name)
         throw format_error(db_file.string() + ": built with the attributes " + h.policy_name +
                            ", not " + *attributes);
-      policy_name = h.policy_name;
+      if (method && *method != h.segmentation_name)
+        throw format_error(db_file.string() + ": built with the segmentation " +
+                           h.segmentation_name + ", not " + *method);
     }
     const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;
@@ -253,8 +295,9 @@ inline int run_index(int argc, char** argv) {
       ordinals.push_back(i);
     }
     const auto limit = detail::thread_limit(threads);
-    return detail::with_policy(policy_name, [&]<class P>(P policy) {
-      database<P> db = exists ? load_database<P>(db_file, policy) : database<P>(policy);
+    return detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
+      database<P, S> db = exists ? load_database<P, S>(db_file, policy, segmentation)
+                                 : database<P, S>(policy, segmentation);
       detail::progress_bar bar("indexing");
       const auto start = std::chrono::steady_clock::now();
       const build_report r = db.add_meshes(
@@ -271,7 +314,7 @@ inline int run_index(int argc, char** argv) {
       const std::size_t computed = r.indexed + r.skipped.size();
       std::cerr << db_file.string() << ": " << r.indexed << " indexed, " << r.skipped.size()
                 << " skipped, " << r.already_present << " already present; " << db.size()
-                << " objects (" << P::name << "); " << std::fixed << std::setprecision(1)
+                << " objects (" << P::name << ", " << S::name << "); " << std::fixed << std::setprecision(1)
                 << elapsed << " s";
       if (computed > 0)
         std::cerr << ", " << std::setprecision(3) << elapsed / static_cast<double>(computed)
@@ -307,10 +350,10 @@ inline int run_merge(int argc, char** argv) {
     if (inputs.empty()) throw detail::usage_error("no database to merge");
     if (!output) throw detail::usage_error("no output database (-o DB)");
     const database_header first = read_database_header(inputs.front());
-    return detail::with_policy(first.policy_name, [&]<class P>(P policy) {
-      std::vector<database<P>> parts;
-      for (const auto& f : inputs) parts.push_back(load_database<P>(f, policy));
-      const database<P> merged = merge<P>(parts);
+    return detail::with_policies(first, [&]<class P, class S>(P policy, S segmentation) {
+      std::vector<database<P, S>> parts;
+      for (const auto& f : inputs) parts.push_back(load_database<P, S>(f, policy, segmentation));
+      const database<P, S> merged = merge<P, S>(parts);
       save_database(merged, *output);
       std::cerr << output->string() << ": " << merged.size() << " objects, "
                 << merged.skipped().size() << " skipped meshes, from " << inputs.size()
@@ -328,9 +371,9 @@ inline int run_query(int argc, char** argv) {
   static constexpr const char* help =
       "usage: arges query DB MESH [-k 10] [--json] [--amplifier power|coefficient] [--threads N]\n"
       "\n"
-      "Segments MESH (OFF, OBJ, PLY or STL), builds its graph with the attributes of DB and\n"
-      "prints the k objects of DB nearest to it by the Earth Mover's Distance, best first:\n"
-      "rank, distance, class, name.\n"
+      "Segments MESH (OFF, OBJ, PLY or STL) as DB's objects were segmented, builds its graph\n"
+      "with DB's attributes and prints the k objects of DB nearest to it by the Earth Mover's\n"
+      "Distance, best first: rank, distance, class, name.\n"
       "  -k K              answers wanted (default 10)\n"
       "  --json            {\"query\": MESH, \"parts\": P, \"results\": [{\"rank\": 1,\n"
       "                    \"name\": N, \"class\": C, \"distance\": D}, ...], \"time_ms\": T}\n"
@@ -357,10 +400,11 @@ inline int run_query(int argc, char** argv) {
     if (positional.size() != 2) throw detail::usage_error("wants a database and a mesh");
     const auto limit = detail::thread_limit(threads);
     const database_header h = read_database_header(positional[0]);
-    return detail::with_policy(h.policy_name, [&]<class P>(P policy) {
-      const database<P> db = load_database<P>(positional[0], policy);
+    return detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
+      const database<P, S> db = load_database<P, S>(positional[0], policy, segmentation);
       const auto t0 = std::chrono::steady_clock::now();
-      const auto g = object_arg(detail::read_input(positional[1], strict), db.policy());
+      const auto g = object_arg(detail::read_input(positional[1], strict), db.segmentation(),
+                                db.policy());
       const double build_ms = 1000 * detail::seconds_since(t0);
       return detail::with_amplifier(amplifier, [&]<class A>(A) {
         const auto t1 = std::chrono::steady_clock::now();
@@ -381,8 +425,8 @@ inline int run_query(int argc, char** argv) {
           return 0;
         }
         std::cout << positional[1] << ": " << g.protrusion_count() << " protrusions; "
-                  << answers.size() << " nearest of " << db.size() << " (" << P::name << ", "
-                  << amplifier << ")\n";
+                  << answers.size() << " nearest of " << db.size() << " ("
+                  << detail::method_name(h) << ", " << amplifier << ")\n";
         std::cout << "rank    distance  class             name\n";
         for (std::size_t i = 0; i < answers.size(); ++i) {
           const auto& e = db[answers[i].index];
@@ -399,23 +443,29 @@ inline int run_query(int argc, char** argv) {
 }
 
 inline constexpr const char* eval_usage =
-    "arges eval DB... [--json] [--pr OUT.svg] [--pr-classes] [--amplifier power|coefficient] "
-    "[--threads N]";
+    "arges eval DB... [--classes C1,C2,...] [--json] [--pr OUT.svg] [--pr-classes] "
+    "[--amplifier power|coefficient] [--threads N]";
 
-/// `arges eval`: the Princeton Shape Benchmark measures of a database (the paper's Table 1).
+/// `arges eval`: the Princeton Shape Benchmark measures of databases side by side (the layout
+/// of the paper's Table 1: per class, one row per method).
 inline int run_eval(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges eval DB... [--json] [--pr OUT.svg] [--pr-classes]\n"
+      "usage: arges eval DB... [--classes C1,C2,...] [--json] [--pr OUT.svg] [--pr-classes]\n"
       "                  [--amplifier power|coefficient] [--threads N]\n"
       "\n"
-      "Every object of DB is a query against all the others; prints Nearest Neighbour, First\n"
-      "Tier, Second Tier, E-Measure (first 32) and DCG in percent, per class and for the whole\n"
-      "database (the layout of the paper's Table 1). Classes of one object are not queries.\n"
-      "  --json            {\"all\": {\"NN\": X, \"FT\": X, \"ST\": X, \"E\": X, \"DCG\": X},\n"
-      "                    \"classes\": {NAME: {...}}, \"queries\": N} (several DBs: an object\n"
-      "                    keyed by file name)\n"
-      "  --pr OUT.svg      writes the precision-recall plot: one curve per DB (e.g. one per\n"
-      "                    attribute set), or with --pr-classes one per class of the (first) DB\n"
+      "Every object of each DB is a query against all the others; prints Nearest Neighbour,\n"
+      "First Tier, Second Tier, E-Measure (first 32) and DCG in percent, per class and for the\n"
+      "whole collection, one row per DB: the layout of the paper's Table 1. Each DB is a method,\n"
+      "named by how it was indexed: EMD-CRSP (the paper's parts), EMD-CRSP/SDF (CGAL's parts),\n"
+      "CRSP global (arges index --method whole: one descriptor per object). Classes of one\n"
+      "object are not queries.\n"
+      "  --classes LIST    evaluate the sub-collection of these classes only (comma-separated),\n"
+      "                    e.g. the articulated ones; every class must be in every DB\n"
+      "  --json            {\"method\": M, \"all\": {\"NN\": X, \"FT\": X, \"ST\": X, \"E\": X,\n"
+      "                    \"DCG\": X}, \"classes\": {NAME: {...}}, \"queries\": N,\n"
+      "                    \"matrix_seconds\": T} (several DBs: an object keyed by file name)\n"
+      "  --pr OUT.svg      writes the precision-recall plot: one curve per DB, or with\n"
+      "                    --pr-classes one per class of the (first) DB\n"
       "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
       "  --threads N       worker threads (default: all cores)\n"
       "Exit status: 0 done, 1 error, 2 usage error.\n";
@@ -424,6 +474,7 @@ inline int run_eval(int argc, char** argv) {
     cli::arguments args(argc - 1, argv + 1);
     std::vector<std::string> files;
     std::optional<std::string> pr;
+    std::vector<std::string> classes;
     bool json = false, pr_classes = false;
     std::size_t threads = 0;
     std::string amplifier = "power";
@@ -434,73 +485,139 @@ inline int run_eval(int argc, char** argv) {
       else if (a == "--pr-classes") pr_classes = true;
       else if (a == "--amplifier") amplifier = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
-      else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
+      else if (a == "--classes") {
+        std::stringstream list(args.value(a));
+        for (std::string c; std::getline(list, c, ',');)
+          if (!c.empty()) classes.push_back(c);
+        if (classes.empty()) throw detail::usage_error("--classes wants class names");
+      } else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
       else files.push_back(a);
     }
     if (files.empty()) throw detail::usage_error("no database");
     const auto limit = detail::thread_limit(threads);
-    std::vector<std::pair<std::string, std::vector<precision_recall_point>>> curves;
-    if (json && files.size() > 1) std::cout << "{";
-    for (std::size_t f = 0; f < files.size(); ++f) {
-      const database_header h = read_database_header(files[f]);
-      detail::with_policy(h.policy_name, [&]<class P>(P policy) {
-        const database<P> db = load_database<P>(files[f], policy);
+
+    struct method_result {
+      std::string file, method, indexed_as;
+      retrieval_evaluation ev;
+      std::size_t skipped = 0;
+      double matrix_seconds = 0;
+    };
+    std::vector<method_result> results;
+    for (const auto& file : files) {
+      const database_header h = read_database_header(file);
+      detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
+        const database<P, S> db = load_database<P, S>(file, policy, segmentation);
         return detail::with_amplifier(amplifier, [&]<class A>(A) {
           const auto t0 = std::chrono::steady_clock::now();
-          const Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
-          const double matrix_s = detail::seconds_since(t0);
-          const auto labels = db.labels();
-          const retrieval_evaluation ev = evaluate_retrieval(d, labels);
-          std::cerr << files[f] << ": distance matrix of " << db.size() << " objects in "
-                    << std::fixed << std::setprecision(2) << matrix_s << " s\n";
-          const std::string name = files[f] + " (" + std::string(P::name) + ", " + amplifier + ")";
-          if (pr_classes && f == 0)
-            for (const auto& [c, curve] : ev.class_pr_curves) curves.emplace_back(c, curve);
-          if (!pr_classes) curves.emplace_back(name, ev.pr_curve);
-          auto scores_json = [](const retrieval_scores& raw) {
-            const retrieval_scores s = percent(raw);
-            std::ostringstream o;
-            o << std::setprecision(6) << "{\"NN\": " << s.nn << ", \"FT\": " << s.ft
-              << ", \"ST\": " << s.st << ", \"E\": " << s.e << ", \"DCG\": " << s.dcg << "}";
-            return o.str();
-          };
-          if (json) {
-            if (files.size() > 1)
-              std::cout << (f ? ", " : "") << detail::json_string(files[f]) << ": ";
-            std::cout << "{\"all\": " << scores_json(ev.all) << ", \"classes\": {";
-            bool first = true;
-            for (const auto& [c, s] : ev.classes) {
-              std::cout << (first ? "" : ", ") << detail::json_string(c) << ": " << scores_json(s);
-              first = false;
-            }
-            std::cout << "}, \"queries\": " << ev.queries << "}";
-            if (files.size() == 1) std::cout << '\n';
-            return 0;
+          const Eigen::MatrixXd all = db.distance_matrix(policy_ground_distance<A>(db.policy()));
+          method_result r;
+          r.file = file;
+          r.method = detail::method_name(h);
+          r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
+                         " parts, " + amplifier + " amplifier";
+          r.matrix_seconds = detail::seconds_since(t0);
+          r.skipped = db.skipped().size();
+          // The sub-collection of the chosen classes: its rows and columns of the matrix.
+          std::vector<std::string> labels = db.labels();
+          std::vector<Eigen::Index> keep;
+          for (std::size_t i = 0; i < labels.size(); ++i)
+            if (classes.empty() ||
+                std::find(classes.begin(), classes.end(), labels[i]) != classes.end())
+              keep.push_back(static_cast<Eigen::Index>(i));
+          for (const auto& c : classes)
+            if (std::find(labels.begin(), labels.end(), c) == labels.end())
+              throw format_error(file + ": no object of the class \"" + c + "\"");
+          Eigen::MatrixXd d(keep.size(), keep.size());
+          std::vector<std::string> kept;
+          for (std::size_t i = 0; i < keep.size(); ++i) {
+            kept.push_back(labels[static_cast<std::size_t>(keep[i])]);
+            for (std::size_t j = 0; j < keep.size(); ++j)
+              d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = all(keep[i], keep[j]);
           }
-          std::cout << name << ": " << ev.queries << " queries";
-          if (ev.excluded) std::cout << " (" << ev.excluded << " objects alone in their class)";
-          if (!db.skipped().empty())
-            std::cout << "; " << db.skipped().size() << " meshes skipped at indexing";
-          std::cout << "\n" << std::left << std::setw(20) << "class" << std::right << std::setw(8)
-                    << "queries" << std::setw(8) << "NN" << std::setw(8) << "FT" << std::setw(8)
-                    << "ST" << std::setw(8) << "E" << std::setw(8) << "DCG" << '\n';
-          auto row = [](const std::string& c, int q, const retrieval_scores& raw) {
-            const retrieval_scores s = percent(raw);
-            std::cout << std::left << std::setw(20) << c << std::right << std::setw(8) << q
-                      << std::fixed << std::setprecision(1) << std::setw(8) << s.nn << std::setw(8)
-                      << s.ft << std::setw(8) << s.st << std::setw(8) << s.e << std::setw(8)
-                      << s.dcg << '\n';
-          };
-          for (const auto& [c, s] : ev.classes) row(c, ev.class_queries.at(c), s);
-          row("All", ev.queries, ev.all);
-          if (f + 1 < files.size()) std::cout << '\n';
+          r.ev = evaluate_retrieval(d, kept);
+          std::cerr << file << ": distance matrix of " << db.size() << " objects in " << std::fixed
+                    << std::setprecision(2) << r.matrix_seconds << " s\n";
+          results.push_back(std::move(r));
           return 0;
         });
       });
     }
-    if (json && files.size() > 1) std::cout << "}\n";
+    // Two DBs of the same method (e.g. other options) are told apart by their file names.
+    for (auto& r : results) {
+      const auto same = std::count_if(results.begin(), results.end(),
+                                      [&](const method_result& o) { return o.method == r.method; });
+      if (same > 1) r.method += " [" + std::filesystem::path(r.file).filename().string() + "]";
+    }
+
+    if (json) {
+      const auto scores_json = [](const retrieval_scores& raw) {
+        const retrieval_scores s = percent(raw);
+        std::ostringstream o;
+        o << std::setprecision(6) << "{\"NN\": " << s.nn << ", \"FT\": " << s.ft
+          << ", \"ST\": " << s.st << ", \"E\": " << s.e << ", \"DCG\": " << s.dcg << "}";
+        return o.str();
+      };
+      if (results.size() > 1) std::cout << "{";
+      for (std::size_t f = 0; f < results.size(); ++f) {
+        const auto& r = results[f];
+        if (results.size() > 1) std::cout << (f ? ", " : "") << detail::json_string(r.file) << ": ";
+        std::cout << "{\"method\": " << detail::json_string(r.method)
+                  << ", \"all\": " << scores_json(r.ev.all) << ", \"classes\": {";
+        bool first = true;
+        for (const auto& [c, sc] : r.ev.classes) {
+          std::cout << (first ? "" : ", ") << detail::json_string(c) << ": " << scores_json(sc);
+          first = false;
+        }
+        std::cout << "}, \"queries\": " << r.ev.queries << ", \"matrix_seconds\": "
+                  << std::setprecision(4) << r.matrix_seconds << "}";
+      }
+      std::cout << (results.size() > 1 ? "}\n" : "\n");
+    } else {
+      std::size_t width = 6;
+      for (const auto& r : results) width = std::max(width, r.method.size());
+      for (const auto& r : results) {
+        std::cout << std::left << std::setw(static_cast<int>(width)) << r.method << std::right
+                  << "  " << r.file << " (" << r.indexed_as << "): " << r.ev.queries
+                  << " queries";
+        if (r.ev.excluded) std::cout << " (" << r.ev.excluded << " objects alone in their class)";
+        if (r.skipped) std::cout << "; " << r.skipped << " meshes skipped at indexing";
+        std::cout << '\n';
+      }
+      std::cout << '\n'
+                << std::left << std::setw(16) << "class" << std::setw(static_cast<int>(width) + 2)
+                << "method" << std::right << std::setw(7) << "queries" << std::setw(7) << "NN"
+                << std::setw(7) << "FT" << std::setw(7) << "ST" << std::setw(7) << "E"
+                << std::setw(7) << "DCG" << '\n';
+      const auto row = [&](const std::string& c, const method_result& r, int queries,
+                           const retrieval_scores& raw) {
+        const retrieval_scores sc = percent(raw);
+        std::cout << std::left << std::setw(16) << c << std::setw(static_cast<int>(width) + 2)
+                  << r.method << std::right << std::setw(7) << queries << std::fixed
+                  << std::setprecision(1) << std::setw(7) << sc.nn << std::setw(7) << sc.ft
+                  << std::setw(7) << sc.st << std::setw(7) << sc.e << std::setw(7) << sc.dcg
+                  << '\n';
+      };
+      std::set<std::string> names;
+      for (const auto& r : results)
+        for (const auto& [c, sc] : r.ev.classes) names.insert(c);
+      for (const auto& c : names) {
+        for (const auto& r : results)
+          if (r.ev.classes.contains(c)) row(c, r, r.ev.class_queries.at(c), r.ev.classes.at(c));
+        if (results.size() > 1) std::cout << '\n';
+      }
+      for (const auto& r : results) row(classes.empty() ? "All" : "Selected", r, r.ev.queries,
+                                        r.ev.all);
+    }
     if (pr) {
-      detail::write_pr_svg(*pr, curves, "precision-recall");
+      std::vector<std::pair<std::string, std::vector<precision_recall_point>>> curves;
+      if (pr_classes)
+        for (const auto& [c, curve] : results.front().ev.class_pr_curves)
+          curves.emplace_back(c, curve);
+      else
+        for (const auto& r : results) curves.emplace_back(r.method, r.ev.pr_curve);
+      detail::write_pr_svg(*pr, curves,
+                           pr_classes ? "precision-recall, " + results.front().method
+                                      : "precision-recall");
       std::cerr << "precision-recall plot: " << *pr << '\n';
     }
     return 0;

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "cli.hpp"
@@ -185,7 +186,8 @@ inline int run_segment(int argc, char** argv) {
 }
 
 inline constexpr const char* seg_eval_help =
-    R"(arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--json] [--threads N] [--limit N] [--strict]
+    R"(arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json] [--threads N]
+                   [--limit N] [--strict]
 
 Scores segmentations against the human segmentations of a folder laid out like the Princeton
 Segmentation Benchmark: DIR/labels.tsv (path<TAB>class), DIR/off/N.off, DIR/seg/N/N_K.seg.
@@ -195,12 +197,15 @@ benchmark's evaluator does (Chen, Golovinskiy and Funkhouser 2009): Rand Index e
 Hamming distance (HD) with its missing (Rm) and false-alarm (Rf) rates, global and local
 consistency errors (GCE, LCE), and Cut Discrepancy (CD, in units of the mesh's average
 radius). Lower is better. Averaged over a mesh's humans, then per class, then over all meshes.
+Prints per class one row per method (--method paper,sdf runs both on the same meshes), with
+the time per mesh of each.
 
   --labels LDIR  score LDIR/N.seg instead of segmenting
   --json         one JSON object: {"all": {...}, "classes": {NAME: {...}}, "meshes": N,
                  "seconds_per_mesh": X}; with several methods {"methods": {NAME: {...}}}
   --threads N    meshes segmented in parallel (default: all cores); results do not depend on it
   --limit N      only the first N meshes of each class (a quick look)
+  --classes LIST only the meshes of these classes (comma-separated), e.g. the articulated ones
   --strict       skip invalid meshes instead of repairing them (see arges segment --help)
 )";
 
@@ -235,7 +240,15 @@ inline int run_seg_eval(int argc, char** argv) {
   };
   std::vector<item> items;
   std::map<std::string, int> per_class;
+  std::vector<std::string> classes;
+  if (const auto list = args.option("--classes")) {
+    std::stringstream in(*list);
+    for (std::string c; std::getline(in, c, ',');)
+      if (!c.empty()) classes.push_back(c);
+  }
   for (const labelled_mesh& m : read_labels(dir / "labels.tsv")) {
+    if (!classes.empty() && std::find(classes.begin(), classes.end(), m.label) == classes.end())
+      continue;
     if (limit && per_class[m.label] >= std::stoi(*limit)) continue;
     ++per_class[m.label];
     items.push_back({m.path, m.path.stem().string(), m.label});
@@ -243,17 +256,20 @@ inline int run_seg_eval(int argc, char** argv) {
   std::optional<tbb::global_control> control;
   if (threads) control.emplace(tbb::global_control::max_allowed_parallelism, std::stoul(*threads));
 
-  struct summary_row {
+  // One method's scores: per class and over all meshes, with the time per mesh of each.
+  struct method_scores {
     std::string name;
+    std::map<std::string, segmentation_scores> classes;
+    std::map<std::string, std::pair<std::size_t, double>> class_time;  // meshes, seconds
     segmentation_scores all;
-    double per_mesh;
+    std::size_t meshes = 0, failed = 0;
+    double seconds = 0;
   };
-  std::vector<summary_row> summary;
-  std::size_t skipped = 0;
-  // Scores one method over every mesh and prints its table.
+  std::vector<method_scores> results;
   const auto evaluate = [&](const std::string& name) {
     const auto pipeline = method(name, paper, sdf);
-    std::size_t failed = 0;
+    method_scores r;
+    r.name = name;
     std::vector<std::optional<segmentation_scores>> scores(items.size());
     std::vector<std::string> errors(items.size());
     std::vector<double> seconds(items.size());
@@ -286,81 +302,93 @@ inline int run_seg_eval(int argc, char** argv) {
     bar.finish();
 
     std::map<std::string, std::vector<segmentation_scores>> by_class;
-    double total_seconds = 0;
+    std::vector<segmentation_scores> meshes;
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (!scores[i]) {
-        ++failed;
+        ++r.failed;
         std::fprintf(stderr, "seg-eval: skipped %s: %s\n", items[i].mesh.c_str(),
                      errors[i].c_str());
         continue;
       }
       by_class[items[i].cls].push_back(*scores[i]);
-      total_seconds += seconds[i];
+      meshes.push_back(*scores[i]);
+      auto& [n, sec] = r.class_time[items[i].cls];
+      ++n;
+      sec += seconds[i];
+      r.seconds += seconds[i];
     }
-    std::map<std::string, segmentation_scores> class_means;
-    for (const auto& [cls, v] : by_class) class_means[cls] = mean_scores(v);
+    for (const auto& [cls, v] : by_class) r.classes[cls] = mean_scores(v);
     // Over all meshes: the mean of every mesh's figure (classes have equal sizes in the PSB).
-    std::vector<segmentation_scores> meshes;
-    for (const auto& s : scores)
-      if (s) meshes.push_back(*s);
-    const segmentation_scores overall =
-        meshes.empty() ? segmentation_scores{} : mean_scores(meshes);
-    const double per_mesh = meshes.empty() ? 0 : total_seconds / static_cast<double>(meshes.size());
-    const auto cd = [](const segmentation_scores& s) {
-      return s.cut_discrepancy ? *s.cut_discrepancy : NAN;
-    };
-    if (json) {
-      const auto obj = [&](const segmentation_scores& s) {
-        std::ostringstream o;
-        o << "{\"RI\": " << s.rand_index << ", \"HD\": " << s.hamming
-          << ", \"Rm\": " << s.hamming_rm << ", \"Rf\": " << s.hamming_rf << ", \"GCE\": " << s.gce
-          << ", \"LCE\": " << s.lce << ", \"CD\": ";
-        if (s.cut_discrepancy)
-          o << *s.cut_discrepancy;
-        else
-          o << "null";
-        o << "}";
-        return o.str();
-      };
-      if (methods.size() > 1)
-        std::cout << (name == methods.front() ? "{\"methods\": {" : ", ") << json_string(name)
-                  << ": ";
-      std::cout << "{\"all\": " << obj(overall) << ", \"classes\": {";
-      bool first = true;
-      for (const auto& [cls, s] : class_means) {
-        std::cout << (first ? "" : ", ") << json_string(cls) << ": " << obj(s);
-        first = false;
-      }
-      std::cout << "}, \"meshes\": " << meshes.size() << ", \"skipped\": " << failed
-                << ", \"seconds_per_mesh\": " << per_mesh << "}";
-      if (methods.size() > 1 && name == methods.back()) std::cout << "}}";
-      if (name == methods.back()) std::cout << "\n";
-    } else {
-      if (methods.size() > 1)
-        std::printf("%s== method %s\n", name == methods.front() ? "" : "\n", name.c_str());
-      std::printf("%-12s %6s %6s %6s %6s %6s %6s %6s\n", "class", "RI", "HD", "Rm", "Rf", "GCE",
-                  "LCE", "CD");
-      const auto row = [&](const std::string& label, const segmentation_scores& s) {
-        std::printf("%-12s %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f\n", label.c_str(),
-                    s.rand_index, s.hamming, s.hamming_rm, s.hamming_rf, s.gce, s.lce, cd(s));
-      };
-      for (const auto& [cls, s] : class_means) row(cls, s);
-      row("all", overall);
-      std::printf("%zu meshes, %zu skipped, %.2f s per mesh (segmentation and reading, %s)\n",
-                  meshes.size(), failed, per_mesh, labels_dir ? "labels read" : "segmented");
-    }
-    summary.push_back({name, overall, per_mesh});
-    skipped += failed;
+    r.meshes = meshes.size();
+    if (!meshes.empty()) r.all = mean_scores(meshes);
+    results.push_back(std::move(r));
   };
   for (const auto& m : methods) evaluate(m);
-  if (methods.size() > 1 && !json) {
-    std::printf("\n%-12s %6s %6s %6s %6s %6s %6s %6s %8s\n", "method", "RI", "HD", "Rm", "Rf",
-                "GCE", "LCE", "CD", "s/mesh");
-    for (const auto& r : summary)
-      std::printf("%-12s %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8.2f\n", r.name.c_str(),
-                  r.all.rand_index, r.all.hamming, r.all.hamming_rm, r.all.hamming_rf, r.all.gce,
-                  r.all.lce, r.all.cut_discrepancy ? *r.all.cut_discrepancy : NAN, r.per_mesh);
+
+  const auto per_mesh = [](std::size_t n, double seconds) {
+    return n ? seconds / static_cast<double>(n) : 0.0;
+  };
+  const auto cd = [](const segmentation_scores& s) {
+    return s.cut_discrepancy ? *s.cut_discrepancy : NAN;
+  };
+  std::size_t skipped = 0;
+  for (const auto& r : results) skipped += r.failed;
+  if (json) {
+    const auto obj = [&](const segmentation_scores& s, std::size_t n, double seconds) {
+      std::ostringstream o;
+      o << "{\"RI\": " << s.rand_index << ", \"HD\": " << s.hamming << ", \"Rm\": " << s.hamming_rm
+        << ", \"Rf\": " << s.hamming_rf << ", \"GCE\": " << s.gce << ", \"LCE\": " << s.lce
+        << ", \"CD\": ";
+      if (s.cut_discrepancy)
+        o << *s.cut_discrepancy;
+      else
+        o << "null";
+      o << ", \"meshes\": " << n << ", \"seconds_per_mesh\": " << per_mesh(n, seconds) << "}";
+      return o.str();
+    };
+    if (results.size() > 1) std::cout << "{\"methods\": {";
+    for (std::size_t m = 0; m < results.size(); ++m) {
+      const auto& r = results[m];
+      if (results.size() > 1) std::cout << (m ? ", " : "") << json_string(r.name) << ": ";
+      std::cout << "{\"all\": " << obj(r.all, r.meshes, r.seconds) << ", \"classes\": {";
+      bool first = true;
+      for (const auto& [cls, s] : r.classes) {
+        const auto& [n, sec] = r.class_time.at(cls);
+        std::cout << (first ? "" : ", ") << json_string(cls) << ": " << obj(s, n, sec);
+        first = false;
+      }
+      std::cout << "}, \"meshes\": " << r.meshes << ", \"skipped\": " << r.failed
+                << ", \"seconds_per_mesh\": " << per_mesh(r.meshes, r.seconds) << "}";
+    }
+    std::cout << (results.size() > 1 ? "}}\n" : "\n");
+    return skipped ? 2 : 0;
   }
+  // Per class, one row per method (the layout of arges eval), then the overall rows.
+  std::printf("%-12s %-8s %6s %6s %6s %6s %6s %6s %6s %6s %8s\n", "class", "method", "meshes",
+              "RI", "HD", "Rm", "Rf", "GCE", "LCE", "CD", "s/mesh");
+  const auto row = [&](const std::string& label, const std::string& name,
+                       const segmentation_scores& s, std::size_t n, double seconds) {
+    std::printf("%-12s %-8s %6zu %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8.2f\n",
+                label.c_str(), name.c_str(), n, s.rand_index, s.hamming, s.hamming_rm,
+                s.hamming_rf, s.gce, s.lce, cd(s), per_mesh(n, seconds));
+  };
+  std::set<std::string> names;
+  for (const auto& r : results)
+    for (const auto& [cls, s] : r.classes) names.insert(cls);
+  for (const auto& cls : names) {
+    for (const auto& r : results)
+      if (r.classes.contains(cls)) {
+        const auto& [n, sec] = r.class_time.at(cls);
+        row(cls, r.name, r.classes.at(cls), n, sec);
+      }
+    if (results.size() > 1) std::printf("\n");
+  }
+  for (const auto& r : results) row(classes.empty() ? "all" : "selected", r.name, r.all, r.meshes, r.seconds);
+  for (const auto& r : results)
+    std::printf("%s: %zu meshes scored, %zu skipped; s/mesh is the wall time of reading and %s one "
+                "mesh, %s at a time\n",
+                r.name.c_str(), r.meshes, r.failed, labels_dir ? "reading its labels" : "segmenting",
+                threads ? threads->c_str() : "as many as cores");
   return skipped ? 2 : 0;
 }
 

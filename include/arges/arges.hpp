@@ -18,3 +18,4 @@
 #include "arges/segmentation/scores.hpp"
 #include "arges/segmentation/seg_file.hpp"
 #include "arges/segmentation/segmenter.hpp"
+#include "arges/segmentation/whole_object.hpp"

@@ -39,7 +39,9 @@
 #include <chrono>
 #include <cstddef>
 #include <numeric>
+#include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "arges/error.hpp"
@@ -61,6 +63,16 @@ struct sdf_segmenter {
     std::size_t rays = 25;             // sdf_values: number_of_rays per face
   };
   options opt{};
+
+  /// Its name and options in database files (segmenter.hpp, `segmentation_policy`).
+  static constexpr std::string_view name = "sdf";
+  std::string parameters() const {
+    std::ostringstream o;
+    o.precision(17);
+    o << "clusters=" << opt.clusters << " lambda=" << opt.smoothing_lambda
+      << " cone_angle=" << opt.cone_angle << " rays=" << opt.rays;
+    return o.str();
+  }
 
   segmentation operator()(const topology& t) const {
     if (opt.clusters == 0 || opt.rays == 0 || !(opt.cone_angle > 0) ||
@@ -135,5 +147,7 @@ struct sdf_segmenter {
     return s;
   }
 };
+
+static_assert(segmentation_policy<sdf_segmenter>);
 
 }  // namespace arges

@@ -1,7 +1,7 @@
 // arges/retrieval/database.hpp: a collection of objects, one ARG each, ranked against a query by
 // the EMD of their ARGs (paper, section 4).
 //
-//   arges::database<arges::attributes::mpeg7> db;
+//   arges::database<arges::attributes::mpeg7> db;   // the paper's parts, MPEG-7 attributes
 //   auto report = db.add_meshes(arges::read_labels("labels.tsv"), arges::read_topology);
 //   auto best = db.query(g, 10);                     // ranked (index, distance), best first
 //   Eigen::MatrixXd d = db.distance_matrix();        // every pair, for evaluate_retrieval
@@ -10,8 +10,15 @@
 // ordinal (its position in the labels file) and its ARG. Objects are kept sorted by (ordinal,
 // name), so a database built in shards and merged equals the one built in a single run.
 //
-// Building segments each mesh (segmentation/segmenter.hpp) and builds its ARG with the
-// database's attribute policy (graph/build_arg.hpp), in parallel over meshes (oneTBB); the
+// Two policies make a database: the attributes (`attribute_policy`, graph/build_arg.hpp) and the
+// segmentation (`segmentation_policy`, segmentation/segmenter.hpp): the paper's `segmenter<>` by
+// default, `sdf_segmenter` (cgal/sdf_segmentation.hpp) for CGAL's parts, or `whole_object`
+// (segmentation/whole_object.hpp) for one global descriptor per object:
+//
+//   arges::database<arges::attributes::crsp, arges::whole_object> global;   // no parts
+//
+// Building segments each mesh with the database's segmentation and builds its ARG with its
+// attribute policy (graph/build_arg.hpp), in parallel over meshes (oneTBB); the
 // results do not depend on the number of threads or on the order in which they finish. A mesh
 // whose reading, validation, segmentation or ARG fails is recorded in `skipped()` with the
 // reason, and the build goes on. Meshes whose name is already present (indexed or skipped) are
@@ -83,12 +90,20 @@ arg_ground_distance<Amplifier, policy_norm_t<P>> policy_ground_distance(const P&
   return d;
 }
 
-/// The ARG of a mesh as the database builds it: the paper's segmentation, then `build_arg`.
+/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then `build_arg`.
+template <segmentation_policy S, attribute_policy P>
+arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
+                                                                const S& segmenter,
+                                                                const P& policy) {
+  const segmentation s = segmenter(t);
+  return build_arg(t, s.labels, policy);
+}
+
+/// The ARG of a mesh with the paper's segmentation.
 template <attribute_policy P>
 arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
                                                                 const P& policy) {
-  const segmentation s = segment(t);
-  return build_arg(t, s.labels, policy);
+  return object_arg(t, segmenter<>{}, policy);
 }
 
 /// A mesh the database could not index, and why (the exception's message).
@@ -124,11 +139,13 @@ struct build_report {
   std::vector<skipped_mesh> skipped_before; // given again, skipped by an earlier run
 };
 
-/// A retrieval database over the attribute policy `Policy` (`attribute_policy`).
-template <attribute_policy Policy>
+/// A retrieval database over the attribute policy `Policy` and the segmentation policy
+/// `Segmentation` (see the header comment).
+template <attribute_policy Policy, segmentation_policy Segmentation = segmenter<>>
 class database {
  public:
   using policy_type = Policy;
+  using segmentation_type = Segmentation;
   using arg_type = arg<typename Policy::unary_type, typename Policy::binary_type>;
 
   /// An indexed object.
@@ -140,9 +157,11 @@ class database {
     bool operator==(const entry&) const = default;
   };
 
-  explicit database(Policy policy = {}) : policy_(std::move(policy)) {}
+  explicit database(Policy policy = {}, Segmentation segmentation = {})
+      : policy_(std::move(policy)), segmentation_(std::move(segmentation)) {}
 
   const Policy& policy() const { return policy_; }
+  const Segmentation& segmentation() const { return segmentation_; }
   std::size_t size() const { return entries_.size(); }
   std::span<const entry> entries() const { return entries_; }
   const entry& operator[](std::size_t i) const { return entries_[i]; }
@@ -166,7 +185,8 @@ class database {
   }
 
   /// Indexes the meshes of `items` whose name is not present: `read(path)` gives the validated
-  /// `topology` (e.g. `read_topology`, cgal/io.hpp), then `object_arg`. Item i has ordinal
+  /// `topology` (e.g. `read_topology`, cgal/io.hpp), then `object_arg` with the database's
+  /// segmentation and attributes. Item i has ordinal
   /// `first_ordinal + i` unless `ordinals` gives one per item. Parallel over meshes (oneTBB,
   /// the ambient thread limit); the database changes only on the calling thread, between
   /// batches. A failing mesh (any `std::exception`) is skipped with its message as the reason.
@@ -208,7 +228,7 @@ class database {
         for (std::size_t k = r.begin(); k != r.end(); ++k) {
           auto& o = results[k - start];
           try {
-            o.graph = object_arg(read(items[todo[k]].path), policy_);
+            o.graph = object_arg(read(items[todo[k]].path), segmentation_, policy_);
             o.ok = true;
           } catch (const std::exception& e) {
             o.error = e.what();
@@ -310,20 +330,22 @@ class database {
   }
 
   Policy policy_;
+  Segmentation segmentation_;
   std::vector<entry> entries_;
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
 };
 
-/// Joins databases of the same policy (the shards of `arges index --shard`): their objects and
+/// Joins databases of the same policies (the shards of `arges index --shard`): their objects and
 /// skipped meshes, kept in (ordinal, name) order. An object present in two of them with the same
 /// class and ARG is kept once; with different ones it is an `invalid_argument` naming it. A name
 /// indexed in one and skipped in another keeps the indexed object.
-template <attribute_policy P>
-database<P> merge(std::span<const database<P>> parts) {
+/// `merge<P>(parts)` or `merge<P, S>(parts)`: the policies are named, so a vector converts.
+template <attribute_policy P, segmentation_policy S = segmenter<>>
+database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts) {
   if (parts.empty()) throw invalid_argument("merge: no database to merge");
-  database<P> out(parts.front().policy());
-  std::map<std::string, const typename database<P>::entry*> indexed;
+  database<P, S> out(parts.front().policy(), parts.front().segmentation());
+  std::map<std::string, const typename database<P, S>::entry*> indexed;
   for (const auto& db : parts)
     for (const auto& e : db.entries()) {
       const auto [at, fresh] = indexed.emplace(e.name, &e);

@@ -8,12 +8,14 @@
 //   byte order       uint32 0x01020304 as written, so a foreign byte order is detected
 //   policy name      string ("mpeg7")
 //   policy params    string (the policy's `parameters()`)
+//   segmentation     string, its name ("paper", "sdf", "whole")
+//   segm. params     string (the segmentation's `parameters()`)
 //   objects          uint64 n, then per object: name, class (strings), ordinal (uint64),
 //                    its ARG (graph/arg.hpp `write`)
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
 //   checksum         uint64 FNV-1a of every byte before it
 // A file that is truncated, corrupt (checksum), of another version or byte order, or built with
-// another attribute policy or other parameters is a `format_error` whose message starts with
+// another attribute or segmentation policy, or other parameters, is a `format_error` whose message starts with
 // the path and says which. `save_database` writes a temporary file next to the target and
 // renames it into place, so an interrupted save leaves the previous file intact.
 #pragma once
@@ -38,14 +40,17 @@
 
 namespace arges {
 
-/// The version `save_database` writes and the only one `load_database` reads.
-inline constexpr std::uint32_t database_file_version = 1;
+/// The version `save_database` writes and the only one `load_database` reads. Version 1 had
+/// no segmentation fields (every database was "paper"); re-index such files.
+inline constexpr std::uint32_t database_file_version = 2;
 
-/// The attribute policy a database file was built with.
+/// The policies a database file was built with.
 struct database_header {
   std::uint32_t version = 0;
   std::string policy_name;
   std::string policy_parameters;
+  std::string segmentation_name;
+  std::string segmentation_parameters;
 };
 
 namespace detail {
@@ -145,12 +150,14 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   if (fnv1a(body) != stored) r.fail("corrupt or truncated file: checksum mismatch");
   h.policy_name = r.get_string("the policy name");
   h.policy_parameters = r.get_string("the policy parameters");
+  h.segmentation_name = r.get_string("the segmentation name");
+  h.segmentation_parameters = r.get_string("the segmentation parameters");
   return h;
 }
 
 }  // namespace detail
 
-/// The version and attribute policy of the database file `file`, after checking its magic,
+/// The version and policies of the database file `file`, after checking its magic,
 /// version, byte order and checksum. Throws `format_error` naming the file.
 inline database_header read_database_header(const std::filesystem::path& file) {
   const std::string bytes = detail::read_whole_file(file);
@@ -160,14 +167,16 @@ inline database_header read_database_header(const std::filesystem::path& file) {
 
 /// Writes `db` to `file` (see the header comment), through a temporary file renamed into place.
 /// Throws `format_error` naming the file when it cannot be written.
-template <attribute_policy P>
-void save_database(const database<P>& db, const std::filesystem::path& file) {
+template <attribute_policy P, segmentation_policy S>
+void save_database(const database<P, S>& db, const std::filesystem::path& file) {
   std::ostringstream out(std::ios::binary);
   out.write(detail::database_magic, sizeof detail::database_magic);
   detail::put(out, database_file_version);
   detail::put(out, detail::byte_order_mark);
   detail::put_string(out, std::string(P::name));
   detail::put_string(out, db.policy().parameters());
+  detail::put_string(out, std::string(S::name));
+  detail::put_string(out, db.segmentation().parameters());
   detail::put(out, static_cast<std::uint64_t>(db.size()));
   for (const auto& e : db.entries()) {
     detail::put_string(out, e.name);
@@ -208,23 +217,29 @@ void save_database(const database<P>& db, const std::filesystem::path& file) {
   }
 }
 
-/// Reads the database file `file` built with a policy of type P whose `parameters()` equal
-/// those of `policy`. Throws `format_error` naming the file when it is truncated, corrupt, of
-/// another version, or of another policy or parameters.
-template <attribute_policy P>
-database<P> load_database(const std::filesystem::path& file, P policy = {}) {
+/// Reads the database file `file` built with an attribute policy of type P and a segmentation
+/// of type S whose `parameters()` equal those of `policy` and `segmentation`. Throws
+/// `format_error` naming the file when it is truncated, corrupt, of another version, or of
+/// other policies or parameters.
+template <attribute_policy P, segmentation_policy S = segmenter<>>
+database<P, S> load_database(const std::filesystem::path& file, P policy = {},
+                             S segmentation = {}) {
   const std::string bytes = detail::read_whole_file(file);
   detail::byte_reader r(bytes, file);
   const database_header h = detail::read_database_header(r, bytes);
   if (h.policy_name != P::name || h.policy_parameters != policy.parameters())
     r.fail("built with the attributes " + h.policy_name + " (" + h.policy_parameters +
            "), not " + std::string(P::name) + " (" + policy.parameters() + ")");
-  database<P> db(std::move(policy));
+  if (h.segmentation_name != S::name || h.segmentation_parameters != segmentation.parameters())
+    r.fail("built with the segmentation " + h.segmentation_name + " (" +
+           h.segmentation_parameters + "), not " + std::string(S::name) + " (" +
+           segmentation.parameters() + ")");
+  database<P, S> db(std::move(policy), std::move(segmentation));
   // The checksum matched, so what follows is what save_database wrote, unless a writer of
   // another build wrote it: everything stays bounds-checked.
   const auto n = r.get<std::uint64_t>("the object count");
   for (std::uint64_t i = 0; i < n; ++i) {
-    typename database<P>::entry e;
+    typename database<P, S>::entry e;
     e.name = r.get_string("an object name");
     e.label = r.get_string("an object class");
     e.ordinal = r.get<std::uint64_t>("an object ordinal");

@@ -18,9 +18,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <concepts>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -59,6 +62,56 @@ struct segmentation {
   std::size_t protrusion_count() const { return parts.empty() ? 0 : parts.size() - 1; }
 };
 
+/// What the retrieval database (retrieval/database.hpp) asks of a segmentation policy:
+///   - `S::name`: a `std::string_view` constant naming it in database file headers ("paper");
+///   - `s.parameters()`: its options as a string, so that a database records how its parts
+///     were made and refuses to mix two segmentations;
+///   - `s(t)`: the `segmentation` of a validated topology, labels 0..k-1 all used, 0 the part
+///     the ARG calls the core (fixed node, eqs. 4-5).
+/// Models: `segmenter<...>` ("paper"), `whole_object` (segmentation/whole_object.hpp) and
+/// `sdf_segmenter` (cgal/sdf_segmentation.hpp).
+template <class S>
+concept segmentation_policy = requires(const S& s, const topology& t) {
+  { S::name } -> std::convertible_to<std::string_view>;
+  { s.parameters() } -> std::convertible_to<std::string>;
+  { s(t) } -> std::same_as<segmentation>;
+};
+
+namespace detail {
+
+// The options of the paper's stage policies, for `segmenter::parameters`.
+inline void describe(std::ostream& o, const protrusion::sampled& p) {
+  o << "pf=sampled B=" << p.opt.base_vertices;
+}
+inline void describe(std::ostream& o, const protrusion::exact&) { o << "pf=exact"; }
+inline void describe(std::ostream& o, const salient::paper& p) {
+  o << " radius_area_factor=" << p.opt.radius_area_factor
+    << " min_relative_pf=" << p.opt.min_relative_pf << " group_factor=" << p.opt.group_factor;
+}
+inline void describe(std::ostream& o, const core::paper& p) {
+  o << " path_fraction=" << p.opt.path_fraction;
+}
+inline void describe(std::ostream& o, const boundary::paper& p) {
+  o << " delta=" << p.opt.delta << " d1=" << p.opt.d1 << " d2=" << p.opt.d2
+    << " r_max=" << p.opt.r_max << " steps=" << p.opt.steps
+    << " keep_without_jump=" << p.opt.keep_without_jump
+    << " extend_below=" << p.opt.extend_below;
+}
+inline void describe(std::ostream& o, const refine::katz_tal& p) {
+  o << " band=" << p.opt.band_low << ',' << p.opt.band_high << " convex_eta=" << p.opt.convex_eta
+    << " length_weighted=" << p.opt.length_weighted;
+}
+// A stage of the user's: its own `parameters()` when it has them.
+template <class Stage>
+void describe(std::ostream& o, const Stage& s) {
+  if constexpr (requires { { s.parameters() } -> std::convertible_to<std::string>; })
+    o << ' ' << s.parameters();
+  else
+    o << " (a custom stage)";
+}
+
+}  // namespace detail
+
 /// The segmentation pipeline of section 3.1, one policy per stage.
 template <protrusion_policy Protrusion = protrusion::sampled, salient_policy Salient = salient::paper,
           core_policy Core = core::paper, boundary_policy Boundary = boundary::paper,
@@ -69,6 +122,21 @@ struct segmenter {
   Core core{};
   Boundary boundary{};
   Refine refine{};
+
+  /// "paper" in database files, whatever the stages: `parameters()` tells them apart.
+  static constexpr std::string_view name = "paper";
+
+  /// The stages' options ("pf=sampled B=64 ... convex_eta=0.1 length_weighted=0").
+  std::string parameters() const {
+    std::ostringstream o;
+    o.precision(17);
+    detail::describe(o, protrusion);
+    detail::describe(o, salient);
+    detail::describe(o, core);
+    detail::describe(o, boundary);
+    detail::describe(o, refine);
+    return o.str();
+  }
 
   segmentation operator()(const topology& t) const {
     segmentation s;
@@ -144,5 +212,7 @@ struct segmenter {
 
 /// One-shot: the paper's segmentation of `t`.
 inline segmentation segment(const topology& t) { return segmenter<>{}(t); }
+
+static_assert(segmentation_policy<segmenter<>>);
 
 }  // namespace arges
