@@ -68,7 +68,9 @@ std::vector<std::pair<mpeg7_like, mpeg7_like>> arg_pool(std::size_t nodes) {
   return out;
 }
 
-template <class Solver>
+// `padded`: the generic path, the n x n padded problem (what every solver but `assignment` gets
+// from arg_distance); otherwise arg_distance itself (structured for `assignment`).
+template <class Solver, bool padded = false>
 void arg_match(benchmark::State& state) {
   const auto pairs = arg_pool(static_cast<std::size_t>(state.range(0)));
   const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};  // MPEG-7's delete node
@@ -76,7 +78,10 @@ void arg_match(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const auto& [g, h] = pairs[k++ % pairs.size()];
-    benchmark::DoNotOptimize(arg_distance(g, h, d, ws).distance);
+    if constexpr (padded)
+      benchmark::DoNotOptimize(detail::arg_padded(g, h, d, ws).distance);
+    else
+      benchmark::DoNotOptimize(arg_distance(g, h, d, ws).distance);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
@@ -90,13 +95,16 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
-// Names: solver/weights/n for the dense problems, arg/solver/largest node count for ARGs.
+// Names: solver/weights/n for the dense problems, arg_solver/largest node count for ARGs
+// (arg_assignment: the structured path; arg_assignment_padded: the same solver on the padded
+// problem, as arg_lemon and arg_simplex).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
 void simplex_random_weights(benchmark::State& s) { dense<transportation_simplex>(s, false); }
 void lemon_random_weights(benchmark::State& s) { dense<lemon_network_simplex>(s, false); }
 void arg_assignment(benchmark::State& s) { arg_match<assignment>(s); }
+void arg_assignment_padded(benchmark::State& s) { arg_match<assignment, true>(s); }
 void arg_simplex(benchmark::State& s) { arg_match<transportation_simplex>(s); }
 void arg_lemon(benchmark::State& s) { arg_match<lemon_network_simplex>(s); }
 
@@ -106,5 +114,6 @@ BENCHMARK(lemon_uniform)->Apply(sizes);
 BENCHMARK(simplex_random_weights)->Apply(sizes);
 BENCHMARK(lemon_random_weights)->Apply(sizes);
 BENCHMARK(arg_assignment)->Apply(arg_sizes);
+BENCHMARK(arg_assignment_padded)->Apply(arg_sizes);
 BENCHMARK(arg_simplex)->Apply(arg_sizes);
 BENCHMARK(arg_lemon)->Apply(arg_sizes);

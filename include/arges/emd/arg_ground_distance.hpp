@@ -208,78 +208,26 @@ inline void sqrt_in_place(double* x, std::size_t n) {
   for (; k < n; ++k) x[k] = std::sqrt(x[k]);
 }
 
-// The norms whose sums protrusion_costs evaluates itself, in the policy's order of operations.
-template <class Norm>
-inline constexpr bool known_norm = std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>;
-
-// A(D_normal) of protrusion i + 1 of s against j + 1 of l, into buffer[i * q + j] (p x q; the
-// buffer may grow). For L2 and L1 the attributes of l's protrusions are first packed column by
-// column, so that each of s's protrusions meets all of l's in loops the compiler vectorises;
-// the sums are those of the policy, term by term, so the costs are bit-identical to the generic
-// path's (both norms are symmetric to the bit). False if attribute lengths differ (the generic
-// path then throws).
+// A(D_normal) of protrusion i + 1 of s against j + 1 of l, into matched[i * q + j] (p x q),
+// in g, h order as the generic path, which then sees bit-identical costs. Sums, roots and
+// amplifier in three passes: the last two vectorise.
 template <class U, class B, class Amplifier, class Norm>
-bool protrusion_costs(const arg<U, B>& s, const arg<U, B>& l,
-                      const arg_ground_distance<Amplifier, Norm>& d, std::vector<double>& buffer) {
+void protrusion_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+                      const arg_ground_distance<Amplifier, Norm>& d, double* matched) {
   const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
-  if (p == 0) return true;
-  double* matched = buffer.data();
-  if constexpr (known_norm<Norm>) {
-    const std::size_t du = attribute_values(l.unary[1]).size();
-    const std::size_t db = attribute_values(l.binary[1]).size();
-    for (const auto* g : {&s, &l})
-      for (std::size_t i = 1; i < g->node_count(); ++i)
-        if (attribute_values(g->unary[i]).size() != du ||
-            attribute_values(g->binary[i]).size() != db)
-          return false;
-    // After the p x q costs and the q delete costs: l's attributes (du + db rows of q), then
-    // the unary and binary sums of one row of s (q each).
-    buffer.resize(cells + q + (du + db + 2) * q);
-    matched = buffer.data();
-    double* packed = matched + cells + q;
-    double* sum_u = packed + (du + db) * q;
-    double* sum_b = sum_u + q;
-    for (std::size_t j = 0; j < q; ++j) {
-      const auto u = attribute_values(l.unary[j + 1]);
-      const auto b = attribute_values(l.binary[j + 1]);
-      for (std::size_t k = 0; k < du; ++k) packed[k * q + j] = u[k];
-      for (std::size_t k = 0; k < db; ++k) packed[(du + k) * q + j] = b[k];
-    }
-    auto accumulate = [&](std::span<const double> x, const double* columns, double* sum) {
-      std::fill(sum, sum + q, 0.0);
-      for (std::size_t k = 0; k < x.size(); ++k) {
-        const double xk = x[k];
-        const double* column = columns + k * q;
-        for (std::size_t j = 0; j < q; ++j) {
-          const double t = xk - column[j];
-          if constexpr (std::same_as<Norm, norm::l2>)
-            sum[j] += t * t;
-          else
-            sum[j] += std::abs(t);
-        }
-      }
-    };
-    for (std::size_t i = 0; i < p; ++i) {
-      accumulate(attribute_values(s.unary[i + 1]), packed, sum_u);
-      accumulate(attribute_values(s.binary[i + 1]), packed + du * q, sum_b);
-      double* row = matched + i * q;
-      for (std::size_t j = 0; j < q; ++j) {
-        if constexpr (std::same_as<Norm, norm::l2>)
-          row[j] = sum_u[j] + sum_b[j];
-        else
-          row[j] = sum_u[j] * sum_u[j] + sum_b[j] * sum_b[j];
-      }
-    }
-  } else {
-    for (std::size_t i = 0; i < p; ++i)
+  for (std::size_t i = 0; i < p; ++i) {
+    double* row = matched + i * q;
+    const U& su = s.unary[i + 1];
+    const B& sb = s.binary[i + 1];
+    if (s_is_g)
       for (std::size_t j = 0; j < q; ++j)
-        matched[i * q + j] =
-            d.normal_squared(s.unary[i + 1], s.binary[i + 1], l.unary[j + 1], l.binary[j + 1]);
+        row[j] = d.normal_squared(su, sb, l.unary[j + 1], l.binary[j + 1]);
+    else
+      for (std::size_t j = 0; j < q; ++j)
+        row[j] = d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
   }
   sqrt_in_place(matched, cells);
-  // Apart from the roots, so that the amplifier's divisions vectorise.
   for (std::size_t k = 0; k < cells; ++k) matched[k] = d.amplify.matched(matched[k]);
-  return true;
 }
 
 // arg_distance with `assignment`, on the structure of the padded problem: s, the graph with
@@ -302,9 +250,8 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   const double core = d.amplify.matched(d.fixed(g.unary[0], h.unary[0]));
   double* deleted = buffer.data() + p * q;  // q: B(D_delete) of l's protrusion j
   for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
-  if (!protrusion_costs(s, l, d, buffer)) return false;
   double* matched = buffer.data();  // p x q: A(D_normal) of s's protrusion i, l's j
-  deleted = matched + p * q;        // the buffer may have moved
+  protrusion_costs(s, l, g_smaller, d, matched);
   // Costs >= 0 and finite, else the generic path; & rather than && keeps the loop branch-free.
   bool valid = core >= 0 && core < std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < p * q + q; ++k)

@@ -111,26 +111,67 @@ struct assignment {
     // potentials stay: augmentations only lower the potentials of columns they match.
     std::copy(free_cost.begin(), free_cost.begin() + static_cast<std::ptrdiff_t>(cols),
               w.v.begin());
-    // Row reduction: u_i = least reduced cost of row i, whose column it takes if still free;
-    // ties by index.
-    const double* v = w.v.data();
+    // Augmenting row reduction (Jonker and Volgenant 1987): a free row takes the column of its
+    // least reduced cost u1 and, if its second least u2 is higher, lowers that column's potential
+    // by u2 - u1, evicting the column's row, which is served again. Assigned rows stay at their
+    // least reduced cost (feasible potentials with u = that cost), and only matched columns have
+    // their potentials lowered, so free ones keep v = free_cost. Bounded as in Jonker and
+    // Volgenant's code: past rows * cols steps, evicted rows are left to the augmentations.
+    double* v = w.v.data();
+    index_t* row_of = w.row_of.data();
+    index_t* col_of = w.col_of.data();
+    index_t* queue = w.path.data();  // free rows; path is scratch until augment
+    for (std::size_t i = 0; i < rows; ++i) queue[i] = static_cast<index_t>(i);
+    std::size_t current = 0, steps = 0;
+    while (cols >= 2 && current < rows) {  // one column: the row reduction below assigns nothing
+      const auto i = static_cast<std::size_t>(queue[current++]);
+      const double* row = cost.data() + i * cols;
+      double u1 = row[0] - v[0], u2 = std::numeric_limits<double>::infinity();
+      std::size_t j1 = 0, j2 = cols;
+      for (std::size_t j = 1; j < cols; ++j) {
+        const double h = row[j] - v[j];
+        if (h < u2) {
+          if (h < u1) {
+            u2 = u1;
+            j2 = j1;
+            u1 = h;
+            j1 = j;
+          } else {
+            u2 = h;
+            j2 = j;
+          }
+        }
+      }
+      index_t evicted = row_of[j1];
+      const double lowered = v[j1] - (u2 - u1);
+      const bool lowers = lowered < v[j1];
+      if (++steps < current * cols) {
+        if (lowers)
+          v[j1] = lowered;
+        else if (evicted >= 0) {
+          j1 = j2;
+          evicted = row_of[j2];
+        }
+        if (evicted >= 0 && lowers) queue[--current] = evicted;  // served next
+      }
+      if (evicted >= 0) col_of[static_cast<std::size_t>(evicted)] = -1;
+      col_of[i] = static_cast<index_t>(j1);
+      row_of[j1] = static_cast<index_t>(i);
+    }
+    // u from the reduced costs: assigned rows at their column, free rows at their least.
     for (std::size_t i = 0; i < rows; ++i) {
       const double* row = cost.data() + i * cols;
-      std::size_t bj = 0;
-      double best = row[0] - v[0];
-      for (std::size_t j = 1; j < cols; ++j)
-        if (row[j] - v[j] < best) {
-          best = row[j] - v[j];
-          bj = j;
-        }
-      w.u[i] = best;
-      if (w.row_of[bj] < 0) {
-        w.row_of[bj] = static_cast<index_t>(i);
-        w.col_of[i] = static_cast<index_t>(bj);
+      if (col_of[i] >= 0) {
+        const auto j = static_cast<std::size_t>(col_of[i]);
+        w.u[i] = row[j] - v[j];
+        continue;
       }
+      double best = row[0] - v[0];
+      for (std::size_t j = 1; j < cols; ++j) best = std::min(best, row[j] - v[j]);
+      w.u[i] = best;
     }
     for (std::size_t start = 0; start < rows; ++start)
-      if (w.col_of[start] < 0) augment(start, rows, cols, cost.data(), w);
+      if (col_of[start] < 0) augment(start, rows, cols, cost.data(), w);
   }
 
  private:
@@ -177,18 +218,19 @@ struct assignment {
       const double base = settled - u[i];
       std::size_t index = cols;
       double lowest = inf;
+      // Selects rather than branches: which arc wins is data, and mispredictions cost more than
+      // the stores (`&`, `|` instead of `&&`, `||` for the same reason).
       for (std::size_t it = 0; it < left; ++it) {
         const auto j = static_cast<std::size_t>(remaining[it]);
-        const double rc = base + row[j] - v[j];
-        if (rc < path_cost[j]) {
-          path[j] = static_cast<index_t>(i);
-          path_cost[j] = rc;
-        }
+        const double rc = base + row[j] - v[j], old = path_cost[j];
+        const bool shorter = rc < old;
+        const double length = shorter ? rc : old;
+        path_cost[j] = length;
+        path[j] = shorter ? static_cast<index_t>(i) : path[j];
         // Ties prefer a free column: the path ends sooner.
-        if (path_cost[j] < lowest || (path_cost[j] == lowest && row_of[j] < 0)) {
-          lowest = path_cost[j];
-          index = it;
-        }
+        const bool take = (length < lowest) | ((length == lowest) & (row_of[j] < 0));
+        lowest = take ? length : lowest;
+        index = take ? it : index;
       }
       if (lowest == inf) return false;
       settled = lowest;
