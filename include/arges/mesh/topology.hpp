@@ -95,8 +95,8 @@ inline double signed_dihedral(const Eigen::Vector3d& n0, const Eigen::Vector3d& 
 /// memory instead of having the allocator return it to the system and fault it in again
 /// (three quarters of a fresh 50k-vertex build, benchmarks/bench_mesh.cpp). The result is
 /// identical to `make_topology(mesh)`.
-/// Cost: O(V + F) with a bucket sort of the half-edges by their smaller vertex; no scratch
-/// beyond a few O(V) and O(F) bytes for validation (the CSR arrays serve as the sort buffers).
+/// Cost: O(V + F) with a bucket sort of the half-edges by their smaller vertex. No scratch but
+/// F bytes and a stack for the component check: the CSR arrays serve as the sort buffers.
 template <triangle_mesh M>
 void make_topology(const M& mesh, topology& t) {
   using traits = mesh_traits<M>;

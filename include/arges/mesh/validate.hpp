@@ -55,20 +55,26 @@ inline void check_positions(const std::vector<Eigen::Vector3d>& positions) {
                              std::to_string(positions[v].z()) + ")");
 }
 
-// Face `f` of a mesh of `nv` vertices, checked and narrowed to index_t.
-inline std::array<index_t, 3> checked_face(const std::array<std::size_t, 3>& q, std::size_t f,
-                                           std::size_t nv) {
+[[noreturn]] inline void bad_face(const std::array<std::size_t, 3>& q, std::size_t f,
+                                  std::size_t nv) {
   for (int k = 0; k < 3; ++k)
     if (q[k] >= nv)
       throw invalid_mesh(mesh_defect::index_out_of_range,
                          "face index out of range: face " + std::to_string(f) +
                              " names vertex " + std::to_string(static_cast<long long>(q[k])) +
                              " of " + std::to_string(nv));
-  if (q[0] == q[1] || q[1] == q[2] || q[0] == q[2])
-    throw invalid_mesh(mesh_defect::degenerate_face,
-                       "degenerate face: face " + std::to_string(f) + " repeats a vertex (" +
-                           std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " +
-                           std::to_string(q[2]) + ")");
+  throw invalid_mesh(mesh_defect::degenerate_face,
+                     "degenerate face: face " + std::to_string(f) + " repeats a vertex (" +
+                         std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " +
+                         std::to_string(q[2]) + ")");
+}
+
+// Face `f` of a mesh of `nv` vertices, checked and narrowed to index_t. The messages are built
+// out of line (bad_face): this runs once per face.
+inline std::array<index_t, 3> checked_face(const std::array<std::size_t, 3>& q, std::size_t f,
+                                           std::size_t nv) {
+  if (q[0] >= nv || q[1] >= nv || q[2] >= nv || q[0] == q[1] || q[1] == q[2] || q[0] == q[2])
+    bad_face(q, f, nv);
   return {static_cast<index_t>(q[0]), static_cast<index_t>(q[1]), static_cast<index_t>(q[2])};
 }
 
