@@ -25,4 +25,9 @@ if(ARGES_BUILD_TESTS)
   add_test(NAME cli.end_to_end
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:arges_tool>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
+  # seg-eval --labels on the PSB's human segmentations (skipped without the PSB).
+  add_test(NAME cli.labels_humans
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_labels_test.sh $<TARGET_FILE:arges_tool>
+                   "${ARGES_PSB_DIR}" ${CMAKE_CURRENT_BINARY_DIR}/cli_labels_test)
+  set_tests_properties(cli.labels_humans PROPERTIES SKIP_RETURN_CODE 77)
 endif()
