@@ -115,8 +115,10 @@ struct assignment {
     // least reduced cost u1 and, if its second least u2 is higher, lowers that column's potential
     // by u2 - u1, evicting the column's row, which is served again. Assigned rows stay at their
     // least reduced cost (feasible potentials with u = that cost), and only matched columns have
-    // their potentials lowered, so free ones keep v = free_cost. Bounded as in Jonker and
-    // Volgenant's code: past rows * cols steps, evicted rows are left to the augmentations.
+    // their potentials lowered, so free ones keep v = free_cost. Bounded at 2 rows steps, past
+    // which evicted rows are left to the augmentations: with delete prices every row wants the
+    // same few columns, and Jonker and Volgenant's bound (rows * cols) lets that price war run
+    // slower than the augmentations it saves (bench_emd, arg_assignment/13).
     double* v = w.v.data();
     index_t* row_of = w.row_of.data();
     index_t* col_of = w.col_of.data();
@@ -145,7 +147,7 @@ struct assignment {
       index_t evicted = row_of[j1];
       const double lowered = v[j1] - (u2 - u1);
       const bool lowers = lowered < v[j1];
-      if (++steps < current * cols) {
+      if (++steps < 2 * rows) {
         if (lowers)
           v[j1] = lowered;
         else if (evicted >= 0) {
