@@ -93,8 +93,8 @@ inline double signed_dihedral(const Eigen::Vector3d& n0, const Eigen::Vector3d& 
 /// is then left valid but unspecified). `out`'s arrays are cleared, not freed: for a caller that
 /// builds many topologies in a loop (the retrieval index), reusing one `topology` keeps its
 /// memory instead of having the allocator return it to the system and fault it in again
-/// (three quarters of a fresh 50k-vertex build, benchmarks/bench_mesh.cpp). The result is
-/// identical to `make_topology(mesh)`.
+/// (four fifths of a fresh 50k-vertex build on the project's machine, bench_mesh.cpp). The
+/// result is identical to `make_topology(mesh)`.
 /// Cost: O(V + F) with a bucket sort of the half-edges by their smaller vertex. No scratch but
 /// F bytes and a stack for the component check: the CSR arrays serve as the sort buffers.
 template <triangle_mesh M>
