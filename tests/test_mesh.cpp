@@ -85,7 +85,6 @@ void check_same_topology(const topology& a, const topology& b) {
   CHECK(a.edge_dihedral == b.edge_dihedral);
   CHECK(a.face_edges == b.face_edges);
   CHECK(a.face_neighbors == b.face_neighbors);
-  CHECK(a.face_normals == b.face_normals);
   CHECK(a.face_areas == b.face_areas);
   CHECK(a.vertex_areas == b.vertex_areas);
   CHECK(a.area == b.area);
@@ -128,6 +127,12 @@ TEST_CASE("icosphere area and concave edges") {
     CAPTURE(level);
     CHECK(rel > 0);
     CHECK(rel < 0.08 / std::pow(4.0, level - 1));  // quadratic: 1.9%, 0.48%, 0.12%
+    // Face normals are unit and point away from the centre: the faces are counter-clockwise.
+    for (std::size_t f = 0; f < t.face_count(); ++f) {
+      const Eigen::Vector3d n = t.face_normal(static_cast<index_t>(f));
+      CHECK(n.norm() == doctest::Approx(1.0).epsilon(1e-12));
+      CHECK(n.dot(t.positions[t.faces[f][0]]) > 0.9);
+    }
   }
   // A dent: vertex 0 pushed halfway to the centre makes the edges around it concave (the
   // valley of the dent) and leaves the others convex.

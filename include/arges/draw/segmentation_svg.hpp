@@ -76,7 +76,7 @@ inline void write_segmentation_svg(std::ostream& out, const topology& t, const s
     const auto depth = [&](const Eigen::Vector3d& p) { return v.depth_sign * p[v.depth]; };
     std::vector<std::size_t> order;
     for (std::size_t f = 0; f < t.face_count(); ++f)
-      if (v.depth_sign * t.face_normals[f][v.depth] > 0) order.push_back(f);  // facing the viewer
+      if (v.depth_sign * t.face_normal(static_cast<index_t>(f))[v.depth] > 0) order.push_back(f);  // facing the viewer
     std::vector<double> key(t.face_count());
     for (std::size_t f : order) {
       const auto& q = t.faces[f];
@@ -86,7 +86,7 @@ inline void write_segmentation_svg(std::ostream& out, const topology& t, const s
     out << "<g stroke-width=\"0.3\" stroke-linejoin=\"round\">\n";
     for (std::size_t f : order) {
       const auto& q = t.faces[f];
-      const double shade = 0.35 + 0.65 * std::abs(t.face_normals[f][v.depth]);
+      const double shade = 0.35 + 0.65 * std::abs(t.face_normal(static_cast<index_t>(f))[v.depth]);
       const auto c = part_colour(s.labels.empty() ? 0 : s.labels[f]);
       const int r = static_cast<int>(c[0] * shade), g = static_cast<int>(c[1] * shade),
                 b = static_cast<int>(c[2] * shade);

@@ -53,7 +53,6 @@ struct topology {
   std::vector<std::array<index_t, 3>> face_edges;      // F
   std::vector<std::array<index_t, 3>> face_neighbors;  // F
 
-  std::vector<Eigen::Vector3d> face_normals;  // F, unit
   std::vector<double> face_areas;             // F
   std::vector<double> vertex_areas;           // V, barycentric
   double area = 0;                            // total surface area
@@ -63,6 +62,14 @@ struct topology {
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t face_count() const { return faces.size(); }
   std::size_t edge_count() const { return edge_vertices.size(); }
+  /// Unit normal of face f, pointing outside. Computed, not stored: at 50k vertices the 2.4 MB
+  /// of stored normals cost more to fault in, fresh, than their few uses cost to recompute
+  /// (bench_mesh.cpp).
+  Eigen::Vector3d face_normal(index_t f) const {
+    const auto& q = faces[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d n = (positions[q[1]] - positions[q[0]]).cross(positions[q[2]] - positions[q[0]]);
+    return n / n.norm();
+  }
   /// Length of the edge of CSR entry `slot` (an entry of `neighbors`).
   double neighbor_length(index_t slot) const { return edge_length[neighbor_edge[slot]]; }
 
@@ -113,9 +120,7 @@ void make_topology(const M& mesh, topology& t) {
   for (std::size_t f = 0; f < nf; ++f)
     t.faces.push_back(detail::checked_face(traits::face(mesh, f), f, nv));
 
-  // Face normals and areas; a zero-area face has no normal and is rejected.
-  t.face_normals.clear();
-  t.face_normals.reserve(nf);
+  // Face areas; a zero-area face has no normal and is rejected.
   t.face_areas.clear();
   t.face_areas.reserve(nf);
   t.bounding_box.setEmpty();
@@ -128,7 +133,6 @@ void make_topology(const M& mesh, topology& t) {
     const double len = n.norm();
     // Relative to the bounding box: an area below 1e-14 diag^2 is rounding noise, not a face.
     if (!(len > 1e-14 * diag * diag)) detail::degenerate_area(f, q);
-    t.face_normals.push_back(n / len);
     t.face_areas.push_back(0.5 * len);
   }
 
@@ -212,7 +216,7 @@ void make_topology(const M& mesh, topology& t) {
     index_t far = 0;
     for (index_t w : t.faces[f1])
       if (w != a && w != b) far = w;
-    t.edge_dihedral.push_back(detail::signed_dihedral(t.face_normals[f0], t.face_normals[f1],
+    t.edge_dihedral.push_back(detail::signed_dihedral(t.face_normal(f0), t.face_normal(f1),
                                                       t.positions[a], t.positions[far]));
   }
   t.mean_edge_length = total_length / static_cast<double>(ne);
