@@ -30,6 +30,9 @@ inline constexpr const char* segmenter_options_help = R"(
 segmentation options (defaults: the paper's values, or the documented choice where it is silent):
   --base-vertices B      protrusion function samples (Hilaga et al.; default 64)
   --min-relative-pf X    salient points need (pf - min) / (max - min) >= X (default 0.25)
+  --group-factor X       group salient points closer than X * their mean distance (0.5)
+  --grouping G           transitive (default: chains of close salient points are one group)
+                         or representative (a point joins the nearest representative)
   --delta D              eq. 2 weight of length against protrusion (default 0.4)
   --steps N              sweep steps over [0.9, 1.4] D_coremin (default 5)
   --rmax R               perimeter ratio that marks the boundary (default 1.3)
@@ -84,11 +87,17 @@ inline segmenter<> segmenter_from(arguments& args) {
   };
   number("--base-vertices", seg.protrusion.opt.base_vertices);
   number("--min-relative-pf", seg.salient.opt.min_relative_pf);
+  number("--group-factor", seg.salient.opt.group_factor);
   number("--delta", seg.boundary.opt.delta);
   number("--steps", seg.boundary.opt.steps);
   number("--rmax", seg.boundary.opt.r_max);
   number("--d1", seg.boundary.opt.d1);
   number("--d2", seg.boundary.opt.d2);
+  if (const auto g = args.option("--grouping")) {
+    if (*g == "transitive") seg.salient.opt.linkage = salient::grouping::transitive;
+    else if (*g == "representative") seg.salient.opt.linkage = salient::grouping::representative;
+    else throw std::runtime_error("--grouping is transitive or representative, not " + *g);
+  }
   if (args.flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
   if (args.flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
   if (args.flag("--length-weighted")) seg.refine.opt.length_weighted = true;
@@ -228,6 +237,12 @@ inline int run_seg_eval(int argc, char** argv) {
   const auto labels_dir = args.option("--labels");
   const auto threads = args.option("--threads");
   const auto limit = args.option("--limit");
+  std::vector<std::string> classes;
+  if (const auto list = args.option("--classes")) {
+    std::stringstream in(*list);
+    for (std::string c; std::getline(in, c, ',');)
+      if (!c.empty()) classes.push_back(c);
+  }
   const auto pos = args.positional();
   if (pos.size() != 1)
     throw std::runtime_error("seg-eval takes one folder (see arges seg-eval --help)");
@@ -240,12 +255,6 @@ inline int run_seg_eval(int argc, char** argv) {
   };
   std::vector<item> items;
   std::map<std::string, int> per_class;
-  std::vector<std::string> classes;
-  if (const auto list = args.option("--classes")) {
-    std::stringstream in(*list);
-    for (std::string c; std::getline(in, c, ',');)
-      if (!c.empty()) classes.push_back(c);
-  }
   for (const labelled_mesh& m : read_labels(dir / "labels.tsv")) {
     if (!classes.empty() && std::find(classes.begin(), classes.end(), m.label) == classes.end())
       continue;

@@ -45,12 +45,21 @@ concept salient_policy = requires(const S& s, const topology& t, std::span<const
 
 namespace salient {
 
+/// How salient points closer than the threshold form groups (3.1.1). `transitive`: single
+/// linkage, a chain of close points is one group (NOTES.md's reading). `representative`: by
+/// decreasing pf, a point joins the group of the nearest representative closer than the
+/// threshold, or else becomes a new group's representative, so that no chain of intermediate
+/// points (a shoulder between a head and a hand) merges two protrusions.
+enum class grouping { transitive, representative };
+
 /// The paper's salient points (3.1.1).
 struct paper {
   struct options {
     double radius_area_factor = 5e-3;  // r = sqrt(factor * area(S)), 3.1.1 after [LLL07]
     double min_relative_pf = 0.25;     // far from the centre: not in the paper, see above
     double group_factor = 0.5;         // group below factor * mean distance, 3.1.1
+    /// How points join groups (the paper: "close to each other", see the header comment).
+    grouping linkage = grouping::transitive;
   };
   options opt{};
 
@@ -93,6 +102,24 @@ struct paper {
     const double pairs = static_cast<double>(k * (k - 1) / 2);
     out.group_distance = k > 1 ? opt.group_factor * sum / pairs : 0;
 
+    out.group.assign(k, -1);
+    if (opt.linkage == grouping::representative) {
+      // Points are sorted by decreasing pf: each representative precedes its members.
+      std::vector<std::size_t> reps;
+      for (std::size_t i = 0; i < k; ++i) {
+        std::size_t best = k;
+        for (std::size_t r : reps)
+          if (d[i][r] < out.group_distance && (best == k || d[i][r] < d[i][best])) best = r;
+        if (best == k) {
+          out.group[i] = static_cast<int>(reps.size());
+          reps.push_back(i);
+          out.representatives.push_back(out.points[i]);
+        } else {
+          out.group[i] = out.group[best];
+        }
+      }
+      return out;
+    }
     // Union-find; the root of a group is its point of largest pf (the smallest position).
     std::vector<std::size_t> parent(k);
     std::iota(parent.begin(), parent.end(), 0);
@@ -106,7 +133,6 @@ struct paper {
           const auto a = root(i), b = root(j);
           parent[std::max(a, b)] = std::min(a, b);
         }
-    out.group.assign(k, -1);
     std::vector<int> group_of_root(k, -1);
     for (std::size_t i = 0; i < k; ++i) {
       const auto r = root(i);
