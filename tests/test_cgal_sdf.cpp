@@ -7,6 +7,7 @@
 #include <arges/cgal/sdf_segmentation.hpp>
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,34 @@ TEST_CASE("sdf: the limbs are separated from the body") {
   MESSAGE("segments ", s.parts.size(), ", limb faces in the body's segment ", limb_in_body,
           " of ", limb_faces);
   CHECK(2 * limb_in_body < limb_faces);
+}
+
+TEST_CASE("sdf: min_area_fraction merges the small segments into neighbours, nothing else") {
+  const topology& t = creature_topology();
+  const segmentation cgal = sdf_segmenter{}(t);
+  const double floor = 0.5 * cgal.parts[1].area_fraction;  // at least one segment goes
+  sdf_segmenter merging;
+  merging.opt.min_area_fraction = floor;
+  const segmentation s = merging(t);
+  MESSAGE("segments ", cgal.parts.size(), " -> ", s.parts.size());
+  REQUIRE(s.parts.size() >= 1);
+  CHECK(s.parts.size() < cgal.parts.size());
+  for (const auto& p : s.parts) CHECK(p.area_fraction >= floor);
+  // Each of CGAL's segments lies whole in one merged segment, which is connected.
+  std::map<int, std::set<int>> into;
+  for (std::size_t f = 0; f < t.face_count(); ++f) into[cgal.labels[f]].insert(s.labels[f]);
+  for (const auto& [l, merged] : into) CHECK(merged.size() == 1);
+  for (int l = 0; l < static_cast<int>(s.parts.size()); ++l) CHECK(patches(t, s.labels, l) == 1);
+  // The segments above the floor keep their faces: they only gain.
+  for (const auto& p : cgal.parts)
+    if (p.area_fraction >= floor) {
+      std::size_t kept = 0;
+      const int to = *into[p.label].begin();
+      for (std::size_t f = 0; f < t.face_count(); ++f) kept += cgal.labels[f] == p.label;
+      CHECK(s.parts[static_cast<std::size_t>(to)].faces >= kept);
+    }
+  CHECK(merging.parameters().find("min_area_fraction=") != std::string::npos);
+  CHECK(sdf_segmenter{}.parameters().find("min_area_fraction") == std::string::npos);
 }
 
 TEST_CASE("sdf: bad options are rejected") {

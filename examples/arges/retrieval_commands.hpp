@@ -78,11 +78,21 @@ int with_policy(const std::string& name, F&& f) {
   throw usage_error("unknown attribute set \"" + name + "\" (mpeg7 or crsp)");
 }
 
-// Calls f with a default-constructed segmentation policy named `name`.
+// The SDF segmenter of a database's recorded parameters: the one option `index` sets
+// (--min-part-area); the others are CGAL's defaults, which loading checks.
+inline sdf_segmenter sdf_of(const std::string& parameters) {
+  sdf_segmenter s;
+  const std::string key = "min_area_fraction=";
+  if (const auto at = parameters.find(key); at != std::string::npos)
+    s.opt.min_area_fraction = std::stod(parameters.substr(at + key.size()));
+  return s;
+}
+
+// Calls f with the segmentation policy named `name`, of the recorded `parameters`.
 template <class F>
-int with_segmentation(const std::string& name, F&& f) {
+int with_segmentation(const std::string& name, const std::string& parameters, F&& f) {
   if (name == segmenter<>::name) return f(segmenter<>{});
-  if (name == sdf_segmenter::name) return f(sdf_segmenter{});
+  if (name == sdf_segmenter::name) return f(sdf_of(parameters));
   if (name == whole_object::name) return f(whole_object{});
   throw usage_error("unknown segmentation \"" + name + "\" (paper, sdf or whole)");
 }
@@ -91,7 +101,8 @@ int with_segmentation(const std::string& name, F&& f) {
 template <class F>
 int with_policies(const database_header& h, F&& f) {
   return with_policy(h.policy_name, [&]<class P>(P policy) {
-    return with_segmentation(h.segmentation_name, [&]<class S>(S segmentation) {
+    return with_segmentation(h.segmentation_name, h.segmentation_parameters,
+                             [&]<class S>(S segmentation) {
       return f(std::move(policy), std::move(segmentation));
     });
   });
@@ -103,7 +114,9 @@ inline std::string method_name(const database_header& h) {
   std::string a = h.policy_name;
   for (char& c : a) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (h.segmentation_name == whole_object::name) return a + " global";
-  if (h.segmentation_name == sdf_segmenter::name) return "EMD-" + a + "/SDF";
+  if (h.segmentation_name == sdf_segmenter::name)
+    return "EMD-" + a + "/SDF" +
+           (sdf_of(h.segmentation_parameters).opt.min_area_fraction > 0 ? " merged" : "");
   return "EMD-" + a;
 }
 
@@ -216,13 +229,14 @@ inline topology read_input(const std::filesystem::path& path, bool strict) {
 
 inline constexpr const char* index_usage =
     "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole] "
-    "[--threads N] [--shard I/N] [--save-every N] [--strict]";
+    "[--min-part-area X] [--threads N] [--shard I/N] [--save-every N] [--strict]";
 
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
       "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole]\n"
-      "                   [--threads N] [--shard I/N] [--save-every N] [--strict]\n"
+      "                   [--min-part-area X] [--threads N] [--shard I/N] [--save-every N]\n"
+      "                   [--strict]\n"
       "\n"
       "Segments every mesh listed in LABELS, builds its attributed relational graph and stores\n"
       "it with its class in the database file DB.\n"
@@ -235,6 +249,8 @@ inline int run_index(int argc, char** argv) {
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
       "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
       "                    baseline with --attributes crsp); an existing DB keeps its own\n"
+      "  --min-part-area X sdf: merge CGAL's segments under X of the area (e.g. 0.01) into a\n"
+      "                    neighbour: its slivers otherwise make some objects near every other\n"
       "  --threads N       worker threads (default: all cores)\n"
       "  --shard I/N       index only the objects I, I+N, I+2N, ... (0 <= I < N) of LABELS, to\n"
       "                    split a large collection over N jobs; join them with arges merge\n"
@@ -248,7 +264,7 @@ inline int run_index(int argc, char** argv) {
   if (detail::wants_help(argc, argv, help)) return 0;
   return detail::guarded(index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
-    std::optional<std::string> labels, output, attributes, method;
+    std::optional<std::string> labels, output, attributes, method, min_part_area;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
     while (!args.empty()) {
@@ -256,6 +272,7 @@ inline int run_index(int argc, char** argv) {
       if (a == "-o") output = args.value(a);
       else if (a == "--attributes") attributes = args.value(a);
       else if (a == "--method") method = args.value(a);
+      else if (a == "--min-part-area") min_part_area = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
@@ -278,6 +295,13 @@ inline int run_index(int argc, char** argv) {
     database_header h;
     h.policy_name = attributes.value_or("mpeg7");
     h.segmentation_name = method.value_or("paper");
+    if (min_part_area) {
+      if (h.segmentation_name != sdf_segmenter::name)
+        throw detail::usage_error("--min-part-area goes with --method sdf");
+      sdf_segmenter s;
+      s.opt.min_area_fraction = std::stod(*min_part_area);
+      h.segmentation_parameters = s.parameters();
+    }
     if (exists) {
       h = read_database_header(db_file);
       if (attributes && *attributes != h.policy_name)

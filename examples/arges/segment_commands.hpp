@@ -45,6 +45,7 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          segmentation (sdf_values, segmentation_from_sdf_values); seg-eval takes
                          a list (--method paper,sdf) and scores each in the same run
   --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
+  --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
 
 /// Reads `path` and, unless `strict`, repairs it (cgal/repair.hpp); a repair is reported on
@@ -75,6 +76,7 @@ inline sdf_segmenter sdf_from(arguments& args) {
   sdf_segmenter sdf;
   if (const auto v = args.option("--clusters")) sdf.opt.clusters = std::stoul(*v);
   if (const auto v = args.option("--lambda")) sdf.opt.smoothing_lambda = std::stod(*v);
+  if (const auto v = args.option("--min-part-area")) sdf.opt.min_area_fraction = std::stod(*v);
   return sdf;
 }
 

@@ -19,6 +19,7 @@
 // Segments are the connected components of each cluster after the graph cut, so their number is
 // not bounded by `clusters` (CGAL's documentation says so): 14 on a 4-limb creature, 15 on PSB
 // mesh 1; the smoothing can also merge everything (PSB hand 185: one segment at lambda 0.26).
+// `min_area_fraction` (off by default) merges the slivers away, for retrieval.
 //
 // Cost (PSB meshes 1, 85, 185: 9.4k, 16.8k, 5.0k faces; one thread, Release): 1.2, 1.9 and
 // 0.8 s, over 95% of it in sdf_values' ray casting, the graph cut 40-75 ms.
@@ -61,6 +62,12 @@ struct sdf_segmenter {
     double smoothing_lambda = 0.26;    // segmentation_from_sdf_values: smoothing_lambda, [0, 1]
     double cone_angle = 2.0 / 3.0 * CGAL_PI;  // sdf_values: opening angle of each ray cone
     std::size_t rays = 25;             // sdf_values: number_of_rays per face
+    /// Not CGAL's: segments under this share of the surface area are merged, smallest first,
+    /// into the neighbour they share the longest border with. 0 (default) keeps CGAL's output
+    /// as it is. CGAL's segments can be dozens of slivers (71 on PSB bust 310, most under
+    /// 0.1% of the area); with the EMD's uniform node weights such an object is near every
+    /// other one (its slivers match the delete nodes almost for free), which ruins retrieval.
+    double min_area_fraction = 0;
   };
   options opt{};
 
@@ -71,14 +78,15 @@ struct sdf_segmenter {
     o.precision(17);
     o << "clusters=" << opt.clusters << " lambda=" << opt.smoothing_lambda
       << " cone_angle=" << opt.cone_angle << " rays=" << opt.rays;
+    if (opt.min_area_fraction > 0) o << " min_area_fraction=" << opt.min_area_fraction;
     return o.str();
   }
 
   segmentation operator()(const topology& t) const {
     if (opt.clusters == 0 || opt.rays == 0 || !(opt.cone_angle > 0) ||
-        !(opt.smoothing_lambda >= 0))
+        !(opt.smoothing_lambda >= 0) || !(opt.min_area_fraction >= 0))
       throw invalid_argument("sdf_segmenter: clusters and rays must be positive, cone_angle "
-                             "positive and smoothing_lambda non-negative");
+                             "positive, smoothing_lambda and min_area_fraction non-negative");
     using mesh_t = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
     using face_t = mesh_t::Face_index;
     using clock = std::chrono::steady_clock;
@@ -114,14 +122,18 @@ struct sdf_segmenter {
     const std::size_t k =
         CGAL::segmentation_from_sdf_values(m, sdf, segment, opt.clusters, opt.smoothing_lambda);
 
-    // Renumber by decreasing area; ties by first occurrence in face order.
     const std::size_t nf = t.face_count();
+    std::vector<std::size_t> id(nf);  // per face, its segment
+    for (std::size_t f = 0; f < nf; ++f)
+      id[f] = segment[face_t(static_cast<mesh_t::size_type>(f))];
+    if (opt.min_area_fraction > 0) merge_small_segments(t, k, id);
+
+    // Renumber by decreasing area; ties by first occurrence in face order.
     std::vector<double> area(k, 0.0);
     std::vector<std::size_t> first(k, nf);
     for (std::size_t f = 0; f < nf; ++f) {
-      const std::size_t id = segment[face_t(static_cast<mesh_t::size_type>(f))];
-      area[id] += t.face_areas[f];
-      first[id] = std::min(first[id], f);
+      area[id[f]] += t.face_areas[f];
+      first[id[f]] = std::min(first[id[f]], f);
     }
     std::vector<std::size_t> order(k);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -130,14 +142,14 @@ struct sdf_segmenter {
     });
     std::vector<int> label(k, -1);
     int used = 0;
-    for (std::size_t id : order)
-      if (first[id] < nf) label[id] = used++;  // CGAL numbers only non-empty segments; be safe
+    for (std::size_t i : order)
+      if (first[i] < nf) label[i] = used++;  // CGAL numbers only non-empty segments; be safe
 
     s.labels.resize(nf);
     s.parts.assign(static_cast<std::size_t>(used), {});
     for (int l = 0; l < used; ++l) s.parts[static_cast<std::size_t>(l)].label = l;
     for (std::size_t f = 0; f < nf; ++f) {
-      const int l = label[segment[face_t(static_cast<mesh_t::size_type>(f))]];
+      const int l = label[id[f]];
       s.labels[f] = l;
       auto& p = s.parts[static_cast<std::size_t>(l)];
       ++p.faces;
@@ -145,6 +157,37 @@ struct sdf_segmenter {
     }
     lap("segmentation");
     return s;
+  }
+
+ private:
+  // Merges the segments (ids < k) under min_area_fraction of the area, smallest first (ties:
+  // lower id), each into the neighbour it shares the longest border with (ties: lower id).
+  void merge_small_segments(const topology& t, std::size_t k, std::vector<std::size_t>& id) const {
+    std::vector<double> area(k, 0.0);
+    for (std::size_t f = 0; f < id.size(); ++f) area[id[f]] += t.face_areas[f];
+    const double floor = opt.min_area_fraction * t.area;
+    std::size_t alive = 0;
+    for (double a : area) alive += a > 0;
+    while (alive > 1) {
+      std::size_t small = k;
+      for (std::size_t i = 0; i < k; ++i)
+        if (area[i] > 0 && area[i] < floor && (small == k || area[i] < area[small])) small = i;
+      if (small == k) return;
+      std::vector<double> border(k, 0.0);
+      for (std::size_t e = 0; e < t.edge_count(); ++e) {
+        const auto a = id[static_cast<std::size_t>(t.edge_faces[e][0])];
+        const auto b = id[static_cast<std::size_t>(t.edge_faces[e][1])];
+        if (a == small && b != small) border[b] += t.edge_length[e];
+        if (b == small && a != small) border[a] += t.edge_length[e];
+      }
+      const auto into = static_cast<std::size_t>(
+          std::max_element(border.begin(), border.end()) - border.begin());
+      for (auto& x : id)
+        if (x == small) x = into;
+      area[into] += area[small];
+      area[small] = 0;
+      --alive;
+    }
   }
 };
 
