@@ -25,8 +25,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
-#include <cstdint>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -34,9 +32,7 @@
 #include <span>
 #include <vector>
 
-#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__)
-#include <immintrin.h>
-#elif defined(__SSE2__)
+#if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -202,24 +198,8 @@ const emd_result& arg_padded(const arg<U, B>& g, const arg<U, B>& h,
       weights, weights);
 }
 
-#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__)
-#define ARGES_DETAIL_MULTIVERSION 1
-// Compiled for AVX2 and for the baseline, the version picked at load time (ifunc). AVX2
-// without FMA: no contraction, so both versions give the same bits as the scalar code.
-#define ARGES_DETAIL_CLONES gnu::target_clones("avx2", "default")
-#else
-#define ARGES_DETAIL_CLONES
-#endif
-
-// Square roots of x[0..n) in place, n a multiple of 4: std::sqrt's errno handling keeps the
-// compiler from vectorising the loop. Correctly rounded either way, so the same values.
-#if defined(ARGES_DETAIL_MULTIVERSION)
-[[gnu::target("avx2")]] inline void sqrt_in_place(double* x, std::size_t n) {
-  for (std::size_t k = 0; k < n; k += 4)
-    _mm256_storeu_pd(x + k, _mm256_sqrt_pd(_mm256_loadu_pd(x + k)));
-}
-[[gnu::target("default")]]
-#endif
+// Square roots of x[0..n) in place, two at a time with SSE2: std::sqrt's errno handling keeps
+// the compiler from vectorising the loop. Correctly rounded either way, so the same values.
 inline void sqrt_in_place(double* x, std::size_t n) {
   std::size_t k = 0;
 #if defined(__SSE2__)
@@ -228,129 +208,26 @@ inline void sqrt_in_place(double* x, std::size_t n) {
   for (; k < n; ++k) x[k] = std::sqrt(x[k]);
 }
 
-// x[k] = f(x[k]) for k < n: the amplifier, vectorised in the AVX2 version.
-template <class F>
-[[ARGES_DETAIL_CLONES]] void map_in_place(double* x, std::size_t n, F f) {
-  for (std::size_t k = 0; k < n; ++k) x[k] = f(x[k]);
-}
-
-// D_normal^2 (eq. 5) of p protrusions against `stride` columns (a multiple of 4), for the L2
-// norm (`l1` false) or L1: rows[i * (du + db) + k] holds the attributes of row i (du unary,
-// then db binary), cols[k * stride + j] those of column j (transposed), out[i * stride + j]
-// the result. Four columns at a time, the sums in registers. They run in the order of
-// norm::l2 / norm::l1 over the attributes, so each value has the bits of
-// arg_ground_distance::normal_squared.
-template <bool l1>
-[[ARGES_DETAIL_CLONES]] void normal_squared_block(const double* rows, std::size_t p,
-                                                  std::size_t du, std::size_t db,
-                                                  const double* cols, std::size_t stride,
-                                                  double* out) {
-  const auto term = [](double e) { return l1 ? std::abs(e) : e * e; };
-  for (std::size_t i = 0; i < p; ++i) {
-    const double* x = rows + i * (du + db);
-    for (std::size_t j = 0; j < stride; j += 4) {
-      const double* c = cols + j;
-      double su[4] = {0, 0, 0, 0}, sb[4] = {0, 0, 0, 0};
-      for (std::size_t k = 0; k < du; ++k)
-        for (std::size_t t = 0; t < 4; ++t) su[t] += term(x[k] - c[k * stride + t]);
-      for (std::size_t k = du; k < du + db; ++k)
-        for (std::size_t t = 0; t < 4; ++t) sb[t] += term(x[k] - c[k * stride + t]);
-      for (std::size_t t = 0; t < 4; ++t)
-        out[i * stride + j + t] = l1 ? su[t] * su[t] + sb[t] * sb[t] : su[t] + sb[t];
-    }
-  }
-}
-
-// Whether every c[k], k < n, is finite and >= +0 (not -0, NaN, infinite or negative), on the
-// bits, which vectorises: the sign bit is set in a negative (or -0, or -NaN) double, and in a
-// positive one plus 2^52 (one unit of the exponent) when its exponent is all ones.
-[[ARGES_DETAIL_CLONES]] inline bool all_allowed(const double* c, std::size_t n) {
-  std::uint64_t bad = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto b = std::bit_cast<std::uint64_t>(c[k]);
-    bad |= b | (b + (std::uint64_t{1} << 52));
-  }
-  return (bad >> 63) == 0;
-}
-
-template <class Norm>
-inline constexpr bool packed_norm = std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>;
-
-// The costs of arg_assignment into `buffer`: A(D_normal) of s's protrusion i against l's j at
-// matched[i * stride + j] (p x stride, stride = q rounded up to 4, padding columns finite),
-// then B(D_delete) of l's protrusion j at deleted[j] = matched[p * stride + j]. Bit-identical
-// to the ground distance's operator() on the pair in g, h order (s is g if `s_is_g`). Returns
-// the stride.
+// A(D_normal) of protrusion i + 1 of s against j + 1 of l, into matched[i * q + j] (p x q),
+// in g, h order as the generic path, which then sees bit-identical costs. Sums, roots and
+// amplifier in three passes: the last two vectorise.
 template <class U, class B, class Amplifier, class Norm>
-std::size_t protrusion_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
-                             const arg_ground_distance<Amplifier, Norm>& d,
-                             std::vector<double>& buffer) {
-  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, stride = (q + 3) / 4 * 4;
-  if constexpr (packed_norm<Norm>) {
-    // Attributes packed: s's rows one after the other, l's columns transposed, so that the
-    // sums run over 4 columns at a time. Every vector is checked against the first one's
-    // length, as the norms check each pair. L1 and L2 are symmetric to the bit: the order of
-    // the pair does not matter.
-    (void)s_is_g;
-    const auto u0 = attribute_values(l.unary[q > 0 ? 1 : 0]);
-    const auto b0 = attribute_values(l.binary[q > 0 ? 1 : 0]);
-    const std::size_t du = u0.size(), db = b0.size(), dims = du + db;
-    const std::size_t need = (p + 1) * stride + dims * (stride + p);
-    if (buffer.size() < need) buffer.resize(need);
-    double* matched = buffer.data();
-    double* deleted = matched + p * stride;
-    double* cols = deleted + stride;
-    double* rows = cols + dims * stride;
-    // Padding columns repeat column 0: their costs are then as allowed as that column's.
-    for (std::size_t j = 0; j < stride; ++j) {
-      const std::size_t c = j < q ? j + 1 : 1;
-      const auto u = attribute_values(l.unary[c]), b = attribute_values(l.binary[c]);
-      check_same_length(u, u0);
-      check_same_length(b, b0);
-      for (std::size_t k = 0; k < du; ++k) cols[k * stride + j] = u[k];
-      for (std::size_t k = 0; k < db; ++k) cols[(du + k) * stride + j] = b[k];
-    }
-    for (std::size_t i = 0; i < p; ++i) {
-      const auto u = attribute_values(s.unary[i + 1]), b = attribute_values(s.binary[i + 1]);
-      check_same_length(u, u0);
-      check_same_length(b, b0);
-      for (std::size_t k = 0; k < du; ++k) rows[i * dims + k] = u[k];  // loops: no memmove call
-      for (std::size_t k = 0; k < db; ++k) rows[i * dims + du + k] = b[k];
-    }
-    normal_squared_block<std::same_as<Norm, norm::l1>>(rows, p, du, db, cols, stride, matched);
-    if constexpr (std::same_as<Norm, norm::l2>) {
-      // D_delete^2 beside the D_normal^2, one pass of roots for both.
-      const std::span<const double> del =
-          d.delete_unary.empty() ? zeros(du) : std::span<const double>(d.delete_unary);
-      for (std::size_t j = 0; j < stride; ++j)
-        deleted[j] = d.norm.squared(attribute_values(l.unary[j < q ? j + 1 : 1]), del);
-      sqrt_in_place(matched, (p + 1) * stride);
-      map_in_place(deleted, stride, [&](double x) { return d.amplify.deleted(x); });
-    } else {
-      sqrt_in_place(matched, p * stride);
-      for (std::size_t j = 0; j < stride; ++j) deleted[j] = d.deleted(l.unary[j < q ? j + 1 : 1]);
-    }
-    map_in_place(matched, p * stride, [&](double x) { return d.amplify.matched(x); });
-    return stride;
-  } else {
-    if (buffer.size() < (p + 1) * stride) buffer.resize((p + 1) * stride);
-    double* matched = buffer.data();
-    double* deleted = matched + p * stride;
-    for (std::size_t i = 0; i < p; ++i) {
-      double* row = matched + i * stride;
-      const U& su = s.unary[i + 1];
-      const B& sb = s.binary[i + 1];
+void protrusion_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+                      const arg_ground_distance<Amplifier, Norm>& d, double* matched) {
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
+  for (std::size_t i = 0; i < p; ++i) {
+    double* row = matched + i * q;
+    const U& su = s.unary[i + 1];
+    const B& sb = s.binary[i + 1];
+    if (s_is_g)
       for (std::size_t j = 0; j < q; ++j)
-        row[j] = s_is_g ? d.normal_squared(su, sb, l.unary[j + 1], l.binary[j + 1])
-                        : d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
-      std::fill(row + q, row + stride, row[0]);  // padding: as allowed as column 0
-    }
-    sqrt_in_place(matched, p * stride);
-    for (std::size_t k = 0; k < p * stride; ++k) matched[k] = d.amplify.matched(matched[k]);
-    for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
-    std::fill(deleted + q, deleted + stride, q > 0 ? deleted[0] : 0.0);
-    return stride;
+        row[j] = d.normal_squared(su, sb, l.unary[j + 1], l.binary[j + 1]);
+    else
+      for (std::size_t j = 0; j < q; ++j)
+        row[j] = d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
   }
+  sqrt_in_place(matched, cells);
+  for (std::size_t k = 0; k < cells; ++k) matched[k] = d.amplify.matched(matched[k]);
 }
 
 // arg_distance with `assignment`, on the structure of the padded problem: s, the graph with
@@ -360,8 +237,7 @@ std::size_t protrusion_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g
 // of l left free is matched to a delete node at its delete cost (assignment::
 // solve_rectangular). Its potentials, with 0 for the delete nodes, 0 for g's core and the core
 // cost for h's, are optimal potentials of the padded problem. False, with `w` and `r`
-// untouched, if a cost is negative (or -0), NaN or infinite: the generic path then throws or
-// solves it.
+// untouched, if a cost is negative, NaN or infinite: the generic path then throws or solves it.
 template <class U, class B, class Amplifier, class Norm>
 bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
                     const arg_ground_distance<Amplifier, Norm>& d, std::vector<double>& buffer,
@@ -370,59 +246,58 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   const arg<U, B>& s = g_smaller ? g : h;
   const arg<U, B>& l = g_smaller ? h : g;
   const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, n = q + 1;
+  buffer.resize(p * q + q);
   const double core = d.amplify.matched(d.fixed(g.unary[0], h.unary[0]));
-  const std::size_t stride = protrusion_costs(s, l, g_smaller, d, buffer);
-  const double* matched = buffer.data();              // p x stride: A(D_normal) of (i, j)
-  const double* deleted = buffer.data() + p * stride;  // q: B(D_delete) of l's protrusion j
-  // Costs >= 0 and finite, else the generic path (the padding columns repeat column 0; -0
-  // goes there too).
-  if (!(core >= 0 && core < std::numeric_limits<double>::infinity()) ||
-      !all_allowed(matched, (p + 1) * stride))
-    return false;
-  assignment::solve_rectangular(p, q, stride, {matched, p * stride}, {deleted, q}, w);
+  double* deleted = buffer.data() + p * q;  // q: B(D_delete) of l's protrusion j
+  for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
+  double* matched = buffer.data();  // p x q: A(D_normal) of s's protrusion i, l's j
+  protrusion_costs(s, l, g_smaller, d, matched);
+  // Costs >= 0 and finite, else the generic path; & rather than && keeps the loop branch-free.
+  bool valid = core >= 0 && core < std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < p * q + q; ++k)
+    valid &= (matched[k] >= 0) & (matched[k] < std::numeric_limits<double>::infinity());
+  if (!valid) return false;
+  assignment::solve_rectangular(p, q, {matched, p * q}, {deleted, q}, w);
 
   const double amount = 1.0 / static_cast<double>(n);
   auto& pot_s = g_smaller ? r.potentials_a : r.potentials_b;
   auto& pot_l = g_smaller ? r.potentials_b : r.potentials_a;
-  pot_s.resize(n);
+  pot_s.assign(n, 0.0);  // the delete nodes' potentials stay 0
   pot_l.resize(n);
-  for (std::size_t i = 0; i < p; ++i) pot_s[i + 1] = w.u[i];  // loops: no memmove call
-  for (std::size_t i = p + 1; i < n; ++i) pot_s[i] = 0;      // the delete nodes
-  for (std::size_t j = 0; j < q; ++j) pot_l[j + 1] = w.v[j];
+  std::copy(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(p), pot_s.begin() + 1);
+  std::copy(w.v.begin(), w.v.begin() + static_cast<std::ptrdiff_t>(q), pot_l.begin() + 1);
   r.potentials_a[0] = 0;  // the cores' pair is tight whatever the split
   r.potentials_b[0] = core;
   // Flows in the order of g's nodes, as the generic path; the delete nodes in index order.
-  r.flows.resize(n);
-  flow* out = r.flows.data();
-  *out++ = {0, 0, amount};
-  double total = amount * core;
+  r.flows.clear();
+  r.flows.push_back({0, 0, amount});
+  r.total_cost = amount * core;
   const auto node = [](std::size_t k) { return static_cast<index_t>(k + 1); };
   if (g_smaller) {
     for (std::size_t i = 0; i < p; ++i) {
       const auto j = static_cast<std::size_t>(w.col_of[i]);
-      *out++ = {node(i), node(j), amount};
-      total += amount * matched[i * stride + j];
+      r.flows.push_back({node(i), node(j), amount});
+      r.total_cost += amount * matched[i * q + j];
     }
     std::size_t pad = p;  // delete node p + 1 + k is the k-th padding node of g
     for (std::size_t j = 0; j < q; ++j)
       if (w.row_of[j] < 0) {
-        *out++ = {node(pad++), node(j), amount};
-        total += amount * deleted[j];
+        r.flows.push_back({node(pad++), node(j), amount});
+        r.total_cost += amount * deleted[j];
       }
   } else {
     std::size_t pad = p;
     for (std::size_t j = 0; j < q; ++j) {
       if (w.row_of[j] >= 0) {
         const auto i = static_cast<std::size_t>(w.row_of[j]);
-        *out++ = {node(j), node(i), amount};
-        total += amount * matched[i * stride + j];
+        r.flows.push_back({node(j), node(i), amount});
+        r.total_cost += amount * matched[i * q + j];
       } else {
-        *out++ = {node(j), node(pad++), amount};
-        total += amount * deleted[j];
+        r.flows.push_back({node(j), node(pad++), amount});
+        r.total_cost += amount * deleted[j];
       }
     }
   }
-  r.total_cost = total;
   r.total_flow = 0;
   for (std::size_t k = 0; k < n; ++k) r.total_flow += amount;
   r.status = emd_status::optimal;

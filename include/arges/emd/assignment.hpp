@@ -31,10 +31,9 @@ namespace arges {
 /// both signatures are equal (to 1e-12 relative); throws `invalid_argument` otherwise.
 /// Satisfies `emd_solver`.
 struct assignment {
-  /// Buffers kept between solves (no allocation once they are large enough). After a solve of
-  /// rows x cols, col_of[i] is the column of row i, row_of[j] the row of column j (-1:
-  /// unmatched), u[i] and v[j] the row and column potentials (i < rows, j < cols: the buffers
-  /// only grow, so they may be longer).
+  /// Buffers kept between solves (no allocation once they are large enough). After a solve,
+  /// col_of[i] is the column of row i, row_of[j] the row of column j (-1: unmatched), u and v
+  /// the row and column potentials.
   struct workspace {
     std::vector<double> u, v, path_cost;
     std::vector<index_t> row_of, col_of, path, remaining;  // -1: unmatched
@@ -88,27 +87,25 @@ struct assignment {
       }
     }
     for (std::size_t start = 0; start < n; ++start)
-      if (col_of[start] < 0 && !augment(start, n, n, n, cost, w)) return infeasible();
+      if (col_of[start] < 0 && !augment(start, n, n, cost, w)) return infeasible();
     const double amount = p.a[0];
     r.status = emd_status::optimal;
     for (std::size_t i = 0; i < n; ++i)
       r.flows.push_back({static_cast<index_t>(i), col_of[i], amount});
-    r.potentials_a.assign(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(n));
-    r.potentials_b.assign(w.v.begin(), w.v.begin() + static_cast<std::ptrdiff_t>(n));
+    r.potentials_a.assign(w.u.begin(), w.u.end());
+    r.potentials_b.assign(w.v.begin(), w.v.end());
   }
 
   /// Rectangular assignment with a price for leaving a column free: each of `rows` <= `cols`
-  /// rows to its own column, column j either taken by one row i at `cost`(i, j) = cost[i *
-  /// stride + j] (row-major, rows of `stride` >= cols entries, the last row `cols` at least) or
-  /// left free at `free_cost`[j] (size cols), at the least total. All finite, any
+  /// rows to its own column, column j either taken by one row i at `cost`(i, j) (rows x cols,
+  /// row-major) or left free at `free_cost`[j] (size cols), at the least total. All finite, any
   /// sign: always feasible. Afterwards `w` holds the matching (col_of, row_of) and optimal
   /// potentials of this problem: u_i + v_j <= cost(i, j) with equality on the matching, and
   /// v_j <= free_cost[j] with equality at the free columns. It is the square assignment padded
   /// with cols - rows identical rows of costs `free_cost` and potentials 0 (arg_distance's
   /// delete nodes), solved in rows augmentations instead of cols.
-  static void solve_rectangular(std::size_t rows, std::size_t cols, std::size_t stride,
-                                std::span<const double> cost, std::span<const double> free_cost,
-                                workspace& w) {
+  static void solve_rectangular(std::size_t rows, std::size_t cols, std::span<const double> cost,
+                                std::span<const double> free_cost, workspace& w) {
     prepare(rows, cols, w);
     // v = free_cost is feasible for the padding rows and tight on each, as the free columns'
     // potentials stay: augmentations only lower the potentials of columns they match.
@@ -130,16 +127,22 @@ struct assignment {
     std::size_t current = 0, steps = 0;
     while (cols >= 2 && current < rows) {  // one column: the row reduction below assigns nothing
       const auto i = static_cast<std::size_t>(queue[current++]);
-      const double* row = cost.data() + i * stride;
+      const double* row = cost.data() + i * cols;
       double u1 = row[0] - v[0], u2 = std::numeric_limits<double>::infinity();
       std::size_t j1 = 0, j2 = cols;
-      for (std::size_t j = 1; j < cols; ++j) {  // selects, not branches, as in augment
+      for (std::size_t j = 1; j < cols; ++j) {
         const double h = row[j] - v[j];
-        const bool first = h < u1, second = h < u2;
-        u2 = first ? u1 : second ? h : u2;
-        j2 = first ? j1 : second ? j : j2;
-        u1 = first ? h : u1;
-        j1 = first ? j : j1;
+        if (h < u2) {
+          if (h < u1) {
+            u2 = u1;
+            j2 = j1;
+            u1 = h;
+            j1 = j;
+          } else {
+            u2 = h;
+            j2 = j;
+          }
+        }
       }
       index_t evicted = row_of[j1];
       const double lowered = v[j1] - (u2 - u1);
@@ -159,7 +162,7 @@ struct assignment {
     }
     // u from the reduced costs: assigned rows at their column, free rows at their least.
     for (std::size_t i = 0; i < rows; ++i) {
-      const double* row = cost.data() + i * stride;
+      const double* row = cost.data() + i * cols;
       if (col_of[i] >= 0) {
         const auto j = static_cast<std::size_t>(col_of[i]);
         w.u[i] = row[j] - v[j];
@@ -170,37 +173,28 @@ struct assignment {
       w.u[i] = best;
     }
     for (std::size_t start = 0; start < rows; ++start)
-      if (col_of[start] < 0) augment(start, rows, cols, stride, cost.data(), w);
+      if (col_of[start] < 0) augment(start, rows, cols, cost.data(), w);
   }
 
  private:
-  // Grows the buffers (never shrinks them: a scan of mixed sizes then resizes nothing) and
-  // resets the matching and u.
   static void prepare(std::size_t rows, std::size_t cols, workspace& w) {
-    if (w.u.size() < rows) [[unlikely]] {
-      w.u.resize(rows);
-      w.col_of.resize(rows);
-      w.row_seen.resize(rows);
-    }
-    if (w.v.size() < cols) [[unlikely]] {
-      w.v.resize(cols);
-      w.path_cost.resize(cols);
-      w.row_of.resize(cols);
-      w.path.resize(cols);
-      w.remaining.resize(cols);
-      w.col_seen.resize(cols);
-    }
-    std::fill_n(w.u.data(), rows, 0.0);
-    std::fill_n(w.col_of.data(), rows, index_t{-1});
-    std::fill_n(w.row_of.data(), cols, index_t{-1});
+    w.u.assign(rows, 0);
+    w.v.resize(cols);
+    w.path_cost.resize(cols);
+    w.row_of.assign(cols, -1);
+    w.col_of.assign(rows, -1);
+    w.path.resize(cols);
+    w.remaining.resize(cols);
+    w.row_seen.resize(rows);
+    w.col_seen.resize(cols);
   }
 
   // Augments the matching along the cheapest path from the free row `start` to a free column:
   // a Dijkstra on the reduced costs (>= 0 while the potentials are feasible), then the
   // potentials are updated from the path lengths, which keeps them feasible and the matched arcs
   // tight. False if no free column is in reach (no matching of every row exists).
-  static bool augment(std::size_t start, std::size_t rows, std::size_t cols, std::size_t stride,
-                      const double* cost, workspace& w) {
+  static bool augment(std::size_t start, std::size_t rows, std::size_t cols, const double* cost,
+                      workspace& w) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     double* u = w.u.data();
     double* v = w.v.data();
@@ -222,7 +216,7 @@ struct assignment {
     std::size_t i = start, sink = cols;
     while (sink == cols) {
       row_seen[i] = 1;
-      const double* row = cost + i * stride;
+      const double* row = cost + i * cols;
       const double base = settled - u[i];
       std::size_t index = cols;
       double lowest = inf;
