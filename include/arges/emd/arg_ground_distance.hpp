@@ -14,9 +14,10 @@
 // (paper/NOTES.md, section 7). Two readings, both provided as policies:
 //   amplify::coefficient  A(x) = 3x / (1 + x),     B(x) = 5x / (0.1 + x)
 //   amplify::power        A(x) = (x / (1 + x))^3,  B(x) = (x / (0.1 + x))^5
-// `power` is the provisional default: in the extraction the 5 of the delete row sits between
-// the numerator and its subscripts, as an exponent would. The PSB retrieval scores of the two
-// readings decide; until they are measured this default is a guess.
+// `power` is the default: in the extraction the 5 of the delete row sits between the numerator
+// and its subscripts, as an exponent would, and on the PSB (all 380 meshes, README) it wins by
+// far with CRSP attributes (First Tier 55.6 against 40.8) and loses slightly with MPEG-7
+// (36.7 against 39.3).
 //
 // With this ground distance the cores match each other and nothing else, and with uniform
 // weights and equal (padded) sizes the EMD is an assignment problem: the `assignment` solver is
