@@ -264,6 +264,10 @@ inline int run_seg_eval(int argc, char** argv) {
     ++per_class[m.label];
     items.push_back({m.path, m.path.stem().string(), m.label});
   }
+  for (const auto& c : classes)
+    if (!per_class.contains(c))
+      throw std::runtime_error((dir / "labels.tsv").string() + ": no mesh of the class \"" + c +
+                               "\" (--classes)");
   std::optional<tbb::global_control> control;
   if (threads) control.emplace(tbb::global_control::max_allowed_parallelism, std::stoul(*threads));
 
