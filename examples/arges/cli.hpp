@@ -7,11 +7,11 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <mutex>
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -81,6 +81,18 @@ class arguments {
  private:
   std::vector<std::string> args_;
 };
+
+/// The items of a comma-separated option value (`--classes A,B`), empty ones left out; a
+/// `usage_error` naming `option` when none is left.
+inline std::vector<std::string> comma_list(const std::string& option, const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  if (items.empty())
+    throw usage_error(option + " wants a comma-separated list, not \"" + text + "\"");
+  return items;
+}
 
 /// `s` as a JSON string literal, quotes included.
 inline std::string json_string(std::string_view s) {

@@ -509,12 +509,8 @@ inline int run_eval(int argc, char** argv) {
       else if (a == "--pr-classes") pr_classes = true;
       else if (a == "--amplifier") amplifier = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
-      else if (a == "--classes") {
-        std::stringstream list(args.value(a));
-        for (std::string c; std::getline(list, c, ',');)
-          if (!c.empty()) classes.push_back(c);
-        if (classes.empty()) throw detail::usage_error("--classes wants class names");
-      } else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
+      else if (a == "--classes") classes = cli::comma_list(a, args.value(a));
+      else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
       else files.push_back(a);
     }
     if (files.empty()) throw detail::usage_error("no database");

@@ -229,22 +229,15 @@ inline int run_seg_eval(int argc, char** argv) {
   }
   const segmenter<> paper = segmenter_from(args);
   const sdf_segmenter sdf = sdf_from(args);
-  std::vector<std::string> methods;
-  {
-    std::stringstream list(args.option("--method").value_or("paper"));
-    for (std::string m; std::getline(list, m, ',');) methods.push_back(m);
-  }
+  const std::vector<std::string> methods =
+      comma_list("--method", args.option("--method").value_or("paper"));
   const bool json = args.flag("--json");
   const bool strict = args.flag("--strict");
   const auto labels_dir = args.option("--labels");
   const auto threads = args.option("--threads");
   const auto limit = args.option("--limit");
   std::vector<std::string> classes;
-  if (const auto list = args.option("--classes")) {
-    std::stringstream in(*list);
-    for (std::string c; std::getline(in, c, ',');)
-      if (!c.empty()) classes.push_back(c);
-  }
+  if (const auto list = args.option("--classes")) classes = comma_list("--classes", *list);
   const auto pos = args.positional();
   if (pos.size() != 1)
     throw std::runtime_error("seg-eval takes one folder (see arges seg-eval --help)");
