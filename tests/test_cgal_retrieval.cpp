@@ -371,7 +371,7 @@ TEST_CASE("the distance matrix is symmetric, deterministic at 1 and 2 threads, a
   CHECK(db.query(db[0].graph, 100).size() == db.size());
 }
 
-TEST_CASE("the global CRSP baseline: one node per object, ranked as the L1 distance of descriptors") {
+TEST_CASE("the global CRSP baseline: one node per object, ranked by the descriptors' L1 distance") {
   const auto& c = shared_collection();
   database<attributes::crsp, whole_object> db;
   db.add_meshes(c.items, read_topology);

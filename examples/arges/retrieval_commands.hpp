@@ -338,8 +338,8 @@ inline int run_index(int argc, char** argv) {
       const std::size_t computed = r.indexed + r.skipped.size();
       std::cerr << db_file.string() << ": " << r.indexed << " indexed, " << r.skipped.size()
                 << " skipped, " << r.already_present << " already present; " << db.size()
-                << " objects (" << P::name << ", " << S::name << "); " << std::fixed << std::setprecision(1)
-                << elapsed << " s";
+                << " objects (" << P::name << ", " << S::name << "); " << std::fixed
+                << std::setprecision(1) << elapsed << " s";
       if (computed > 0)
         std::cerr << ", " << std::setprecision(3) << elapsed / static_cast<double>(computed)
                   << " s per mesh";

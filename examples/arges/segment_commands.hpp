@@ -197,8 +197,8 @@ inline int run_segment(int argc, char** argv) {
 }
 
 inline constexpr const char* seg_eval_help =
-    R"(arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json] [--threads N]
-                   [--limit N] [--strict]
+    R"(arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json]
+                   [--threads N] [--limit N] [--strict]
 
 Scores segmentations against the human segmentations of a folder laid out like the Princeton
 Segmentation Benchmark: DIR/labels.tsv (path<TAB>class), DIR/off/N.off, DIR/seg/N/N_K.seg.

@@ -67,7 +67,8 @@ struct topology {
   /// (bench_mesh.cpp).
   Eigen::Vector3d face_normal(index_t f) const {
     const auto& q = faces[static_cast<std::size_t>(f)];
-    const Eigen::Vector3d n = (positions[q[1]] - positions[q[0]]).cross(positions[q[2]] - positions[q[0]]);
+    const Eigen::Vector3d n =
+        (positions[q[1]] - positions[q[0]]).cross(positions[q[2]] - positions[q[0]]);
     return n / n.norm();
   }
   /// Length of the edge of CSR entry `slot` (an entry of `neighbors`).

@@ -15,9 +15,9 @@
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
 //   checksum         uint64 FNV-1a of every byte before it
 // A file that is truncated, corrupt (checksum), of another version or byte order, or built with
-// another attribute or segmentation policy, or other parameters, is a `format_error` whose message starts with
-// the path and says which. `save_database` writes a temporary file next to the target and
-// renames it into place, so an interrupted save leaves the previous file intact.
+// another attribute or segmentation policy, or other parameters, is a `format_error` whose
+// message starts with the path and says which. `save_database` writes a temporary file next to
+// the target and renames it into place, so an interrupted save leaves the previous file intact.
 #pragma once
 
 #include <cstdint>

@@ -86,7 +86,8 @@ inline void describe(std::ostream& o, const protrusion::sampled& p) {
 inline void describe(std::ostream& o, const protrusion::exact&) { o << "pf=exact"; }
 inline void describe(std::ostream& o, const salient::paper& p) {
   o << " radius_area_factor=" << p.opt.radius_area_factor
-    << " min_relative_pf=" << p.opt.min_relative_pf << " group_factor=" << p.opt.group_factor << " grouping="
+    << " min_relative_pf=" << p.opt.min_relative_pf << " group_factor=" << p.opt.group_factor
+    << " grouping="
     << (p.opt.linkage == salient::grouping::transitive ? "transitive" : "representative");
 }
 inline void describe(std::ostream& o, const core::paper& p) {
