@@ -228,6 +228,96 @@ TEST_CASE("brute force over all permutations agrees with every solver, sizes 1 t
     }
 }
 
+namespace {
+
+// Least cost of the rectangular assignment with free prices (assignment::solve_rectangular) by
+// trying every injective map of the rows into the columns.
+double brute_force_rectangular(std::size_t rows, std::size_t cols, const std::vector<double>& c,
+                               const std::vector<double>& free_cost) {
+  std::vector<char> taken(cols, 0);
+  double best = inf;
+  const auto place = [&](const auto& self, std::size_t i, double sum) -> void {
+    if (i == rows) {
+      for (std::size_t j = 0; j < cols; ++j)
+        if (!taken[j]) sum += free_cost[j];
+      best = std::min(best, sum);
+      return;
+    }
+    for (std::size_t j = 0; j < cols; ++j)
+      if (!taken[j]) {
+        taken[j] = 1;
+        self(self, i + 1, sum + c[i * cols + j]);
+        taken[j] = 0;
+      }
+  };
+  place(place, 0, 0.0);
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("rectangular assignment with free prices: brute force and the dual certificate") {
+  // Rows 1 and 2 take the closed form, 3 to 5 the augmentations; small integer costs make ties,
+  // negative ones are allowed.
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::uniform_int_distribution<int> small(-1, 3);
+  assignment::workspace w;
+  int instances = 0, shared_best = 0;
+  for (std::size_t rows = 0; rows <= 5; ++rows)
+    for (std::size_t cols = std::max<std::size_t>(rows, 1); cols <= 7; ++cols)
+      for (int t = 0; t < 300; ++t) {
+        const bool ties = t % 2 == 0;
+        std::vector<double> c(rows * cols), f(cols);
+        for (auto& x : c) x = ties ? small(rng) : u01(rng);
+        for (auto& x : f) x = ties ? small(rng) + 1 : u01(rng) + 0.5;
+        CAPTURE(rows);
+        CAPTURE(cols);
+        CAPTURE(t);
+        assignment::solve_rectangular(rows, cols, c, f, w);
+        // A matching of every row, the inverse maps consistent, at the least cost.
+        double cost = 0;
+        std::vector<int> hits(cols, 0);
+        for (std::size_t i = 0; i < rows; ++i) {
+          REQUIRE(w.col_of[i] >= 0);
+          const auto j = static_cast<std::size_t>(w.col_of[i]);
+          REQUIRE(j < cols);
+          CHECK(w.row_of[j] == static_cast<index_t>(i));
+          ++hits[j];
+          cost += c[i * cols + j];
+        }
+        for (std::size_t j = 0; j < cols; ++j) {
+          CHECK(hits[j] <= 1);
+          if (w.row_of[j] < 0) cost += f[j];
+          else CHECK(hits[j] == 1);
+        }
+        CHECK(std::abs(cost - brute_force_rectangular(rows, cols, c, f)) <= 1e-12);
+        // Dual feasibility and complementary slackness, which certify the optimum.
+        for (std::size_t i = 0; i < rows; ++i)
+          for (std::size_t j = 0; j < cols; ++j) {
+            CHECK(w.u[i] + w.v[j] <= c[i * cols + j] + 1e-12);
+            if (w.col_of[i] == static_cast<index_t>(j))
+              CHECK(std::abs(w.u[i] + w.v[j] - c[i * cols + j]) <= 1e-12);
+          }
+        for (std::size_t j = 0; j < cols; ++j) {
+          CHECK(w.v[j] <= f[j] + 1e-12);
+          if (w.row_of[j] < 0) CHECK(std::abs(w.v[j] - f[j]) <= 1e-12);
+        }
+        if (rows == 2) {  // both rows prefer the same column: the closed form's other case
+          const auto best = [&](std::size_t i) {
+            std::size_t b = 0;
+            for (std::size_t j = 1; j < cols; ++j)
+              if (c[i * cols + j] - f[j] < c[i * cols + b] - f[b]) b = j;
+            return b;
+          };
+          shared_best += best(0) == best(1);
+        }
+        ++instances;
+      }
+  MESSAGE(instances << " instances, " << shared_best << " with a shared best column");
+  CHECK(shared_best > 300);
+}
+
 TEST_CASE("hand-made cases: one against one, partial matching, infeasible") {
   const auto d = [](double x, double y) { return std::abs(x - y); };
   // One against one: all the weight moves, whatever the totals.

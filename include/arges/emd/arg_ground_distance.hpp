@@ -133,13 +133,16 @@ struct arg_ground_distance {
   template <attribute_vector U>
   double deleted(const U& u) const {
     const auto values = detail::attribute_values(u);
-    if (!delete_unary.empty()) return amplify.deleted(norm(values, delete_unary));
+    return amplify.deleted(norm(values, delete_values(values.size())));
+  }
+
+  /// u_delete for unary attributes of `size` values: `delete_unary`, or that many zeros.
+  std::span<const double> delete_values(std::size_t size) const {
+    if (!delete_unary.empty()) return delete_unary;
     constexpr std::size_t small = 64;
-    if (values.size() <= small) {
-      static constexpr std::array<double, small> zeros{};
-      return amplify.deleted(norm(values, std::span<const double>(zeros.data(), values.size())));
-    }
-    return amplify.deleted(norm(values, detail::zeros(values.size())));
+    static constexpr std::array<double, small> zeros{};
+    if (size <= small) return {zeros.data(), size};
+    return detail::zeros(size);
   }
 };
 
@@ -209,12 +212,16 @@ inline void sqrt_in_place(double* x, std::size_t n) {
   for (; k < n; ++k) x[k] = std::sqrt(x[k]);
 }
 
-// A(D_normal) of protrusion i + 1 of s against j + 1 of l, into matched[i * q + j] (p x q),
-// in g, h order as the generic path, which then sees bit-identical costs. Sums, roots and
-// amplifier in three passes: the last two vectorise.
+// The costs of arg_assignment: A(D_normal) of protrusion i + 1 of s against j + 1 of l into
+// matched[i * q + j] (p x q), B(D_delete) of l's protrusion j + 1 into deleted[j] (q), A(D_fixed)
+// of the cores into *core; in g, h order as the generic path, which then sees bit-identical
+// costs. Sums first, then every root in one pass and the amplifiers in two more: the roots and
+// divisions, the bulk of the time, pipeline two at a time (sqrt_in_place) instead of one after
+// the other. With L2, D_delete and D_fixed are roots of squared norms too and join that pass.
 template <class U, class B, class Amplifier, class Norm>
-void protrusion_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
-                      const arg_ground_distance<Amplifier, Norm>& d, double* matched) {
+void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+               const arg_ground_distance<Amplifier, Norm>& d, double* matched, double* deleted,
+               double* core) {
   const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
   for (std::size_t i = 0; i < p; ++i) {
     double* row = matched + i * q;
@@ -227,8 +234,25 @@ void protrusion_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
       for (std::size_t j = 0; j < q; ++j)
         row[j] = d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
   }
-  sqrt_in_place(matched, cells);
+  const U& gu = s_is_g ? s.unary[0] : l.unary[0];
+  const U& hu = s_is_g ? l.unary[0] : s.unary[0];
+  if constexpr (std::same_as<Norm, norm::l2>) {
+    // l2's distance is std::sqrt of its square: the same values as d.deleted and d.fixed.
+    for (std::size_t j = 0; j < q; ++j) {
+      const auto values = attribute_values(l.unary[j + 1]);
+      deleted[j] = d.norm.squared(values, d.delete_values(values.size()));
+    }
+    *core = d.norm.squared(attribute_values(gu), attribute_values(hu));
+    // matched, deleted and core are contiguous (arg_assignment's buffer).
+    sqrt_in_place(matched, cells + q + 1);
+    for (std::size_t j = 0; j < q; ++j) deleted[j] = d.amplify.deleted(deleted[j]);
+  } else {
+    sqrt_in_place(matched, cells);
+    for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
+    *core = d.fixed(gu, hu);
+  }
   for (std::size_t k = 0; k < cells; ++k) matched[k] = d.amplify.matched(matched[k]);
+  *core = d.amplify.matched(*core);
 }
 
 // arg_distance with `assignment`, on the structure of the padded problem: s, the graph with
@@ -246,19 +270,18 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   const bool g_smaller = g.node_count() <= h.node_count();
   const arg<U, B>& s = g_smaller ? g : h;
   const arg<U, B>& l = g_smaller ? h : g;
-  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, n = q + 1;
-  buffer.resize(p * q + q);
-  const double core = d.amplify.matched(d.fixed(g.unary[0], h.unary[0]));
-  double* deleted = buffer.data() + p * q;  // q: B(D_delete) of l's protrusion j
-  for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
-  double* matched = buffer.data();  // p x q: A(D_normal) of s's protrusion i, l's j
-  protrusion_costs(s, l, g_smaller, d, matched);
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, n = q + 1, cells = p * q;
+  if (buffer.size() < cells + q + 1) buffer.resize(cells + q + 1);  // grows only: no clearing
+  double* matched = buffer.data();         // p x q: A(D_normal) of s's protrusion i, l's j
+  double* deleted = matched + cells;       // q: B(D_delete) of l's protrusion j
+  const double& core = deleted[q];         // A(D_fixed) of the cores
+  arg_costs(s, l, g_smaller, d, matched, deleted, deleted + q);
   // Costs >= 0 and finite, else the generic path; & rather than && keeps the loop branch-free.
-  bool valid = core >= 0 && core < std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p * q + q; ++k)
+  bool valid = true;
+  for (std::size_t k = 0; k <= cells + q; ++k)
     valid &= (matched[k] >= 0) & (matched[k] < std::numeric_limits<double>::infinity());
   if (!valid) return false;
-  assignment::solve_rectangular(p, q, {matched, p * q}, {deleted, q}, w);
+  assignment::solve_rectangular(p, q, {matched, cells}, {deleted, q}, w);
 
   const double amount = 1.0 / static_cast<double>(n);
   auto& pot_s = g_smaller ? r.potentials_a : r.potentials_b;
@@ -270,20 +293,21 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   r.potentials_a[0] = 0;  // the cores' pair is tight whatever the split
   r.potentials_b[0] = core;
   // Flows in the order of g's nodes, as the generic path; the delete nodes in index order.
-  r.flows.clear();
-  r.flows.push_back({0, 0, amount});
+  r.flows.resize(n);
+  flow* out = r.flows.data();
+  *out++ = {0, 0, amount};
   r.total_cost = amount * core;
   const auto node = [](std::size_t k) { return static_cast<index_t>(k + 1); };
   if (g_smaller) {
     for (std::size_t i = 0; i < p; ++i) {
       const auto j = static_cast<std::size_t>(w.col_of[i]);
-      r.flows.push_back({node(i), node(j), amount});
+      *out++ = {node(i), node(j), amount};
       r.total_cost += amount * matched[i * q + j];
     }
     std::size_t pad = p;  // delete node p + 1 + k is the k-th padding node of g
     for (std::size_t j = 0; j < q; ++j)
       if (w.row_of[j] < 0) {
-        r.flows.push_back({node(pad++), node(j), amount});
+        *out++ = {node(pad++), node(j), amount};
         r.total_cost += amount * deleted[j];
       }
   } else {
@@ -291,10 +315,10 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
     for (std::size_t j = 0; j < q; ++j) {
       if (w.row_of[j] >= 0) {
         const auto i = static_cast<std::size_t>(w.row_of[j]);
-        r.flows.push_back({node(j), node(i), amount});
+        *out++ = {node(j), node(i), amount};
         r.total_cost += amount * matched[i * q + j];
       } else {
-        r.flows.push_back({node(j), node(pad++), amount});
+        *out++ = {node(j), node(pad++), amount};
         r.total_cost += amount * deleted[j];
       }
     }

@@ -10,8 +10,8 @@
 // Infinite costs are arcs no path uses: a row that reaches no free column, or a column with no
 // allowed arc, proves the problem infeasible. The potentials are an optimal dual solution.
 // `solve_rectangular` is the same augmentation on a rows x cols problem (rows <= cols, each row
-// to its own column, a price for each column left free), started from a row reduction instead:
-// arg_distance's structured path.
+// to its own column, a price for each column left free), started from a row reduction instead,
+// and in closed form for one or two rows: arg_distance's structured path.
 #pragma once
 
 #include <algorithm>
@@ -92,8 +92,8 @@ struct assignment {
     r.status = emd_status::optimal;
     for (std::size_t i = 0; i < n; ++i)
       r.flows.push_back({static_cast<index_t>(i), col_of[i], amount});
-    r.potentials_a.assign(w.u.begin(), w.u.end());
-    r.potentials_b.assign(w.v.begin(), w.v.end());
+    r.potentials_a.assign(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(n));
+    r.potentials_b.assign(w.v.begin(), w.v.begin() + static_cast<std::ptrdiff_t>(n));
   }
 
   /// Rectangular assignment with a price for leaving a column free: each of `rows` <= `cols`
@@ -107,6 +107,7 @@ struct assignment {
   static void solve_rectangular(std::size_t rows, std::size_t cols, std::span<const double> cost,
                                 std::span<const double> free_cost, workspace& w) {
     prepare(rows, cols, w);
+    if (rows == 1 || rows == 2) return solve_two_rows(rows, cols, cost.data(), free_cost.data(), w);
     // v = free_cost is feasible for the padding rows and tight on each, as the free columns'
     // potentials stay: augmentations only lower the potentials of columns they match.
     std::copy(free_cost.begin(), free_cost.begin() + static_cast<std::ptrdiff_t>(cols),
@@ -177,16 +178,86 @@ struct assignment {
   }
 
  private:
+  // Sizes the buffers (they only grow, so a warm workspace allocates and clears nothing it does
+  // not use) and starts from an empty matching with u = 0.
   static void prepare(std::size_t rows, std::size_t cols, workspace& w) {
-    w.u.assign(rows, 0);
-    w.v.resize(cols);
-    w.path_cost.resize(cols);
-    w.row_of.assign(cols, -1);
-    w.col_of.assign(rows, -1);
-    w.path.resize(cols);
-    w.remaining.resize(cols);
-    w.row_seen.resize(rows);
-    w.col_seen.resize(cols);
+    if (w.u.size() < rows) {
+      w.u.resize(rows);
+      w.col_of.resize(rows);
+      w.row_seen.resize(rows);
+    }
+    if (w.v.size() < cols) {
+      w.v.resize(cols);
+      w.path_cost.resize(cols);
+      w.row_of.resize(cols);
+      w.path.resize(cols);
+      w.remaining.resize(cols);
+      w.col_seen.resize(cols);
+    }
+    std::fill(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(rows), 0.0);
+    std::fill(w.col_of.begin(), w.col_of.begin() + static_cast<std::ptrdiff_t>(rows), -1);
+    std::fill(w.row_of.begin(), w.row_of.begin() + static_cast<std::ptrdiff_t>(cols), -1);
+  }
+
+  // solve_rectangular for 1 or 2 rows in closed form. With h_ij = cost(i, j) -
+  // free_cost[j] (what matching row i to column j saves over leaving j free), one row takes its
+  // least h; two rows take theirs if the columns differ, else one of them its second least,
+  // whichever sum is lower (the first row's best at ties). Potentials: v = free_cost, u_i the
+  // matched h, except on a shared best column a, which row r keeps: v_a is lowered by what the
+  // other row loses by its second choice, and u_r raised by as much (feasible because that
+  // loss is at most what r would lose).
+  static void solve_two_rows(std::size_t rows, std::size_t cols, const double* cost,
+                             const double* free_cost, workspace& w) {
+    double* u = w.u.data();
+    double* v = w.v.data();
+    std::copy(free_cost, free_cost + cols, v);
+    struct least {
+      double first, second;
+      std::size_t at, second_at;
+    };
+    const auto best_two = [&](std::size_t i) {
+      const double* row = cost + i * cols;
+      least b{row[0] - v[0], std::numeric_limits<double>::infinity(), 0, 0};
+      for (std::size_t j = 1; j < cols; ++j) {
+        const double h = row[j] - v[j];
+        if (h < b.first) {
+          b.second = b.first;
+          b.second_at = b.at;
+          b.first = h;
+          b.at = j;
+        } else if (h < b.second) {
+          b.second = h;
+          b.second_at = j;
+        }
+      }
+      return b;
+    };
+    const auto match = [&](std::size_t i, std::size_t j) {
+      w.col_of[i] = static_cast<index_t>(j);
+      w.row_of[j] = static_cast<index_t>(i);
+    };
+    const least a = best_two(0);
+    if (rows == 1) {
+      u[0] = a.first;
+      return match(0, a.at);
+    }
+    const least b = best_two(1);
+    if (a.at != b.at) {
+      u[0] = a.first;
+      u[1] = b.first;
+      match(0, a.at);
+      return match(1, b.at);
+    }
+    const bool first_keeps = a.first + b.second <= a.second + b.first;
+    const std::size_t keeper = first_keeps ? 0 : 1;
+    const least& k = first_keeps ? a : b;
+    const least& o = first_keeps ? b : a;
+    const double loss = o.second - o.first;
+    v[k.at] -= loss;
+    u[keeper] = k.first + loss;
+    u[1 - keeper] = o.second;
+    match(keeper, k.at);
+    match(1 - keeper, o.second_at);
   }
 
   // Augments the matching along the cheapest path from the free row `start` to a free column:
