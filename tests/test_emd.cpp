@@ -576,6 +576,14 @@ TEST_CASE("arg_distance with assignment: the structured path equals the generic 
   CHECK_THROWS_AS((void)arg_distance(h, g, arg_ground_distance<>{}, ws), invalid_argument);
   // The workspace still works after the exception.
   CHECK(arg_distance(h, h, arg_ground_distance<>{}, ws).distance == 0);
+  // The structured path's check of its costs, on the bits: what it lets through.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double big = std::numeric_limits<double>::max();
+  for (const double x : {0.0, tiny, 1.0, big})
+    CHECK(detail::finite_non_negative(std::vector<double>{1, x, 2}.data(), 3));
+  for (const double x : {-0.0, -tiny, -1.0, inf, -inf, nan, -nan})
+    CHECK_FALSE(detail::finite_non_negative(std::vector<double>{1, x, 2}.data(), 3));
 }
 
 namespace {

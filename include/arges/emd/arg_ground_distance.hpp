@@ -26,9 +26,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -212,6 +214,19 @@ inline void sqrt_in_place(double* x, std::size_t n) {
   for (; k < n; ++k) x[k] = std::sqrt(x[k]);
 }
 
+// Whether x[0..n) are all finite and >= +0 (-0 counts as negative: arg_assignment then hands
+// the problem to the generic path, which solves it the same). On the bits, a branch-free OR
+// that vectorises where comparisons of doubles do not: the sign bit is set in x, or in x +
+// 2^52 when the exponent is all ones (infinity, NaN).
+inline bool finite_non_negative(const double* x, std::size_t n) {
+  std::uint64_t flags = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto bits = std::bit_cast<std::uint64_t>(x[k]);
+    flags |= bits | (bits + (std::uint64_t{1} << 52));
+  }
+  return (flags >> 63) == 0;
+}
+
 // The costs of arg_assignment: A(D_normal) of protrusion i + 1 of s against j + 1 of l into
 // matched[i * q + j] (p x q), B(D_delete) of l's protrusion j + 1 into deleted[j] (q), A(D_fixed)
 // of the cores into *core; in g, h order as the generic path, which then sees bit-identical
@@ -276,11 +291,7 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   double* deleted = matched + cells;       // q: B(D_delete) of l's protrusion j
   const double& core = deleted[q];         // A(D_fixed) of the cores
   arg_costs(s, l, g_smaller, d, matched, deleted, deleted + q);
-  // Costs >= 0 and finite, else the generic path; & rather than && keeps the loop branch-free.
-  bool valid = true;
-  for (std::size_t k = 0; k <= cells + q; ++k)
-    valid &= (matched[k] >= 0) & (matched[k] < std::numeric_limits<double>::infinity());
-  if (!valid) return false;
+  if (!finite_non_negative(matched, cells + q + 1)) return false;
   assignment::solve_rectangular(p, q, {matched, cells}, {deleted, q}, w);
 
   const double amount = 1.0 / static_cast<double>(n);
