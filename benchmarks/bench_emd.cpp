@@ -86,6 +86,63 @@ void arg_match(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+// The two parts of arg_assignment's time on the same pairs: the costs alone (detail::arg_costs:
+// p q pair costs, q delete costs, the cores') and the p x q assignment alone on costs computed
+// beforehand (assignment::solve_rectangular); the rest of a match is checks and the result.
+struct arg_costs_of {
+  std::size_t p, q;
+  std::vector<double> costs;  // p x q, then q delete costs, then the cores'
+};
+
+std::vector<arg_costs_of> arg_cost_pool(std::size_t nodes, const arg_ground_distance<>& d) {
+  std::vector<arg_costs_of> out;
+  for (const auto& [g, h] : arg_pool(nodes)) {
+    const bool g_smaller = g.node_count() <= h.node_count();
+    const auto& s = g_smaller ? g : h;
+    const auto& l = g_smaller ? h : g;
+    arg_costs_of c{s.node_count() - 1, l.node_count() - 1, {}};
+    c.costs.resize(c.p * c.q + c.q + 1);
+    double* m = c.costs.data();
+    detail::arg_costs(s, l, g_smaller, d, m, m + c.p * c.q, m + c.p * c.q + c.q);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+void arg_part_costs(benchmark::State& state) {
+  const auto pairs = arg_pool(static_cast<std::size_t>(state.range(0)));
+  const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};
+  std::vector<double> buffer(16 * 16 + 17);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [g, h] = pairs[k++ % pairs.size()];
+    const bool g_smaller = g.node_count() <= h.node_count();
+    const auto& s = g_smaller ? g : h;
+    const auto& l = g_smaller ? h : g;
+    const std::size_t cells = (s.node_count() - 1) * (l.node_count() - 1);
+    double* m = buffer.data();
+    detail::arg_costs(s, l, g_smaller, d, m, m + cells, m + cells + l.node_count() - 1);
+    benchmark::DoNotOptimize(m);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+void arg_part_solve(benchmark::State& state) {
+  const auto problems = arg_cost_pool(static_cast<std::size_t>(state.range(0)),
+                                      arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}});
+  assignment::workspace w;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& c = problems[k++ % problems.size()];
+    const std::span<const double> all(c.costs);
+    assignment::solve_rectangular(c.p, c.q, all.first(c.p * c.q), all.subspan(c.p * c.q, c.q), w);
+    benchmark::DoNotOptimize(w.u.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {2, 4, 8, 16, 32, 64}) b->Arg(n);
 }
@@ -97,7 +154,8 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 
 // Names: solver/weights/n for the dense problems, arg_solver/largest node count for ARGs
 // (arg_assignment: the structured path; arg_assignment_padded: the same solver on the padded
-// problem, as arg_lemon and arg_simplex).
+// problem, as arg_lemon and arg_simplex; arg_part_costs and arg_part_solve: the two parts of
+// arg_assignment).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
@@ -117,3 +175,5 @@ BENCHMARK(arg_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_assignment_padded)->Apply(arg_sizes);
 BENCHMARK(arg_simplex)->Apply(arg_sizes);
 BENCHMARK(arg_lemon)->Apply(arg_sizes);
+BENCHMARK(arg_part_costs)->Apply(arg_sizes);
+BENCHMARK(arg_part_solve)->Apply(arg_sizes);

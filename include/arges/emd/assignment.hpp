@@ -37,7 +37,6 @@ struct assignment {
   struct workspace {
     std::vector<double> u, v, path_cost;
     std::vector<index_t> row_of, col_of, path, remaining;  // -1: unmatched
-    std::vector<char> row_seen, col_seen;
   };
 
   /// Whether `p` is an assignment problem: equal sizes, all weights equal.
@@ -87,7 +86,7 @@ struct assignment {
       }
     }
     for (std::size_t start = 0; start < n; ++start)
-      if (col_of[start] < 0 && !augment(start, n, n, cost, w)) return infeasible();
+      if (col_of[start] < 0 && !augment(start, n, cost, w)) return infeasible();
     const double amount = p.a[0];
     r.status = emd_status::optimal;
     for (std::size_t i = 0; i < n; ++i)
@@ -174,7 +173,7 @@ struct assignment {
       w.u[i] = best;
     }
     for (std::size_t start = 0; start < rows; ++start)
-      if (col_of[start] < 0) augment(start, rows, cols, cost.data(), w);
+      if (col_of[start] < 0) augment(start, cols, cost.data(), w);
   }
 
  private:
@@ -184,7 +183,6 @@ struct assignment {
     if (w.u.size() < rows) {
       w.u.resize(rows);
       w.col_of.resize(rows);
-      w.row_seen.resize(rows);
     }
     if (w.v.size() < cols) {
       w.v.resize(cols);
@@ -192,7 +190,6 @@ struct assignment {
       w.row_of.resize(cols);
       w.path.resize(cols);
       w.remaining.resize(cols);
-      w.col_seen.resize(cols);
     }
     std::fill(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(rows), 0.0);
     std::fill(w.col_of.begin(), w.col_of.begin() + static_cast<std::ptrdiff_t>(rows), -1);
@@ -263,9 +260,9 @@ struct assignment {
   // Augments the matching along the cheapest path from the free row `start` to a free column:
   // a Dijkstra on the reduced costs (>= 0 while the potentials are feasible), then the
   // potentials are updated from the path lengths, which keeps them feasible and the matched arcs
-  // tight. False if no free column is in reach (no matching of every row exists).
-  static bool augment(std::size_t start, std::size_t rows, std::size_t cols, const double* cost,
-                      workspace& w) {
+  // tight. False if no free column is in reach (no matching of every row exists). The settled
+  // columns collect at the end of `remaining`, so the update visits only them and their rows.
+  static bool augment(std::size_t start, std::size_t cols, const double* cost, workspace& w) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     double* u = w.u.data();
     double* v = w.v.data();
@@ -274,19 +271,14 @@ struct assignment {
     index_t* col_of = w.col_of.data();
     index_t* path = w.path.data();
     index_t* remaining = w.remaining.data();
-    char* row_seen = w.row_seen.data();
-    char* col_seen = w.col_seen.data();
     std::size_t left = cols;
     for (std::size_t j = 0; j < cols; ++j) {
       remaining[j] = static_cast<index_t>(cols - 1 - j);
       path_cost[j] = inf;
-      col_seen[j] = 0;
     }
-    std::fill(row_seen, row_seen + rows, char{0});
     double settled = 0;  // length of the path to the last settled column
     std::size_t i = start, sink = cols;
     while (sink == cols) {
-      row_seen[i] = 1;
       const double* row = cost + i * cols;
       const double base = settled - u[i];
       std::size_t index = cols;
@@ -308,8 +300,8 @@ struct assignment {
       if (lowest == inf) return false;
       settled = lowest;
       const auto j = static_cast<std::size_t>(remaining[index]);
-      col_seen[j] = 1;
       remaining[index] = remaining[--left];
+      remaining[left] = static_cast<index_t>(j);
       if (row_of[j] < 0)
         sink = j;
       else
@@ -317,10 +309,12 @@ struct assignment {
     }
     // Potentials from the path lengths, then flip the path.
     u[start] += settled;
-    for (std::size_t k = 0; k < rows; ++k)
-      if (row_seen[k] && k != start) u[k] += settled - path_cost[col_of[k]];
-    for (std::size_t k = 0; k < cols; ++k)
-      if (col_seen[k]) v[k] -= settled - path_cost[k];
+    for (std::size_t k = left + 1; k < cols; ++k) {  // remaining[left] is the sink
+      const auto j = static_cast<std::size_t>(remaining[k]);
+      const double gain = settled - path_cost[j];
+      u[row_of[j]] += gain;
+      v[j] -= gain;
+    }
     for (std::size_t j = sink;;) {
       const auto ri = static_cast<std::size_t>(path[j]);
       row_of[j] = static_cast<index_t>(ri);
