@@ -295,12 +295,15 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   assignment::solve_rectangular(p, q, {matched, cells}, {deleted, q}, w);
 
   const double amount = 1.0 / static_cast<double>(n);
-  auto& pot_s = g_smaller ? r.potentials_a : r.potentials_b;
-  auto& pot_l = g_smaller ? r.potentials_b : r.potentials_a;
-  pot_s.assign(n, 0.0);  // the delete nodes' potentials stay 0
-  pot_l.resize(n);
-  std::copy(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(p), pot_s.begin() + 1);
-  std::copy(w.v.begin(), w.v.begin() + static_cast<std::ptrdiff_t>(q), pot_l.begin() + 1);
+  r.potentials_a.resize(n);
+  r.potentials_b.resize(n);
+  double* pot_s = (g_smaller ? r.potentials_a : r.potentials_b).data();
+  double* pot_l = (g_smaller ? r.potentials_b : r.potentials_a).data();
+  // One loop rather than copies and fills: at these sizes the library calls cost more.
+  for (std::size_t k = 0; k < q; ++k) {
+    pot_s[k + 1] = k < p ? w.u[k] : 0.0;  // the delete nodes' potentials are 0
+    pot_l[k + 1] = w.v[k];
+  }
   r.potentials_a[0] = 0;  // the cores' pair is tight whatever the split
   r.potentials_b[0] = core;
   // Flows in the order of g's nodes, as the generic path; the delete nodes in index order.

@@ -105,8 +105,11 @@ struct assignment {
   /// delete nodes), solved in rows augmentations instead of cols.
   static void solve_rectangular(std::size_t rows, std::size_t cols, std::span<const double> cost,
                                 std::span<const double> free_cost, workspace& w) {
+    if (rows == 1 || rows == 2) {
+      reserve(rows, cols, w);
+      return solve_two_rows(rows, cols, cost.data(), free_cost.data(), w);
+    }
     prepare(rows, cols, w);
-    if (rows == 1 || rows == 2) return solve_two_rows(rows, cols, cost.data(), free_cost.data(), w);
     // v = free_cost is feasible for the padding rows and tight on each, as the free columns'
     // potentials stay: augmentations only lower the potentials of columns they match.
     std::copy(free_cost.begin(), free_cost.begin() + static_cast<std::ptrdiff_t>(cols),
@@ -177,9 +180,8 @@ struct assignment {
   }
 
  private:
-  // Sizes the buffers (they only grow, so a warm workspace allocates and clears nothing it does
-  // not use) and starts from an empty matching with u = 0.
-  static void prepare(std::size_t rows, std::size_t cols, workspace& w) {
+  // Sizes the buffers: they only grow, so a warm workspace allocates and clears nothing.
+  static void reserve(std::size_t rows, std::size_t cols, workspace& w) {
     if (w.u.size() < rows) {
       w.u.resize(rows);
       w.col_of.resize(rows);
@@ -191,6 +193,11 @@ struct assignment {
       w.path.resize(cols);
       w.remaining.resize(cols);
     }
+  }
+
+  // reserve, then an empty matching with u = 0.
+  static void prepare(std::size_t rows, std::size_t cols, workspace& w) {
+    reserve(rows, cols, w);
     std::fill(w.u.begin(), w.u.begin() + static_cast<std::ptrdiff_t>(rows), 0.0);
     std::fill(w.col_of.begin(), w.col_of.begin() + static_cast<std::ptrdiff_t>(rows), -1);
     std::fill(w.row_of.begin(), w.row_of.begin() + static_cast<std::ptrdiff_t>(cols), -1);
@@ -207,7 +214,10 @@ struct assignment {
                              const double* free_cost, workspace& w) {
     double* u = w.u.data();
     double* v = w.v.data();
-    std::copy(free_cost, free_cost + cols, v);
+    for (std::size_t j = 0; j < cols; ++j) {  // one loop, not two calls: sizes are tiny here
+      v[j] = free_cost[j];
+      w.row_of[j] = -1;
+    }
     struct least {
       double first, second;
       std::size_t at, second_at;
