@@ -89,8 +89,9 @@ const topology& topology_of(std::int64_t vertices) {
 }
 
 // A fresh topology per iteration, as `make_topology(mesh)` is used: the target's case. Its
-// arrays are freed at the end of each iteration and glibc returns them to the system, so every
-// build also pays for faulting its memory in again.
+// arrays are freed at the end of each iteration and returned to the system, so every build
+// also pays for faulting its memory in again: in huge pages for the arrays of 1 MiB and more
+// (mesh/huge_page_allocator.hpp), in 4 KiB pages below.
 void bm_make_topology(benchmark::State& state) {
   const eigen_mesh& m = mesh_of(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(make_topology(m));

@@ -4,6 +4,7 @@
 
 #include <arges/arges.hpp>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 
@@ -79,6 +80,7 @@ void check_same_topology(const topology& a, const topology& b) {
   CHECK(a.vertex_offsets == b.vertex_offsets);
   CHECK(a.neighbors == b.neighbors);
   CHECK(a.neighbor_edge == b.neighbor_edge);
+  CHECK(a.neighbor_lengths == b.neighbor_lengths);
   CHECK(a.edge_vertices == b.edge_vertices);
   CHECK(a.edge_faces == b.edge_faces);
   CHECK(a.edge_length == b.edge_length);
@@ -117,6 +119,30 @@ TEST_CASE("a topology rebuilt in place equals a fresh one") {
   check_same_topology(t, make_topology(small));
   make_topology(test::icosphere(3), t);  // and larger again
   check_same_topology(t, make_topology(test::icosphere(3)));
+}
+
+TEST_CASE("huge_page_allocator: aligned large arrays that keep their contents") {
+  using alloc = huge_page_allocator<double>;
+  // Sizes around the threshold, and a vector grown by push_back through every size between,
+  // so that each reallocation frees a block of the size it was allocated with.
+  for (const std::size_t bytes : {std::size_t{1} << 12, alloc::threshold - 8, alloc::threshold,
+                                  3 * alloc::huge_page + 8}) {
+    huge_page_vector<double> a(bytes / sizeof(double));
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = static_cast<double>(i);
+    const auto address = reinterpret_cast<std::uintptr_t>(a.data());
+#if defined(__linux__)
+    CHECK((bytes < alloc::threshold || address % alloc::huge_page == 0));
+#endif
+    huge_page_vector<double> b = a;  // a copy, then a move, hold the same values
+    huge_page_vector<double> c = std::move(a);
+    CHECK(b == c);
+    CHECK(c.back() == static_cast<double>(c.size() - 1));
+  }
+  huge_page_vector<index_t> grown;
+  for (index_t i = 0; i < (1 << 20); ++i) grown.push_back(i);
+  bool intact = true;
+  for (index_t i = 0; i < (1 << 20); ++i) intact = intact && grown[static_cast<std::size_t>(i)] == i;
+  CHECK(intact);
 }
 
 TEST_CASE("icosphere area and concave edges") {

@@ -7,7 +7,9 @@
 //   - the edges, each with its two faces, length and signed dihedral angle;
 //   - the dual graph: for face f and k in 0..2, the edge (F[f][k], F[f][k+1]) and the face
 //     across it (min-cut refinement, breadth-first regions);
-//   - face normals and areas, vertex areas, total area and bounding box.
+//   - face areas (normals on demand), vertex areas, total area and bounding box.
+// The arrays are std::vectors whose large blocks are mapped in huge pages
+// (mesh/huge_page_allocator.hpp): page faults were two thirds of a fresh 50k-vertex build.
 //
 // Vertex areas are barycentric: a third of the area of each incident face. They sum exactly to
 // the total area, which is what the protrusion function (eq. 1) integrates against; mixed
@@ -23,6 +25,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "arges/mesh/huge_page_allocator.hpp"
 #include "arges/mesh/triangle_mesh.hpp"
 #include "arges/mesh/validate.hpp"
 
@@ -31,40 +34,42 @@ namespace arges {
 /// Adjacency and measures of a validated closed triangle mesh. Sizes: V vertices, E edges,
 /// F faces; a closed manifold has E = 3F/2.
 struct topology {
-  std::vector<Eigen::Vector3d> positions;      // V
-  std::vector<std::array<index_t, 3>> faces;     // F, counter-clockwise seen from outside
+  huge_page_vector<Eigen::Vector3d> positions;        // V
+  huge_page_vector<std::array<index_t, 3>> faces;     // F, counter-clockwise seen from outside
 
   // Vertex graph, CSR: the neighbours of v are neighbors[vertex_offsets[v] .. [v+1]),
-  // sorted by index_t; neighbor_edge gives the edge of each entry.
-  std::vector<index_t> vertex_offsets;           // V + 1
-  std::vector<index_t> neighbors;                // 2E
-  std::vector<index_t> neighbor_edge;            // 2E
+  // sorted by index_t; neighbor_edge gives the edge of each entry and neighbor_lengths its
+  // length (the edge length again, in the order Dijkstra reads it: 13% of a segmentation).
+  huge_page_vector<index_t> vertex_offsets;           // V + 1
+  huge_page_vector<index_t> neighbors;                // 2E
+  huge_page_vector<index_t> neighbor_edge;            // 2E
+  huge_page_vector<double> neighbor_lengths;          // 2E
 
   // Edges, numbered in order of (smaller vertex, larger vertex).
-  std::vector<std::array<index_t, 2>> edge_vertices;  // E, first < second
-  std::vector<std::array<index_t, 2>> edge_faces;     // E, the two faces
-  std::vector<double> edge_length;                  // E
+  huge_page_vector<std::array<index_t, 2>> edge_vertices;  // E, first < second
+  huge_page_vector<std::array<index_t, 2>> edge_faces;     // E, the two faces
+  huge_page_vector<double> edge_length;                    // E
   /// E, the angle between the two face normals in [0, pi], positive where the edge is convex,
   /// negative where it is concave (a valley). Katz-Tal capacities use it (section 3.1.4).
-  std::vector<double> edge_dihedral;
+  huge_page_vector<double> edge_dihedral;
 
   // Dual graph: face_edges[f][k] is the edge (faces[f][k], faces[f][(k+1)%3]) and
   // face_neighbors[f][k] the face across it.
-  std::vector<std::array<index_t, 3>> face_edges;      // F
-  std::vector<std::array<index_t, 3>> face_neighbors;  // F
+  huge_page_vector<std::array<index_t, 3>> face_edges;      // F
+  huge_page_vector<std::array<index_t, 3>> face_neighbors;  // F
 
-  std::vector<double> face_areas;             // F
-  std::vector<double> vertex_areas;           // V, barycentric
-  double area = 0;                            // total surface area
+  huge_page_vector<double> face_areas;    // F
+  huge_page_vector<double> vertex_areas;  // V, barycentric
+  double area = 0;                        // total surface area
   double mean_edge_length = 0;
   Eigen::AlignedBox3d bounding_box;
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t face_count() const { return faces.size(); }
   std::size_t edge_count() const { return edge_vertices.size(); }
-  /// Unit normal of face f, pointing outside. Computed, not stored: at 50k vertices the 2.4 MB
-  /// of stored normals cost more to fault in, fresh, than their few uses cost to recompute
-  /// (bench_mesh.cpp).
+  /// Unit normal of face f, pointing outside. Computed, not stored: its only users are the
+  /// dihedral angles and the pictures, and 2.4 MB less at 50k vertices is 2.4 MB less to fault
+  /// in.
   Eigen::Vector3d face_normal(index_t f) const {
     const auto& q = faces[static_cast<std::size_t>(f)];
     const Eigen::Vector3d n =
@@ -72,7 +77,7 @@ struct topology {
     return n / n.norm();
   }
   /// Length of the edge of CSR entry `slot` (an entry of `neighbors`).
-  double neighbor_length(index_t slot) const { return edge_length[neighbor_edge[slot]]; }
+  double neighbor_length(index_t slot) const { return neighbor_lengths[slot]; }
 
   /// Area-weighted centroid of the surface.
   Eigen::Vector3d centroid() const {
@@ -100,9 +105,10 @@ inline double signed_dihedral(const Eigen::Vector3d& n0, const Eigen::Vector3d& 
 /// Builds the topology of `mesh` into `out` after validating it (throws `invalid_mesh`; `out`
 /// is then left valid but unspecified). `out`'s arrays are cleared, not freed: for a caller that
 /// builds many topologies in a loop (the retrieval index), reusing one `topology` keeps its
-/// memory instead of having the allocator return it to the system and fault it in again
-/// (four fifths of a fresh 50k-vertex build on the project's machine, bench_mesh.cpp). The
-/// result is identical to `make_topology(mesh)`.
+/// memory instead of having the allocator return it to the system and fault it in again (even
+/// in huge pages, a fifth of a fresh 50k-vertex build on the project's machine, and in small
+/// pages, below 1 MiB an array, about half of a 10k-vertex one: bench_mesh.cpp). The result is
+/// identical to `make_topology(mesh)`.
 /// Cost: O(V + F) with a bucket sort of the half-edges by their smaller vertex. No scratch but
 /// F bytes and a stack for the component check: the CSR arrays serve as the sort buffers.
 template <triangle_mesh M>
@@ -232,6 +238,7 @@ void make_topology(const M& mesh, topology& t) {
   for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
   t.neighbors.resize(2 * ne);
   t.neighbor_edge.resize(2 * ne);
+  t.neighbor_lengths.resize(2 * ne);
   // Edges are ordered by (a, b) with a < b: visiting them in order fills every row sorted for
   // its larger neighbours; the smaller ones come first because edge (c, v) with c < v precedes
   // every edge (v, w). offsets[v] serves as row v's cursor and ends at the start of row v + 1.
@@ -241,6 +248,7 @@ void make_topology(const M& mesh, topology& t) {
       const index_t slot = offsets[from]++;
       t.neighbors[slot] = to;
       t.neighbor_edge[slot] = static_cast<index_t>(e);
+      t.neighbor_lengths[slot] = t.edge_length[e];
     }
   }
   std::copy_backward(offsets.begin(), offsets.end() - 1, offsets.end());

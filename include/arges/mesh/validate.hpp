@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,7 @@ inline void check_counts(std::size_t nv, std::size_t nf) {
     throw invalid_mesh(mesh_defect::index_out_of_range, "mesh too large for 32-bit indices");
 }
 
-inline void check_positions(const std::vector<Eigen::Vector3d>& positions) {
+inline void check_positions(std::span<const Eigen::Vector3d> positions) {
   for (std::size_t v = 0; v < positions.size(); ++v)
     if (!positions[v].allFinite())
       throw invalid_mesh(mesh_defect::non_finite_coordinate,
@@ -97,15 +98,15 @@ inline bool same_vertices(const std::array<index_t, 3>& a, const std::array<inde
 }
 
 [[noreturn]] inline void duplicated(index_t f, index_t g,
-                                    const std::vector<std::array<index_t, 3>>& fs) {
+                                    std::span<const std::array<index_t, 3>> fs) {
   throw invalid_mesh(mesh_defect::duplicated_face, "duplicated face: " + face_text(f, fs[f]) +
                                                        " and " + face_text(g, fs[g]) +
                                                        " have the same vertices");
 }
 
 [[noreturn]] inline void non_manifold_edge(const std::array<index_t, 2>& e,
-                                           const std::vector<index_t>& on_edge,
-                                           const std::vector<std::array<index_t, 3>>& fs) {
+                                           std::span<const index_t> on_edge,
+                                           std::span<const std::array<index_t, 3>> fs) {
   for (std::size_t i = 0; i < on_edge.size(); ++i)
     for (std::size_t j = i + 1; j < on_edge.size(); ++j)
       if (same_vertices(fs[on_edge[i]], fs[on_edge[j]])) duplicated(on_edge[i], on_edge[j], fs);
@@ -117,7 +118,7 @@ inline bool same_vertices(const std::array<index_t, 3>& a, const std::array<inde
 }
 
 [[noreturn]] inline void same_direction(const std::array<index_t, 2>& e, index_t f, index_t g,
-                                        const std::vector<std::array<index_t, 3>>& fs) {
+                                        std::span<const std::array<index_t, 3>> fs) {
   if (same_vertices(fs[f], fs[g])) duplicated(f, g, fs);
   throw invalid_mesh(mesh_defect::inconsistent_orientation,
                      "inconsistent orientation: " + face_text(f, fs[f]) + " and " +
@@ -136,10 +137,10 @@ inline bool same_vertices(const std::array<index_t, 3>& a, const std::array<inde
 // (a closed "pillow"), a vertex with no face, a vertex whose faces form several fans, and
 // several connected components.
 inline void check_fans_components_and_duplicates(
-    const std::vector<std::array<index_t, 3>>& faces,
-    const std::vector<std::array<index_t, 3>>& face_neighbors,
-    const std::vector<index_t>& vertex_offsets, const std::vector<index_t>& neighbor_edge,
-    const std::vector<std::array<index_t, 2>>& edge_faces) {
+    std::span<const std::array<index_t, 3>> faces,
+    std::span<const std::array<index_t, 3>> face_neighbors,
+    std::span<const index_t> vertex_offsets, std::span<const index_t> neighbor_edge,
+    std::span<const std::array<index_t, 2>> edge_faces) {
   const std::size_t nf = faces.size();
   // Face g across side k of f shares that side's two vertices: the same three vertices iff
   // it also holds the corner of f opposite the side.
