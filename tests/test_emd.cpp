@@ -257,8 +257,8 @@ double brute_force_rectangular(std::size_t rows, std::size_t cols, const std::ve
 }  // namespace
 
 TEST_CASE("rectangular assignment with free prices: brute force and the dual certificate") {
-  // Rows 1 and 2 take the closed form, 3 to 5 the augmentations; small integer costs make ties,
-  // negative ones are allowed.
+  // Rows 1 and 2 take the closed form, 0 and 3 to 5 the square problem with implicit padding
+  // rows; small integer costs make ties, negative ones are allowed.
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> u01(0, 1);
   std::uniform_int_distribution<int> small(-1, 3);
@@ -299,7 +299,7 @@ TEST_CASE("rectangular assignment with free prices: brute force and the dual cer
             if (w.col_of[i] == static_cast<index_t>(j))
               CHECK(std::abs(w.u[i] + w.v[j] - c[i * cols + j]) <= 1e-12);
           }
-        for (std::size_t j = 0; j < cols; ++j) {
+        for (std::size_t j = 0; j < cols && rows < cols; ++j) {  // the padding rows' constraints
           CHECK(w.v[j] <= f[j] + 1e-12);
           if (w.row_of[j] < 0) CHECK(std::abs(w.v[j] - f[j]) <= 1e-12);
         }

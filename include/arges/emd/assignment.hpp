@@ -85,8 +85,9 @@ struct assignment {
         row_of[j] = static_cast<index_t>(bi);
       }
     }
+    const rows_of rows_at{cost, nullptr, n, n};
     for (std::size_t start = 0; start < n; ++start)
-      if (col_of[start] < 0 && !augment(start, n, cost, w)) return infeasible();
+      if (col_of[start] < 0 && !augment(start, n, rows_at, w)) return infeasible();
     const double amount = p.a[0];
     r.status = emd_status::optimal;
     for (std::size_t i = 0; i < n; ++i)
@@ -99,39 +100,64 @@ struct assignment {
   /// rows to its own column, column j either taken by one row i at `cost`(i, j) (rows x cols,
   /// row-major) or left free at `free_cost`[j] (size cols), at the least total. All finite, any
   /// sign: always feasible. Afterwards `w` holds the matching (col_of, row_of) and optimal
-  /// potentials of this problem: u_i + v_j <= cost(i, j) with equality on the matching, and
-  /// v_j <= free_cost[j] with equality at the free columns. It is the square assignment padded
-  /// with cols - rows identical rows of costs `free_cost` and potentials 0 (arg_distance's
-  /// delete nodes), solved in rows augmentations instead of cols.
+  /// potentials of this problem: u_i + v_j <= cost(i, j) with equality on the matching and, if
+  /// rows < cols, v_j <= free_cost[j] with equality at the free columns (to rounding). It is the
+  /// square assignment padded with cols - rows identical rows of costs `free_cost` (arg_distance's
+  /// delete nodes), solved as such with the padding rows implicit; their potentials, equal at
+  /// any optimum, are then shifted to 0.
   static void solve_rectangular(std::size_t rows, std::size_t cols, std::span<const double> cost,
                                 std::span<const double> free_cost, workspace& w) {
     if (rows == 1 || rows == 2) {
       reserve(rows, cols, w);
       return solve_two_rows(rows, cols, cost.data(), free_cost.data(), w);
     }
-    prepare(rows, cols, w);
-    // v = free_cost is feasible for the padding rows and tight on each, as the free columns'
-    // potentials stay: augmentations only lower the potentials of columns they match.
-    std::copy(free_cost.begin(), free_cost.begin() + static_cast<std::ptrdiff_t>(cols),
-              w.v.begin());
-    // Augmenting row reduction (Jonker and Volgenant 1987): a free row takes the column of its
-    // least reduced cost u1 and, if its second least u2 is higher, lowers that column's potential
-    // by u2 - u1, evicting the column's row, which is served again. Assigned rows stay at their
-    // least reduced cost (feasible potentials with u = that cost), and only matched columns have
-    // their potentials lowered, so free ones keep v = free_cost. Bounded at 2 rows steps, past
-    // which evicted rows are left to the augmentations: with delete prices every row wants the
-    // same few columns, and Jonker and Volgenant's bound (rows * cols) lets that price war run
-    // slower than the augmentations it saves (bench_emd, arg_assignment/13).
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const std::size_t n = cols;  // rows real rows, then n - rows padding rows
+    prepare(n, cols, w);
+    double* u = w.u.data();
     double* v = w.v.data();
     index_t* row_of = w.row_of.data();
     index_t* col_of = w.col_of.data();
+    const rows_of rows_at{cost.data(), free_cost.data(), rows, cols};
+    // Column reduction (Jonker and Volgenant 1987): v_j = least cost of column j, the padding
+    // rows' included, and the column goes to that row if it is free (to the next free padding
+    // row for a padding minimum). With u = 0 the potentials are feasible and the matching tight.
+    // Starting instead from v = free_cost, every row wants the columns dearest to delete, and
+    // the price war that follows made the solve twice as slow (bench_emd, arg_part_solve).
+    std::size_t next_padding = rows;
+    for (std::size_t j = 0; j < cols; ++j) {
+      double best = inf;
+      std::size_t bi = n;
+      for (std::size_t i = 0; i < rows; ++i)
+        if (cost[i * cols + j] < best) {
+          best = cost[i * cols + j];
+          bi = i;
+        }
+      if (rows < n && free_cost[j] < best) {
+        best = free_cost[j];
+        bi = next_padding;  // n once every padding row is taken
+      }
+      v[j] = best;
+      if (bi < n && col_of[bi] < 0) {
+        col_of[bi] = static_cast<index_t>(j);
+        row_of[j] = static_cast<index_t>(bi);
+        next_padding += bi >= rows;
+      }
+    }
+    // Augmenting row reduction (Jonker and Volgenant 1987): a free row takes the column of its
+    // least reduced cost u1 and, if its second least u2 is higher, lowers that column's potential
+    // by u2 - u1, evicting the column's row, which is served again. Assigned rows stay at their
+    // least reduced cost (feasible potentials with u = that cost). Bounded at 2 n steps, past
+    // which evicted rows are left to the augmentations.
     index_t* queue = w.path.data();  // free rows; path is scratch until augment
-    for (std::size_t i = 0; i < rows; ++i) queue[i] = static_cast<index_t>(i);
+    std::size_t free_rows = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (col_of[i] < 0) queue[free_rows++] = static_cast<index_t>(i);
     std::size_t current = 0, steps = 0;
-    while (cols >= 2 && current < rows) {  // one column: the row reduction below assigns nothing
+    while (cols >= 2 && current < free_rows) {  // one column: nothing to reduce
       const auto i = static_cast<std::size_t>(queue[current++]);
-      const double* row = cost.data() + i * cols;
-      double u1 = row[0] - v[0], u2 = std::numeric_limits<double>::infinity();
+      const double* row = rows_at(i);
+      double u1 = row[0] - v[0], u2 = inf;
       std::size_t j1 = 0, j2 = cols;
       for (std::size_t j = 1; j < cols; ++j) {
         const double h = row[j] - v[j];
@@ -150,7 +176,7 @@ struct assignment {
       index_t evicted = row_of[j1];
       const double lowered = v[j1] - (u2 - u1);
       const bool lowers = lowered < v[j1];
-      if (++steps < 2 * rows) {
+      if (++steps < 2 * n) {
         if (lowers)
           v[j1] = lowered;
         else if (evicted >= 0) {
@@ -164,22 +190,41 @@ struct assignment {
       row_of[j1] = static_cast<index_t>(i);
     }
     // u from the reduced costs: assigned rows at their column, free rows at their least.
-    for (std::size_t i = 0; i < rows; ++i) {
-      const double* row = cost.data() + i * cols;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* row = rows_at(i);
       if (col_of[i] >= 0) {
         const auto j = static_cast<std::size_t>(col_of[i]);
-        w.u[i] = row[j] - v[j];
+        u[i] = row[j] - v[j];
         continue;
       }
       double best = row[0] - v[0];
       for (std::size_t j = 1; j < cols; ++j) best = std::min(best, row[j] - v[j]);
-      w.u[i] = best;
+      u[i] = best;
     }
-    for (std::size_t start = 0; start < rows; ++start)
-      if (col_of[start] < 0) augment(start, cols, cost.data(), w);
+    for (std::size_t start = 0; start < n; ++start)
+      if (col_of[start] < 0) augment(start, cols, rows_at, w);
+    // The padding rows' potential to 0: the same shift down for the rows, up for the columns.
+    // Columns of padding rows are the free ones.
+    if (rows == n) return;
+    const double shift = u[rows];
+    for (std::size_t i = 0; i < rows; ++i) u[i] -= shift;
+    for (std::size_t j = 0; j < cols; ++j) {
+      v[j] += shift;
+      if (static_cast<std::size_t>(row_of[j]) >= rows) row_of[j] = -1;
+    }
   }
 
  private:
+  // Row i of the cost matrix: real rows from `cost`, rows from `rows` on (padding) `free_cost`.
+  struct rows_of {
+    const double* cost;
+    const double* free_cost;
+    std::size_t rows, cols;
+    const double* operator()(std::size_t i) const {
+      return i < rows ? cost + i * cols : free_cost;
+    }
+  };
+
   // Sizes the buffers: they only grow, so a warm workspace allocates and clears nothing.
   static void reserve(std::size_t rows, std::size_t cols, workspace& w) {
     if (w.u.size() < rows) {
@@ -272,7 +317,7 @@ struct assignment {
   // potentials are updated from the path lengths, which keeps them feasible and the matched arcs
   // tight. False if no free column is in reach (no matching of every row exists). The settled
   // columns collect at the end of `remaining`, so the update visits only them and their rows.
-  static bool augment(std::size_t start, std::size_t cols, const double* cost, workspace& w) {
+  static bool augment(std::size_t start, std::size_t cols, const rows_of& rows_at, workspace& w) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     double* u = w.u.data();
     double* v = w.v.data();
@@ -289,7 +334,7 @@ struct assignment {
     double settled = 0;  // length of the path to the last settled column
     std::size_t i = start, sink = cols;
     while (sink == cols) {
-      const double* row = cost + i * cols;
+      const double* row = rows_at(i);
       const double base = settled - u[i];
       std::size_t index = cols;
       double lowest = inf;
