@@ -9,9 +9,11 @@
 // linear_sum_assignment). O(n^3) worst case, no allocation once the workspace is warm.
 // Infinite costs are arcs no path uses: a row that reaches no free column, or a column with no
 // allowed arc, proves the problem infeasible. The potentials are an optimal dual solution.
-// `solve_rectangular` is the same augmentation on a rows x cols problem (rows <= cols, each row
-// to its own column, a price for each column left free), started from a row reduction instead,
-// and in closed form for one or two rows: arg_distance's structured path.
+// `solve_rectangular` solves a rows x cols problem (rows <= cols, each row to its own column, a
+// price for each column left free) as the square problem with cols - rows implicit rows of those
+// prices, adding the augmenting row reduction of Jonker and Volgenant between the column
+// reduction and the augmentations, and in closed form for one or two rows: arg_distance's
+// structured path.
 #pragma once
 
 #include <algorithm>
