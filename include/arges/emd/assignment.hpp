@@ -126,20 +126,27 @@ struct assignment {
     // row for a padding minimum). With u = 0 the potentials are feasible and the matching tight.
     // Starting instead from v = free_cost, every row wants the columns dearest to delete, and
     // the price war that follows made the solve twice as slow (bench_emd, arg_part_solve).
+    // The minima row by row, with selects: contiguous, and no branch on which row wins.
+    index_t* least_row = w.remaining.data();  // scratch until augment
+    for (std::size_t j = 0; j < cols; ++j) {
+      v[j] = inf;
+      least_row[j] = static_cast<index_t>(n);
+    }
+    for (std::size_t i = 0; i < rows; ++i) {
+      const double* row = cost.data() + i * cols;
+      for (std::size_t j = 0; j < cols; ++j) {
+        const bool less = row[j] < v[j];  // ties keep the first row
+        v[j] = less ? row[j] : v[j];
+        least_row[j] = less ? static_cast<index_t>(i) : least_row[j];
+      }
+    }
     std::size_t next_padding = rows;
     for (std::size_t j = 0; j < cols; ++j) {
-      double best = inf;
-      std::size_t bi = n;
-      for (std::size_t i = 0; i < rows; ++i)
-        if (cost[i * cols + j] < best) {
-          best = cost[i * cols + j];
-          bi = i;
-        }
-      if (rows < n && free_cost[j] < best) {
-        best = free_cost[j];
+      auto bi = static_cast<std::size_t>(least_row[j]);
+      if (rows < n && free_cost[j] < v[j]) {
+        v[j] = free_cost[j];
         bi = next_padding;  // n once every padding row is taken
       }
-      v[j] = best;
       if (bi < n && col_of[bi] < 0) {
         col_of[bi] = static_cast<index_t>(j);
         row_of[j] = static_cast<index_t>(bi);
