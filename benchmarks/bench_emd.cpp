@@ -4,6 +4,7 @@
 // Each benchmark cycles through a pool of instances with one reused workspace.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <arges/emd/arg_ground_distance.hpp>
 #include <arges/emd/emd.hpp>
 #include <random>
@@ -148,6 +149,11 @@ void sizes(benchmark::internal::Benchmark* b) {
 }
 void arg_sizes(benchmark::internal::Benchmark* b) {
   for (int n : {3, 5, 7, 9, 11, 13}) b->Arg(n);  // 1 core + 2 .. 12 protrusions
+  // With repetitions, the least time too: on a machine shared with other work the median of a
+  // few repetitions moves by tens of percent, the minimum much less.
+  b->ComputeStatistics("min", [](const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+  });
 }
 
 }  // namespace
