@@ -295,8 +295,10 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   assignment::solve_rectangular(p, q, {matched, cells}, {deleted, q}, w);
 
   const double amount = 1.0 / static_cast<double>(n);
-  r.potentials_a.resize(n);
-  r.potentials_b.resize(n);
+  // resize only on a change of size: the call is not inlined, the comparison is.
+  if (r.potentials_a.size() != n) r.potentials_a.resize(n);
+  if (r.potentials_b.size() != n) r.potentials_b.resize(n);
+  if (r.flows.size() != n) r.flows.resize(n);
   double* pot_s = (g_smaller ? r.potentials_a : r.potentials_b).data();
   double* pot_l = (g_smaller ? r.potentials_b : r.potentials_a).data();
   // One loop rather than copies and fills: at these sizes the library calls cost more.
@@ -307,7 +309,6 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
   r.potentials_a[0] = 0;  // the cores' pair is tight whatever the split
   r.potentials_b[0] = core;
   // Flows in the order of g's nodes, as the generic path; the delete nodes in index order.
-  r.flows.resize(n);
   flow* out = r.flows.data();
   *out++ = {0, 0, amount};
   r.total_cost = amount * core;
