@@ -80,7 +80,6 @@ void check_same_topology(const topology& a, const topology& b) {
   CHECK(a.vertex_offsets == b.vertex_offsets);
   CHECK(a.neighbors == b.neighbors);
   CHECK(a.neighbor_edge == b.neighbor_edge);
-  CHECK(a.neighbor_lengths == b.neighbor_lengths);
   CHECK(a.edge_vertices == b.edge_vertices);
   CHECK(a.edge_faces == b.edge_faces);
   CHECK(a.edge_length == b.edge_length);

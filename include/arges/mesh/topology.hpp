@@ -38,12 +38,12 @@ struct topology {
   huge_page_vector<std::array<index_t, 3>> faces;     // F, counter-clockwise seen from outside
 
   // Vertex graph, CSR: the neighbours of v are neighbors[vertex_offsets[v] .. [v+1]),
-  // sorted by index_t; neighbor_edge gives the edge of each entry and neighbor_lengths its
-  // length (the edge length again, in the order Dijkstra reads it: 13% of a segmentation).
+  // sorted by index_t; neighbor_edge gives the edge of each entry and neighbor_length(slot)
+  // its length. A stored copy of the lengths in CSR order made no measurable difference to
+  // Dijkstra or to a whole segmentation (bench_mesh, bench_cgal_segmentation).
   huge_page_vector<index_t> vertex_offsets;           // V + 1
   huge_page_vector<index_t> neighbors;                // 2E
   huge_page_vector<index_t> neighbor_edge;            // 2E
-  huge_page_vector<double> neighbor_lengths;          // 2E
 
   // Edges, numbered in order of (smaller vertex, larger vertex).
   huge_page_vector<std::array<index_t, 2>> edge_vertices;  // E, first < second
@@ -77,7 +77,7 @@ struct topology {
     return n / n.norm();
   }
   /// Length of the edge of CSR entry `slot` (an entry of `neighbors`).
-  double neighbor_length(index_t slot) const { return neighbor_lengths[slot]; }
+  double neighbor_length(index_t slot) const { return edge_length[neighbor_edge[slot]]; }
 
   /// Area-weighted centroid of the surface.
   Eigen::Vector3d centroid() const {
@@ -238,7 +238,6 @@ void make_topology(const M& mesh, topology& t) {
   for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
   t.neighbors.resize(2 * ne);
   t.neighbor_edge.resize(2 * ne);
-  t.neighbor_lengths.resize(2 * ne);
   // Edges are ordered by (a, b) with a < b: visiting them in order fills every row sorted for
   // its larger neighbours; the smaller ones come first because edge (c, v) with c < v precedes
   // every edge (v, w). offsets[v] serves as row v's cursor and ends at the start of row v + 1.
@@ -248,7 +247,6 @@ void make_topology(const M& mesh, topology& t) {
       const index_t slot = offsets[from]++;
       t.neighbors[slot] = to;
       t.neighbor_edge[slot] = static_cast<index_t>(e);
-      t.neighbor_lengths[slot] = t.edge_length[e];
     }
   }
   std::copy_backward(offsets.begin(), offsets.end() - 1, offsets.end());
