@@ -45,6 +45,17 @@ grep -q '^Selected *CRSP global *3 ' both.txt || fail "eval --classes: $(cat bot
 grep -q 'limbs2' both.txt && fail "eval --classes kept another class: $(cat both.txt)"
 [[ $(grep -c '<polyline' both.svg) -eq 2 ]] || fail "eval --pr: not one curve per database"
 
+# A database of other segmentation options: recorded, resumed without them, read back by
+# eval, and refused with yet other options.
+"$arges" index labels.tsv -o g4.arges --group-factor 0.4 >g4.txt 2>&1 || fail "index --group-factor: $(cat g4.txt)"
+"$arges" index labels.tsv -o g4.arges >g4again.txt 2>&1 || fail "resume without the options: $(cat g4again.txt)"
+grep -q "0 indexed" g4again.txt || fail "resume recomputed: $(cat g4again.txt)"
+"$arges" eval g4.arges >g4eval.txt 2>&1 || fail "eval of a DB with other options: $(cat g4eval.txt)"
+"$arges" index labels.tsv -o g4.arges --group-factor 0.3 >g3.txt 2>&1 &&
+  fail "index accepted other segmentation options for an existing database"
+grep -q "group_factor=0.40000000000000002" g3.txt || fail "index: $(cat g3.txt)"
+"$arges" seg-eval --help | grep -q -- "--method paper|sdf" || fail "seg-eval --help"
+
 printf 'OFF\n100 4 0\n0 0 0\n1 0 0\n' >broken.off
 if "$arges" segment broken.off 2>err.txt >/dev/null; then fail "a truncated file was accepted"; fi
 grep -q "broken.off" err.txt || fail "the error does not name the file: $(cat err.txt)"

@@ -140,8 +140,29 @@ TEST_CASE("sdf: min_area_fraction merges the small segments into neighbours, not
       for (std::size_t f = 0; f < t.face_count(); ++f) kept += cgal.labels[f] == p.label;
       CHECK(s.parts[static_cast<std::size_t>(to)].faces >= kept);
     }
-  CHECK(merging.parameters().find("min_area_fraction=") != std::string::npos);
-  CHECK(sdf_segmenter{}.parameters().find("min_area_fraction") == std::string::npos);
+  // The merge is recorded, and rebuilt from the record.
+  CHECK(merging.parameters() != sdf_segmenter{}.parameters());
+  CHECK(sdf_segmenter::from_parameters(merging.parameters()).opt.min_area_fraction ==
+        merging.opt.min_area_fraction);
+}
+
+TEST_CASE("sdf: rebuilt from its recorded parameters") {
+  sdf_segmenter a;
+  a.opt.clusters = 7;
+  a.opt.smoothing_lambda = 0.3;
+  a.opt.cone_angle = 1.0 / 3.0;  // 17 digits read back to the same double
+  a.opt.rays = 11;
+  a.opt.min_area_fraction = 0.01;
+  const sdf_segmenter b = sdf_segmenter::from_parameters(a.parameters());
+  CHECK(b.parameters() == a.parameters());
+  CHECK(b.opt.cone_angle == a.opt.cone_angle);
+  CHECK(b.opt.clusters == 7);
+  CHECK(sdf_segmenter::from_parameters("").parameters() == sdf_segmenter{}.parameters());
+  CHECK_THROWS_AS(sdf_segmenter::from_parameters("clusters=5 colour=red"), arges::invalid_argument);
+  CHECK_THROWS_AS(sdf_segmenter::from_parameters("clusters=five"), arges::invalid_argument);
+  CHECK_THROWS_AS(sdf_segmenter::from_parameters("clusters=5 clusters=6"),
+                  arges::invalid_argument);
+  CHECK_THROWS_AS(sdf_segmenter::from_parameters("clusters"), arges::invalid_argument);
 }
 
 TEST_CASE("sdf: bad options are rejected") {

@@ -86,6 +86,34 @@ TEST_CASE("segmentation is identical on repeated runs and at any thread count") 
   }
 }
 
+TEST_CASE("the paper's segmenter is rebuilt from its recorded parameters") {
+  segmenter<> a;
+  a.protrusion.opt.base_vertices = 96;
+  a.salient.opt.group_factor = 0.3;
+  a.salient.opt.linkage = salient::grouping::representative;
+  a.core.opt.path_fraction = 0.2;
+  a.boundary.opt.delta = 1.0 / 3.0;
+  a.boundary.opt.steps = 7;
+  a.boundary.opt.keep_without_jump = true;
+  a.refine.opt.band_high = 1.2;
+  a.refine.opt.length_weighted = true;
+  const std::string text = a.parameters();
+  CHECK(text.rfind("pf=sampled B=96 ", 0) == 0);
+  const segmenter<> b = segmenter<>::from_parameters(text);
+  CHECK(b.parameters() == text);
+  CHECK(b.boundary.opt.delta == a.boundary.opt.delta);
+  CHECK(b.salient.opt.linkage == salient::grouping::representative);
+  CHECK(b.refine.opt.length_weighted);
+  // Absent keys keep the paper's values; foreign keys, bad values and another pf are errors.
+  CHECK(segmenter<>::from_parameters("").parameters() == segmenter<>{}.parameters());
+  CHECK_THROWS_AS(segmenter<>::from_parameters(text + " clusters=5"), arges::invalid_argument);
+  CHECK_THROWS_AS(segmenter<>::from_parameters("grouping=nearest"), arges::invalid_argument);
+  CHECK_THROWS_AS(segmenter<>::from_parameters("steps=1.5"), arges::invalid_argument);
+  CHECK_THROWS_AS(segmenter<>::from_parameters("pf=exact"), arges::invalid_argument);
+  CHECK(segmenter<protrusion::exact>::from_parameters("pf=exact").parameters().rfind(
+            "pf=exact radius_area_factor=", 0) == 0);
+}
+
 TEST_CASE("a sphere and an ellipsoid give a core only") {
   eigen_mesh ellipsoid = test::icosphere(4);
   ellipsoid.V.col(0) *= 2.0;

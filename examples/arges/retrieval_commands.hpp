@@ -41,6 +41,7 @@
 #include "arges/graph/crsp.hpp"
 #include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
+#include "segmentation_choice.hpp"
 
 namespace arges::tool {
 
@@ -50,6 +51,7 @@ using cli::duration;
 using cli::json_string;
 using cli::progress_bar;
 using cli::usage_error;
+using cli::with_recorded_segmentation;
 
 inline std::size_t positive(const std::string& option, const std::string& text) {
   std::size_t used = 0;
@@ -78,31 +80,12 @@ int with_policy(const std::string& name, F&& f) {
   throw usage_error("unknown attribute set \"" + name + "\" (mpeg7 or crsp)");
 }
 
-// The SDF segmenter of a database's recorded parameters: the one option `index` sets
-// (--min-part-area); the others are CGAL's defaults, which loading checks.
-inline sdf_segmenter sdf_of(const std::string& parameters) {
-  sdf_segmenter s;
-  const std::string key = "min_area_fraction=";
-  if (const auto at = parameters.find(key); at != std::string::npos)
-    s.opt.min_area_fraction = std::stod(parameters.substr(at + key.size()));
-  return s;
-}
-
-// Calls f with the segmentation policy named `name`, of the recorded `parameters`.
-template <class F>
-int with_segmentation(const std::string& name, const std::string& parameters, F&& f) {
-  if (name == segmenter<>::name) return f(segmenter<>{});
-  if (name == sdf_segmenter::name) return f(sdf_of(parameters));
-  if (name == whole_object::name) return f(whole_object{});
-  throw usage_error("unknown segmentation \"" + name + "\" (paper, sdf or whole)");
-}
-
 // Calls f with the attribute and segmentation policies a database file was built with.
 template <class F>
 int with_policies(const database_header& h, F&& f) {
   return with_policy(h.policy_name, [&]<class P>(P policy) {
-    return with_segmentation(h.segmentation_name, h.segmentation_parameters,
-                             [&]<class S>(S segmentation) {
+    return with_recorded_segmentation(h.segmentation_name, h.segmentation_parameters,
+                                      [&]<class S>(S segmentation) {
       return f(std::move(policy), std::move(segmentation));
     });
   });
@@ -116,7 +99,9 @@ inline std::string method_name(const database_header& h) {
   if (h.segmentation_name == whole_object::name) return a + " global";
   if (h.segmentation_name == sdf_segmenter::name)
     return "EMD-" + a + "/SDF" +
-           (sdf_of(h.segmentation_parameters).opt.min_area_fraction > 0 ? " merged" : "");
+           (sdf_segmenter::from_parameters(h.segmentation_parameters).opt.min_area_fraction > 0
+                ? " merged"
+                : "");
   return "EMD-" + a;
 }
 
@@ -229,14 +214,14 @@ inline topology read_input(const std::filesystem::path& path, bool strict) {
 
 inline constexpr const char* index_usage =
     "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole] "
-    "[--min-part-area X] [--threads N] [--shard I/N] [--save-every N] [--strict]";
+    "[segmentation options] [--threads N] [--shard I/N] [--save-every N] [--strict]";
 
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
       "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole]\n"
-      "                   [--min-part-area X] [--threads N] [--shard I/N] [--save-every N]\n"
-      "                   [--strict]\n"
+      "                   [segmentation options] [--threads N] [--shard I/N]\n"
+      "                   [--save-every N] [--strict]\n"
       "\n"
       "Segments every mesh listed in LABELS, builds its attributed relational graph and stores\n"
       "it with its class in the database file DB.\n"
@@ -249,8 +234,9 @@ inline int run_index(int argc, char** argv) {
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
       "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
       "                    baseline with --attributes crsp); an existing DB keeps its own\n"
-      "  --min-part-area X sdf: merge CGAL's segments under X of the area (e.g. 0.01) into a\n"
-      "                    neighbour: its slivers otherwise make some objects near every other\n"
+      "  segmentation options (below) are recorded in DB; resuming needs none of them again\n"
+      "                    (--min-part-area 0.01 with sdf: CGAL's slivers otherwise make some\n"
+      "                    objects near every other)\n"
       "  --threads N       worker threads (default: all cores)\n"
       "  --shard I/N       index only the objects I, I+N, I+2N, ... (0 <= I < N) of LABELS, to\n"
       "                    split a large collection over N jobs; join them with arges merge\n"
@@ -261,10 +247,12 @@ inline int run_index(int argc, char** argv) {
       "skipped; the others are indexed. A progress bar is drawn on stderr when it is a terminal,\n"
       "a one-line summary is printed otherwise.\n"
       "Exit status: 0 all indexed, 3 some meshes skipped, 1 error, 2 usage error.\n";
-  if (detail::wants_help(argc, argv, help)) return 0;
+  if (detail::wants_help(argc, argv, (std::string(help) + cli::segmenter_options_help).c_str()))
+    return 0;
   return detail::guarded(index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
-    std::optional<std::string> labels, output, attributes, method, min_part_area;
+    const cli::offered_segmentations offered = cli::segmentations_from(args);
+    std::optional<std::string> labels, output, attributes, method;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
     while (!args.empty()) {
@@ -272,7 +260,6 @@ inline int run_index(int argc, char** argv) {
       if (a == "-o") output = args.value(a);
       else if (a == "--attributes") attributes = args.value(a);
       else if (a == "--method") method = args.value(a);
-      else if (a == "--min-part-area") min_part_area = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
@@ -295,13 +282,12 @@ inline int run_index(int argc, char** argv) {
     database_header h;
     h.policy_name = attributes.value_or("mpeg7");
     h.segmentation_name = method.value_or("paper");
-    if (min_part_area) {
-      if (h.segmentation_name != sdf_segmenter::name)
-        throw detail::usage_error("--min-part-area goes with --method sdf");
-      sdf_segmenter s;
-      s.opt.min_area_fraction = std::stod(*min_part_area);
-      h.segmentation_parameters = s.parameters();
-    }
+    // The parameters of the chosen segmentation with the command line's options, and with none.
+    const auto [given, defaults] =
+        cli::with_segmentation_type(h.segmentation_name, [&]<class S>(std::type_identity<S>) {
+          return std::pair{std::get<S>(offered).parameters(), S{}.parameters()};
+        });
+    h.segmentation_parameters = given;
     if (exists) {
       h = read_database_header(db_file);
       if (attributes && *attributes != h.policy_name)
@@ -310,6 +296,10 @@ inline int run_index(int argc, char** argv) {
       if (method && *method != h.segmentation_name)
         throw format_error(db_file.string() + ": built with the segmentation " +
                            h.segmentation_name + ", not " + *method);
+      // Resuming needs no options again; other options than the file's are an error.
+      if (given != defaults && given != h.segmentation_parameters)
+        throw format_error(db_file.string() + ": built with the segmentation options \"" +
+                           h.segmentation_parameters + "\", not \"" + given + "\"");
     }
     const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;

@@ -23,30 +23,9 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "segmentation_choice.hpp"
 
 namespace arges::cli {
-
-inline constexpr const char* segmenter_options_help = R"(
-segmentation options (defaults: the paper's values, or the documented choice where it is silent):
-  --base-vertices B      protrusion function samples (Hilaga et al.; default 64)
-  --min-relative-pf X    salient points need (pf - min) / (max - min) >= X (default 0.25)
-  --group-factor X       group salient points closer than X * their mean distance (0.5)
-  --grouping G           transitive (default: chains of close salient points are one group)
-                         or representative (a point joins the nearest representative)
-  --delta D              eq. 2 weight of length against protrusion (default 0.4)
-  --steps N              sweep steps over [0.9, 1.4] D_coremin (default 5)
-  --rmax R               perimeter ratio that marks the boundary (default 1.3)
-  --d1 X, --d2 X         the sweep runs over [(1 - d1), (1 + d2)] D_coremin (default 0.1, 0.4)
-  --keep-without-jump    a sweep without a jump cuts at D_coremin instead of dropping the part
-  --no-extend-below      a jump at the sweep's first step is taken as it is (the paper's
-                         literal procedure) instead of looking below the interval
-  --length-weighted      min-cut capacities weighted by edge length
-  --method paper|sdf     the paper's segmentation (default), or CGAL's shape diameter function
-                         segmentation (sdf_values, segmentation_from_sdf_values); seg-eval takes
-                         a list (--method paper,sdf) and scores each in the same run
-  --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
-  --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
-)";
 
 /// Reads `path` and, unless `strict`, repairs it (cgal/repair.hpp); a repair is reported on
 /// stderr. Throws `invalid_mesh` naming the file when the mesh is invalid and not repairable.
@@ -60,50 +39,6 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
   if (r.report.changed)
     std::fprintf(stderr, "%s: %s\n", path.c_str(), r.report.to_string().c_str());
   return r;
-}
-
-/// A segmentation method by name: "paper" (segmenter<> with `paper`) or "sdf" (CGAL's SDF with
-/// `sdf`'s options).
-inline std::function<segmentation(const topology&)> method(const std::string& name,
-                                                           const segmenter<>& paper,
-                                                           const sdf_segmenter& sdf) {
-  if (name == "paper") return [paper](const topology& t) { return paper(t); };
-  if (name == "sdf") return [sdf](const topology& t) { return sdf(t); };
-  throw std::runtime_error("--method is paper or sdf, not " + name);
-}
-
-inline sdf_segmenter sdf_from(arguments& args) {
-  sdf_segmenter sdf;
-  if (const auto v = args.option("--clusters")) sdf.opt.clusters = std::stoul(*v);
-  if (const auto v = args.option("--lambda")) sdf.opt.smoothing_lambda = std::stod(*v);
-  if (const auto v = args.option("--min-part-area")) sdf.opt.min_area_fraction = std::stod(*v);
-  return sdf;
-}
-
-/// The paper's segmenter with the options a command line gives.
-inline segmenter<> segmenter_from(arguments& args) {
-  segmenter<> seg;
-  const auto number = [&](std::string_view name, auto& field) {
-    if (const auto v = args.option(name))
-      field = static_cast<std::remove_reference_t<decltype(field)>>(std::stod(*v));
-  };
-  number("--base-vertices", seg.protrusion.opt.base_vertices);
-  number("--min-relative-pf", seg.salient.opt.min_relative_pf);
-  number("--group-factor", seg.salient.opt.group_factor);
-  number("--delta", seg.boundary.opt.delta);
-  number("--steps", seg.boundary.opt.steps);
-  number("--rmax", seg.boundary.opt.r_max);
-  number("--d1", seg.boundary.opt.d1);
-  number("--d2", seg.boundary.opt.d2);
-  if (const auto g = args.option("--grouping")) {
-    if (*g == "transitive") seg.salient.opt.linkage = salient::grouping::transitive;
-    else if (*g == "representative") seg.salient.opt.linkage = salient::grouping::representative;
-    else throw std::runtime_error("--grouping is transitive or representative, not " + *g);
-  }
-  if (args.flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
-  if (args.flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
-  if (args.flag("--length-weighted")) seg.refine.opt.length_weighted = true;
-  return seg;
 }
 
 inline constexpr const char* segment_help =
@@ -135,9 +70,8 @@ inline int run_segment(int argc, char** argv) {
     std::cout << segment_help << segmenter_options_help;
     return 0;
   }
-  const segmenter<> paper = segmenter_from(args);
-  const sdf_segmenter sdf = sdf_from(args);
-  const auto pipeline = method(args.option("--method").value_or("paper"), paper, sdf);
+  const offered_segmentations offered = segmentations_from(args);
+  const auto pipeline = segmentation_named(args.option("--method").value_or("paper"), offered);
   const bool json = args.flag("--json");
   const bool strict = args.flag("--strict");
   const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
@@ -227,8 +161,7 @@ inline int run_seg_eval(int argc, char** argv) {
     std::cout << seg_eval_help << segmenter_options_help;
     return 0;
   }
-  const segmenter<> paper = segmenter_from(args);
-  const sdf_segmenter sdf = sdf_from(args);
+  const offered_segmentations offered = segmentations_from(args);
   const std::vector<std::string> methods =
       comma_list("--method", args.option("--method").value_or("paper"));
   const bool json = args.flag("--json");
@@ -275,7 +208,7 @@ inline int run_seg_eval(int argc, char** argv) {
   };
   std::vector<method_scores> results;
   const auto evaluate = [&](const std::string& name) {
-    const auto pipeline = method(name, paper, sdf);
+    const auto pipeline = segmentation_named(name, offered);
     method_scores r;
     r.name = name;
     std::vector<std::optional<segmentation_scores>> scores(items.size());

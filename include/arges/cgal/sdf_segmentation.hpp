@@ -47,6 +47,7 @@
 
 #include "arges/error.hpp"
 #include "arges/mesh/topology.hpp"
+#include "arges/segmentation/parameters.hpp"
 #include "arges/segmentation/segmenter.hpp"
 
 namespace arges {
@@ -68,6 +69,15 @@ struct sdf_segmenter {
     /// 0.1% of the area); with the EMD's uniform node weights such an object is near every
     /// other one (its slivers match the delete nodes almost for free), which ruins retrieval.
     double min_area_fraction = 0;
+    /// The fields by name (segmentation/parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("clusters", o.clusters);
+      visit("lambda", o.smoothing_lambda);
+      visit("cone_angle", o.cone_angle);
+      visit("rays", o.rays);
+      visit("min_area_fraction", o.min_area_fraction);
+    }
   };
   options opt{};
 
@@ -76,10 +86,17 @@ struct sdf_segmenter {
   std::string parameters() const {
     std::ostringstream o;
     o.precision(17);
-    o << "clusters=" << opt.clusters << " lambda=" << opt.smoothing_lambda
-      << " cone_angle=" << opt.cone_angle << " rays=" << opt.rays;
-    if (opt.min_area_fraction > 0) o << " min_area_fraction=" << opt.min_area_fraction;
-    return o.str();
+    write_parameters(o, opt);
+    return o.str().substr(1);
+  }
+  /// The segmenter whose `parameters()` are `text` (keys absent keep their defaults). Throws
+  /// `invalid_argument` naming a key that is not an option or a value that does not read.
+  static sdf_segmenter from_parameters(std::string_view text) {
+    parameter_text p(text);
+    sdf_segmenter s;
+    p.read(s.opt);
+    p.expect_all_read("sdf_segmenter");
+    return s;
   }
 
   segmentation operator()(const topology& t) const {

@@ -40,9 +40,11 @@
 
 namespace arges {
 
-/// The version `save_database` writes and the only one `load_database` reads. Version 1 had
-/// no segmentation fields (every database was "paper"); re-index such files.
-inline constexpr std::uint32_t database_file_version = 2;
+/// The version `save_database` writes and the only one `load_database` reads; re-index files
+/// of another. Version 1 had no segmentation fields (every database was "paper"). Version 2
+/// wrote the segmentation parameters in a form the policies' `from_parameters` do not all read
+/// back (the paper's band as "band=low,high"; sdf without min_area_fraction when it was 0).
+inline constexpr std::uint32_t database_file_version = 3;
 
 /// The policies a database file was built with.
 struct database_header {

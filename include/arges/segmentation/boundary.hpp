@@ -90,6 +90,17 @@ struct paper {
     int steps = 5;        // "fixed steps": not in the paper; 5 steps of 10% D_coremin (README)
     bool keep_without_jump = false;  // no jump: drop the group (false) or cut at D_coremin
     bool extend_below = true;        // a jump at the sweep's first step: look below it
+    /// The fields by name (segmentation/parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("delta", o.delta);
+      visit("d1", o.d1);
+      visit("d2", o.d2);
+      visit("r_max", o.r_max);
+      visit("steps", o.steps);
+      visit("keep_without_jump", o.keep_without_jump);
+      visit("extend_below", o.extend_below);
+    }
   };
   options opt{};
 

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <concepts>
+#include <string_view>
 #include <vector>
 
 #include "arges/geodesic/dijkstra.hpp"
@@ -37,7 +38,11 @@ namespace protrusion {
 /// pf by all-pairs Dijkstra. Cost: V searches, parallel over sources; the sum for each vertex
 /// is taken in source order, so the result does not depend on the thread count.
 struct exact {
-  struct options {};
+  static constexpr std::string_view name = "exact";  // in `segmenter::parameters()`
+  struct options {
+    template <class Self, class Visit>
+    static void fields(Self&, Visit&&) {}
+  };
   options opt{};
 
   std::vector<double> operator()(const topology& t) const {
@@ -63,8 +68,14 @@ struct exact {
 /// area-weighted centroid, ties to the smaller index_t, so the samples follow the geometry and
 /// not the vertex numbering.
 struct sampled {
+  static constexpr std::string_view name = "sampled";  // in `segmenter::parameters()`
   struct options {
     int base_vertices = 64;  // B; chosen from the sampled-vs-exact error table (README)
+    /// The fields by name (segmentation/parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("B", o.base_vertices);
+    }
   };
   options opt{};
 

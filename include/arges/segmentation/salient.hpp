@@ -17,6 +17,7 @@
 #include <concepts>
 #include <numeric>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "arges/geodesic/dijkstra.hpp"
@@ -52,6 +53,19 @@ namespace salient {
 /// points (a shoulder between a head and a hand) merges two protrusions.
 enum class grouping { transitive, representative };
 
+inline const char* to_string(grouping g) {
+  return g == grouping::transitive ? "transitive" : "representative";
+}
+/// Sets `g` from its name; false when `text` names none.
+inline bool from_string(std::string_view text, grouping& g) {
+  for (const grouping x : {grouping::transitive, grouping::representative})
+    if (text == to_string(x)) {
+      g = x;
+      return true;
+    }
+  return false;
+}
+
 /// The paper's salient points (3.1.1).
 struct paper {
   struct options {
@@ -60,6 +74,14 @@ struct paper {
     double group_factor = 0.5;         // group below factor * mean distance, 3.1.1
     /// How points join groups (the paper: "close to each other", see the header comment).
     grouping linkage = grouping::transitive;
+    /// The fields by name (segmentation/parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("radius_area_factor", o.radius_area_factor);
+      visit("min_relative_pf", o.min_relative_pf);
+      visit("group_factor", o.group_factor);
+      visit("grouping", o.linkage);
+    }
   };
   options opt{};
 

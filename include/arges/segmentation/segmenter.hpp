@@ -30,6 +30,7 @@
 #include "arges/mesh/topology.hpp"
 #include "arges/segmentation/boundary.hpp"
 #include "arges/segmentation/core.hpp"
+#include "arges/segmentation/parameters.hpp"
 #include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/refine.hpp"
 #include "arges/segmentation/salient.hpp"
@@ -79,34 +80,19 @@ concept segmentation_policy = requires(const S& s, const topology& t) {
 
 namespace detail {
 
-// The options of the paper's stage policies, for `segmenter::parameters`.
-inline void describe(std::ostream& o, const protrusion::sampled& p) {
-  o << "pf=sampled B=" << p.opt.base_vertices;
-}
-inline void describe(std::ostream& o, const protrusion::exact&) { o << "pf=exact"; }
-inline void describe(std::ostream& o, const salient::paper& p) {
-  o << " radius_area_factor=" << p.opt.radius_area_factor
-    << " min_relative_pf=" << p.opt.min_relative_pf << " group_factor=" << p.opt.group_factor
-    << " grouping="
-    << (p.opt.linkage == salient::grouping::transitive ? "transitive" : "representative");
-}
-inline void describe(std::ostream& o, const core::paper& p) {
-  o << " path_fraction=" << p.opt.path_fraction;
-}
-inline void describe(std::ostream& o, const boundary::paper& p) {
-  o << " delta=" << p.opt.delta << " d1=" << p.opt.d1 << " d2=" << p.opt.d2
-    << " r_max=" << p.opt.r_max << " steps=" << p.opt.steps
-    << " keep_without_jump=" << p.opt.keep_without_jump
-    << " extend_below=" << p.opt.extend_below;
-}
-inline void describe(std::ostream& o, const refine::katz_tal& p) {
-  o << " band=" << p.opt.band_low << ',' << p.opt.band_high << " convex_eta=" << p.opt.convex_eta
-    << " length_weighted=" << p.opt.length_weighted;
-}
-// A stage of the user's: its own `parameters()` when it has them.
+// A stage whose options list their fields (segmentation/parameters.hpp): the paper's stages.
+template <class Stage>
+concept listed_options = requires(typename Stage::options& o) {
+  Stage::options::fields(o, [](std::string_view, auto&) {});
+};
+
+// A stage's options for `segmenter::parameters`: its listed fields, else its own
+// `parameters()` when it has them (a stage of the user's).
 template <class Stage>
 void describe(std::ostream& o, const Stage& s) {
-  if constexpr (requires { { s.parameters() } -> std::convertible_to<std::string>; })
+  if constexpr (listed_options<Stage>)
+    write_parameters(o, s.opt);
+  else if constexpr (requires { { s.parameters() } -> std::convertible_to<std::string>; })
     o << ' ' << s.parameters();
   else
     o << " (a custom stage)";
@@ -132,12 +118,40 @@ struct segmenter {
   std::string parameters() const {
     std::ostringstream o;
     o.precision(17);
+    if constexpr (requires { Protrusion::name; })
+      o << "pf=" << Protrusion::name;
+    else
+      o << "pf=custom";
     detail::describe(o, protrusion);
     detail::describe(o, salient);
     detail::describe(o, core);
     detail::describe(o, boundary);
     detail::describe(o, refine);
     return o.str();
+  }
+
+  /// The segmenter whose `parameters()` are `text`, for stages that list their options (the
+  /// paper's): how a database's segmentation is rebuilt from its file. Keys absent keep their
+  /// defaults. Throws `invalid_argument` for another protrusion function, a key that is no
+  /// stage's option, or a value that does not read.
+  static segmenter from_parameters(std::string_view text)
+    requires(detail::listed_options<Protrusion> && detail::listed_options<Salient> &&
+             detail::listed_options<Core> && detail::listed_options<Boundary> &&
+             detail::listed_options<Refine> && requires { Protrusion::name; })
+  {
+    parameter_text p(text);
+    if (const auto pf = p.take("pf"); pf && *pf != Protrusion::name)
+      throw invalid_argument("segmenter: the parameters \"" + std::string(text) +
+                             "\" are of the protrusion function " + *pf + ", not " +
+                             std::string(Protrusion::name));
+    segmenter s;
+    p.read(s.protrusion.opt);
+    p.read(s.salient.opt);
+    p.read(s.core.opt);
+    p.read(s.boundary.opt);
+    p.read(s.refine.opt);
+    p.expect_all_read("segmenter");
+    return s;
   }
 
   segmentation operator()(const topology& t) const {

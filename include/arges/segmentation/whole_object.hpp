@@ -23,6 +23,11 @@ namespace arges {
 struct whole_object {
   static constexpr std::string_view name = "whole";
   std::string parameters() const { return {}; }
+  /// It has no options: throws `invalid_argument` unless `text` is empty.
+  static whole_object from_parameters(std::string_view text) {
+    parameter_text(text).expect_all_read("whole_object");
+    return {};
+  }
 
   segmentation operator()(const topology& t) const {
     segmentation s;

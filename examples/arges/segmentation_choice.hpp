@@ -1,0 +1,100 @@
+// examples/arges/segmentation_choice.hpp: the segmentation policies the tool offers, chosen
+// by name in one place for every command: `segment` and `seg-eval` with the options of the
+// command line, the retrieval commands with the parameters a database file recorded.
+#pragma once
+
+#include <arges/cgal/sdf_segmentation.hpp>
+#include <arges/segmentation/segmenter.hpp>
+#include <arges/segmentation/whole_object.hpp>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+
+#include "cli.hpp"
+
+namespace arges::cli {
+
+/// Every segmentation policy the tool offers, one of each.
+using offered_segmentations = std::tuple<segmenter<>, sdf_segmenter, whole_object>;
+
+/// Calls f(std::type_identity<S>{}) for the offered policy S named `name` (paper, sdf, whole).
+template <class F>
+decltype(auto) with_segmentation_type(std::string_view name, F&& f) {
+  if (name == segmenter<>::name) return f(std::type_identity<segmenter<>>{});
+  if (name == sdf_segmenter::name) return f(std::type_identity<sdf_segmenter>{});
+  if (name == whole_object::name) return f(std::type_identity<whole_object>{});
+  throw usage_error("the segmentation is paper, sdf or whole, not \"" + std::string(name) + "\"");
+}
+
+/// Calls f with the policy named `name`, rebuilt from the `parameters` a database recorded.
+template <class F>
+decltype(auto) with_recorded_segmentation(std::string_view name, std::string_view parameters,
+                                          F&& f) {
+  return with_segmentation_type(name, [&]<class S>(std::type_identity<S>) {
+    return f(S::from_parameters(parameters));
+  });
+}
+
+/// The offered policy named `name`, as a function of the topology.
+inline std::function<segmentation(const topology&)> segmentation_named(
+    std::string_view name, const offered_segmentations& offered) {
+  return with_segmentation_type(name, [&]<class S>(std::type_identity<S>) {
+    return std::function<segmentation(const topology&)>(std::get<S>(offered));
+  });
+}
+
+/// The options `segmentations_from` reads, for the commands' --help.
+inline constexpr const char* segmenter_options_help = R"(
+segmentation options (defaults: the paper's values, or the documented choice where it is silent):
+  --base-vertices B      protrusion function samples (Hilaga et al.; default 64)
+  --min-relative-pf X    salient points need (pf - min) / (max - min) >= X (default 0.25)
+  --group-factor X       group salient points closer than X * their mean distance (0.5)
+  --grouping G           transitive (default: chains of close salient points are one group)
+                         or representative (a point joins the nearest representative)
+  --delta D              eq. 2 weight of length against protrusion (default 0.4)
+  --steps N              sweep steps over [0.9, 1.4] D_coremin (default 5)
+  --rmax R               perimeter ratio that marks the boundary (default 1.3)
+  --d1 X, --d2 X         the sweep runs over [(1 - d1), (1 + d2)] D_coremin (default 0.1, 0.4)
+  --keep-without-jump    a sweep without a jump cuts at D_coremin instead of dropping the part
+  --no-extend-below      a jump at the sweep's first step is taken as it is (the paper's
+                         literal procedure) instead of looking below the interval
+  --length-weighted      min-cut capacities weighted by edge length
+  --method paper|sdf     the paper's segmentation (default), or CGAL's shape diameter function
+                         segmentation (sdf_values, segmentation_from_sdf_values); seg-eval takes
+                         a list (--method paper,sdf) and scores each in the same run
+  --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
+  --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
+)";
+
+/// Every offered policy with the options a command line gives; the options are taken from
+/// `args` whichever method is chosen, so none of them is left over as unknown.
+inline offered_segmentations segmentations_from(arguments& args) {
+  segmenter<> seg;
+  const auto number = [&](std::string_view name, auto& field) {
+    if (const auto v = args.option(name))
+      field = static_cast<std::remove_reference_t<decltype(field)>>(std::stod(*v));
+  };
+  number("--base-vertices", seg.protrusion.opt.base_vertices);
+  number("--min-relative-pf", seg.salient.opt.min_relative_pf);
+  number("--group-factor", seg.salient.opt.group_factor);
+  number("--delta", seg.boundary.opt.delta);
+  number("--steps", seg.boundary.opt.steps);
+  number("--rmax", seg.boundary.opt.r_max);
+  number("--d1", seg.boundary.opt.d1);
+  number("--d2", seg.boundary.opt.d2);
+  if (const auto g = args.option("--grouping"); g && !from_string(*g, seg.salient.opt.linkage))
+    throw usage_error("--grouping is transitive or representative, not " + *g);
+  if (args.flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
+  if (args.flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
+  if (args.flag("--length-weighted")) seg.refine.opt.length_weighted = true;
+
+  sdf_segmenter sdf;
+  number("--clusters", sdf.opt.clusters);
+  number("--lambda", sdf.opt.smoothing_lambda);
+  number("--min-part-area", sdf.opt.min_area_fraction);
+  return {seg, sdf, whole_object{}};
+}
+
+}  // namespace arges::cli

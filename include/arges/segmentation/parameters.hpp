@@ -1,0 +1,97 @@
+// arges/segmentation/parameters.hpp: a policy's options as the text a database file records
+// ("delta=0.40000000000000002 d1=0.10000000000000001 ..."), and the options read back.
+//
+// An options struct lists its fields once, in a static member
+//   template <class Self, class Visit> static void fields(Self& o, Visit&& visit)
+// that calls visit("key", o.field) for each field. `write_parameters` and `read_parameters`
+// both go through that list, so writing and reading cannot disagree, and a policy rebuilt
+// from its recorded text records the same text (databases compare it when they load).
+// Values: numbers (doubles with 17 significant digits, which read back exactly), bools as 0/1,
+// enums by the names of their `to_string`/`from_string` overloads (found by ADL).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+#include "arges/error.hpp"
+
+namespace arges {
+
+/// Appends " key=value" for each field of `opt` to `out`.
+template <class Options>
+void write_parameters(std::ostream& out, const Options& opt) {
+  Options::fields(opt, [&](std::string_view key, const auto& value) {
+    out << ' ' << key << '=';
+    if constexpr (std::is_enum_v<std::remove_cvref_t<decltype(value)>>)
+      out << to_string(value);
+    else
+      out << value;
+  });
+}
+
+/// "key=value" tokens separated by spaces, as `write_parameters` writes them.
+class parameter_text {
+ public:
+  /// Throws `invalid_argument` for a token without '=' or a key given twice.
+  explicit parameter_text(std::string_view text) : text_(text) {
+    std::istringstream in{std::string(text)};
+    for (std::string token; in >> token;) {
+      const auto eq = token.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw invalid_argument("parameters \"" + text_ + "\": \"" + token + "\" is not key=value");
+      if (!values_.emplace(token.substr(0, eq), token.substr(eq + 1)).second)
+        throw invalid_argument("parameters \"" + text_ + "\": " + token.substr(0, eq) +
+                               " is given twice");
+    }
+  }
+
+  /// The value of `key`, removed from the text; empty when it is absent.
+  std::optional<std::string> take(std::string_view key) {
+    const auto it = values_.find(key);
+    if (it == values_.end()) return std::nullopt;
+    std::string v = std::move(it->second);
+    values_.erase(it);
+    return v;
+  }
+
+  /// Sets each field of `opt` whose key is present; absent keys keep their values. Throws
+  /// `invalid_argument` naming the key for a value that is not of the field's type.
+  template <class Options>
+  void read(Options& opt) {
+    Options::fields(opt, [&](std::string_view key, auto& field) {
+      const auto v = take(key);
+      if (!v) return;
+      using T = std::remove_cvref_t<decltype(field)>;
+      if constexpr (std::is_enum_v<T>) {
+        if (!from_string(*v, field)) bad(key, *v);
+      } else {
+        std::istringstream in(*v);
+        T x{};
+        if (!(in >> x) || !(in >> std::ws).eof()) bad(key, *v);
+        field = x;
+      }
+    });
+  }
+
+  /// Throws `invalid_argument` naming the first key no field took (a misspelt or foreign one).
+  void expect_all_read(std::string_view who) const {
+    if (!values_.empty())
+      throw invalid_argument(std::string(who) + " has no option \"" + values_.begin()->first +
+                             "\" (parameters \"" + text_ + "\")");
+  }
+
+ private:
+  [[noreturn]] void bad(std::string_view key, const std::string& value) const {
+    throw invalid_argument("parameters \"" + text_ + "\": " + std::string(key) + "=" + value +
+                           " is not a valid value");
+  }
+
+  std::string text_;
+  std::map<std::string, std::string, std::less<>> values_;
+};
+
+}  // namespace arges
