@@ -48,8 +48,10 @@ void dense(benchmark::State& state, bool uniform) {
 
 using mpeg7_like = arg<std::array<double, 4>, std::array<double, 3>>;
 
-// Pairs of ARGs with `nodes` and nodes - 2 .. nodes nodes (1 core, the rest protrusions).
-std::vector<std::pair<mpeg7_like, mpeg7_like>> arg_pool(std::size_t nodes) {
+// Pairs of ARGs with `nodes` and nodes - 2 .. nodes nodes (1 core, the rest protrusions), or
+// `smaller` nodes when it is given.
+std::vector<std::pair<mpeg7_like, mpeg7_like>> arg_pool(std::size_t nodes,
+                                                        std::size_t smaller = 0) {
   std::mt19937_64 rng(nodes);
   std::uniform_real_distribution<double> u01(0, 1);
   std::uniform_int_distribution<std::size_t> fewer(0, nodes >= 5 ? 2 : nodes - 3);
@@ -65,15 +67,16 @@ std::vector<std::pair<mpeg7_like, mpeg7_like>> arg_pool(std::size_t nodes) {
     return g;
   };
   std::vector<std::pair<mpeg7_like, mpeg7_like>> out;
-  for (int k = 0; k < 32; ++k) out.emplace_back(random_arg(nodes), random_arg(nodes - fewer(rng)));
+  for (int k = 0; k < 32; ++k)
+    out.emplace_back(random_arg(nodes), random_arg(smaller > 0 ? smaller : nodes - fewer(rng)));
   return out;
 }
 
 // `padded`: the generic path, the n x n padded problem (what every solver but `assignment` gets
 // from arg_distance); otherwise arg_distance itself (structured for `assignment`).
 template <class Solver, bool padded = false>
-void arg_match(benchmark::State& state) {
-  const auto pairs = arg_pool(static_cast<std::size_t>(state.range(0)));
+void match_pairs(benchmark::State& state,
+                 const std::vector<std::pair<mpeg7_like, mpeg7_like>>& pairs) {
   const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};  // MPEG-7's delete node
   emd_workspace<Solver> ws;
   std::size_t k = 0;
@@ -85,6 +88,18 @@ void arg_match(benchmark::State& state) {
       benchmark::DoNotOptimize(arg_distance(g, h, d, ws).distance);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+template <class Solver, bool padded = false>
+void arg_match(benchmark::State& state) {
+  match_pairs<Solver, padded>(state, arg_pool(static_cast<std::size_t>(state.range(0))));
+}
+
+// Pairs of unequal sizes, as in a collection: 13 nodes against range(0) nodes. The shapes
+// solve_rectangular tells apart (many free columns, or few).
+template <class Solver>
+void arg_uneven(benchmark::State& state) {
+  match_pairs<Solver>(state, arg_pool(13, static_cast<std::size_t>(state.range(0))));
 }
 
 // The two parts of arg_assignment's time on the same pairs: the costs alone (detail::arg_costs:
@@ -161,7 +176,7 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 // Names: solver/weights/n for the dense problems, arg_solver/largest node count for ARGs
 // (arg_assignment: the structured path; arg_assignment_padded: the same solver on the padded
 // problem, as arg_lemon and arg_simplex; arg_part_costs and arg_part_solve: the two parts of
-// arg_assignment).
+// arg_assignment; arg_uneven_solver/n: 13 nodes against n).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
@@ -171,6 +186,8 @@ void arg_assignment(benchmark::State& s) { arg_match<assignment>(s); }
 void arg_assignment_padded(benchmark::State& s) { arg_match<assignment, true>(s); }
 void arg_simplex(benchmark::State& s) { arg_match<transportation_simplex>(s); }
 void arg_lemon(benchmark::State& s) { arg_match<lemon_network_simplex>(s); }
+void arg_uneven_assignment(benchmark::State& s) { arg_uneven<assignment>(s); }
+void arg_uneven_lemon(benchmark::State& s) { arg_uneven<lemon_network_simplex>(s); }
 
 BENCHMARK(assignment_uniform)->Apply(sizes);
 BENCHMARK(simplex_uniform)->Apply(sizes);
@@ -183,3 +200,5 @@ BENCHMARK(arg_simplex)->Apply(arg_sizes);
 BENCHMARK(arg_lemon)->Apply(arg_sizes);
 BENCHMARK(arg_part_costs)->Apply(arg_sizes);
 BENCHMARK(arg_part_solve)->Apply(arg_sizes);
+BENCHMARK(arg_uneven_assignment)->Apply(arg_sizes);
+BENCHMARK(arg_uneven_lemon)->Apply(arg_sizes);

@@ -10,10 +10,11 @@
 // Infinite costs are arcs no path uses: a row that reaches no free column, or a column with no
 // allowed arc, proves the problem infeasible. The potentials are an optimal dual solution.
 // `solve_rectangular` solves a rows x cols problem (rows <= cols, each row to its own column, a
-// price for each column left free) as the square problem with cols - rows implicit rows of those
-// prices, adding the augmenting row reduction of Jonker and Volgenant between the column
-// reduction and the augmentations, and in closed form for one or two rows: arg_distance's
-// structured path.
+// price for each column left free): near square, as the square problem with cols - rows
+// implicit rows of those prices; with many free columns, on the rows alone with the prices as
+// the columns' starting potentials. Both add the augmenting row reduction of Jonker and
+// Volgenant before the augmentations; one or two rows are solved in closed form. It is
+// arg_distance's structured path.
 #pragma once
 
 #include <algorithm>
@@ -105,8 +106,8 @@ struct assignment {
   /// potentials of this problem: u_i + v_j <= cost(i, j) with equality on the matching and, if
   /// rows < cols, v_j <= free_cost[j] with equality at the free columns (to rounding). It is the
   /// square assignment padded with cols - rows identical rows of costs `free_cost` (arg_distance's
-  /// delete nodes), solved as such with the padding rows implicit; their potentials, equal at
-  /// any optimum, are then shifted to 0.
+  /// delete nodes). Near square, it is solved as such with the padding rows implicit, and their
+  /// potentials, equal at any optimum, are then shifted to 0.
   static void solve_rectangular(std::size_t rows, std::size_t cols, std::span<const double> cost,
                                 std::span<const double> free_cost, workspace& w) {
     if (rows == 1 || rows == 2) {
@@ -114,43 +115,55 @@ struct assignment {
       return solve_two_rows(rows, cols, cost.data(), free_cost.data(), w);
     }
     constexpr double inf = std::numeric_limits<double>::infinity();
-    const std::size_t n = cols;  // rows real rows, then n - rows padding rows
+    // Two starts, by shape. With few padding rows (cols - rows <= rows / 2), the square problem
+    // with the padding rows implicit, from Jonker and Volgenant's column reduction. With many,
+    // their identical rows make the row reduction a long war over ties (3 rows x 12 columns:
+    // 3x slower than the other start), so then the rows alone, from v = free_cost: feasible for
+    // the padding rows and tight on each, as augmentations only lower the potentials of the
+    // columns they match (bench_emd, arg_uneven_assignment).
+    const bool padded = 2 * (cols - rows) <= rows;
+    const std::size_t n = padded ? cols : rows;  // rows real rows, then n - rows padding rows
     prepare(n, cols, w);
     double* u = w.u.data();
     double* v = w.v.data();
     index_t* row_of = w.row_of.data();
     index_t* col_of = w.col_of.data();
     const rows_of rows_at{cost.data(), free_cost.data(), rows, cols};
-    // Column reduction (Jonker and Volgenant 1987): v_j = least cost of column j, the padding
-    // rows' included, and the column goes to that row if it is free (to the next free padding
-    // row for a padding minimum). With u = 0 the potentials are feasible and the matching tight.
-    // Starting instead from v = free_cost, every row wants the columns dearest to delete, and
-    // the price war that follows made the solve twice as slow (bench_emd, arg_part_solve).
-    // The minima row by row, with selects: contiguous, and no branch on which row wins.
-    index_t* least_row = w.remaining.data();  // scratch until augment
-    for (std::size_t j = 0; j < cols; ++j) {
-      v[j] = inf;
-      least_row[j] = static_cast<index_t>(n);
-    }
-    for (std::size_t i = 0; i < rows; ++i) {
-      const double* row = cost.data() + i * cols;
+    if (!padded) {
+      for (std::size_t j = 0; j < cols; ++j) v[j] = free_cost[j];
+    } else {
+      // Column reduction (Jonker and Volgenant 1987): v_j = least cost of column j, the
+      // padding rows' included, and the column goes to that row if it is free (to the next
+      // free padding row for a padding minimum). With u = 0 the potentials are feasible and the
+      // matching tight. From v = free_cost instead, every row wants the columns dearest to
+      // delete, and the price war that follows made the solve of near-square problems twice as
+      // slow (bench_emd, arg_part_solve). The minima row by row, with selects: contiguous, and
+      // no branch on which row wins.
+      index_t* least_row = w.remaining.data();  // scratch until augment
       for (std::size_t j = 0; j < cols; ++j) {
-        const bool less = row[j] < v[j];  // ties keep the first row
-        v[j] = less ? row[j] : v[j];
-        least_row[j] = less ? static_cast<index_t>(i) : least_row[j];
+        v[j] = inf;
+        least_row[j] = static_cast<index_t>(n);
       }
-    }
-    std::size_t next_padding = rows;
-    for (std::size_t j = 0; j < cols; ++j) {
-      auto bi = static_cast<std::size_t>(least_row[j]);
-      if (rows < n && free_cost[j] < v[j]) {
-        v[j] = free_cost[j];
-        bi = next_padding;  // n once every padding row is taken
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double* row = cost.data() + i * cols;
+        for (std::size_t j = 0; j < cols; ++j) {
+          const bool less = row[j] < v[j];  // ties keep the first row
+          v[j] = less ? row[j] : v[j];
+          least_row[j] = less ? static_cast<index_t>(i) : least_row[j];
+        }
       }
-      if (bi < n && col_of[bi] < 0) {
-        col_of[bi] = static_cast<index_t>(j);
-        row_of[j] = static_cast<index_t>(bi);
-        next_padding += bi >= rows;
+      std::size_t next_padding = rows;
+      for (std::size_t j = 0; j < cols; ++j) {
+        auto bi = static_cast<std::size_t>(least_row[j]);
+        if (rows < n && free_cost[j] < v[j]) {
+          v[j] = free_cost[j];
+          bi = next_padding;  // n once every padding row is taken
+        }
+        if (bi < n && col_of[bi] < 0) {
+          col_of[bi] = static_cast<index_t>(j);
+          row_of[j] = static_cast<index_t>(bi);
+          next_padding += bi >= rows;
+        }
       }
     }
     // Augmenting row reduction (Jonker and Volgenant 1987): a free row takes the column of its
