@@ -516,35 +516,25 @@ inline int run_eval(int argc, char** argv) {
     for (const auto& file : files) {
       const database_header h = read_database_header(file);
       detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
-        const database<P, S> db = load_database<P, S>(file, policy, segmentation);
+        const database<P, S> loaded = load_database<P, S>(file, policy, segmentation);
+        // The sub-collection of the chosen classes, so that only its pairs are computed.
+        for (const auto& c : classes)
+          if (std::ranges::none_of(loaded.entries(), [&](const auto& e) { return e.label == c; }))
+            throw format_error(file + ": no object of the class \"" + c + "\"");
+        database<P, S> db(policy, segmentation);
+        for (const auto& e : loaded.entries())
+          if (classes.empty() || std::ranges::find(classes, e.label) != classes.end()) db.add(e);
         return detail::with_amplifier(amplifier, [&]<class A>(A) {
           const auto t0 = std::chrono::steady_clock::now();
-          const Eigen::MatrixXd all = db.distance_matrix(policy_ground_distance<A>(db.policy()));
+          const Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
           method_result r;
           r.file = file;
           r.method = detail::method_name(h);
           r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
                          " parts, " + amplifier + " amplifier";
           r.matrix_seconds = detail::seconds_since(t0);
-          r.skipped = db.skipped().size();
-          // The sub-collection of the chosen classes: its rows and columns of the matrix.
-          std::vector<std::string> labels = db.labels();
-          std::vector<Eigen::Index> keep;
-          for (std::size_t i = 0; i < labels.size(); ++i)
-            if (classes.empty() ||
-                std::find(classes.begin(), classes.end(), labels[i]) != classes.end())
-              keep.push_back(static_cast<Eigen::Index>(i));
-          for (const auto& c : classes)
-            if (std::find(labels.begin(), labels.end(), c) == labels.end())
-              throw format_error(file + ": no object of the class \"" + c + "\"");
-          Eigen::MatrixXd d(keep.size(), keep.size());
-          std::vector<std::string> kept;
-          for (std::size_t i = 0; i < keep.size(); ++i) {
-            kept.push_back(labels[static_cast<std::size_t>(keep[i])]);
-            for (std::size_t j = 0; j < keep.size(); ++j)
-              d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = all(keep[i], keep[j]);
-          }
-          r.ev = evaluate_retrieval(d, kept);
+          r.skipped = loaded.skipped().size();
+          r.ev = evaluate_retrieval(d, db.labels());
           std::cerr << file << ": distance matrix of " << db.size() << " objects in " << std::fixed
                     << std::setprecision(2) << r.matrix_seconds << " s\n";
           results.push_back(std::move(r));
