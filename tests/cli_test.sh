@@ -55,6 +55,8 @@ grep -q "0 indexed" g4again.txt || fail "resume recomputed: $(cat g4again.txt)"
   fail "index accepted other segmentation options for an existing database"
 grep -q "group_factor=0.40000000000000002" g3.txt || fail "index: $(cat g3.txt)"
 "$arges" seg-eval --help | grep -q -- "--method paper|sdf" || fail "seg-eval --help"
+"$arges" segment c5_1.off --group-factor half >bad.txt 2>&1 && fail "segment accepted --group-factor half"
+grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
 
 printf 'OFF\n100 4 0\n0 0 0\n1 0 0\n' >broken.off
 if "$arges" segment broken.off 2>err.txt >/dev/null; then fail "a truncated file was accepted"; fi

@@ -6,6 +6,8 @@
 #include <arges/cgal/sdf_segmentation.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <arges/segmentation/whole_object.hpp>
+#include <cmath>
+#include <exception>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -61,9 +63,10 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --no-extend-below      a jump at the sweep's first step is taken as it is (the paper's
                          literal procedure) instead of looking below the interval
   --length-weighted      min-cut capacities weighted by edge length
-  --method paper|sdf     the paper's segmentation (default), or CGAL's shape diameter function
-                         segmentation (sdf_values, segmentation_from_sdf_values); seg-eval takes
-                         a list (--method paper,sdf) and scores each in the same run
+  --method paper|sdf|whole   the paper's segmentation (default), CGAL's shape diameter
+                         function segmentation (sdf_values, segmentation_from_sdf_values), or
+                         one part, the whole object; seg-eval takes a list (--method paper,sdf)
+                         and scores each in the same run
   --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
@@ -73,8 +76,20 @@ segmentation options (defaults: the paper's values, or the documented choice whe
 inline offered_segmentations segmentations_from(arguments& args) {
   segmenter<> seg;
   const auto number = [&](std::string_view name, auto& field) {
-    if (const auto v = args.option(name))
-      field = static_cast<std::remove_reference_t<decltype(field)>>(std::stod(*v));
+    using T = std::remove_reference_t<decltype(field)>;
+    const auto v = args.option(name);
+    if (!v) return;
+    std::size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(*v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != v->size() || !std::isfinite(x) || (std::is_integral_v<T> && x < 0))
+      throw usage_error(std::string(name) + " wants a number" +
+                        (std::is_integral_v<T> ? " >= 0" : "") + ", not \"" + *v + "\"");
+    field = static_cast<T>(x);
   };
   number("--base-vertices", seg.protrusion.opt.base_vertices);
   number("--min-relative-pf", seg.salient.opt.min_relative_pf);
