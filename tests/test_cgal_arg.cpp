@@ -352,6 +352,23 @@ TEST_CASE("crsp: the quadrature grid makes the real harmonics orthonormal") {
   }
 }
 
+TEST_CASE("attribute policies are rebuilt from their recorded parameters") {
+  using arges::attributes::crsp;
+  const crsp a{{.spheres = 12, .bandwidth = 8, .grid = 10, .outer_radius = 1.0 / 3.0,
+                .kept = crsp::coefficients::per_order}};
+  const crsp b = crsp::from_parameters(a.parameters());
+  CHECK(b.parameters() == a.parameters());
+  CHECK(b.opt.outer_radius == a.opt.outer_radius);  // 17 digits read back the same double
+  CHECK(b.opt.kept == crsp::coefficients::per_order);
+  CHECK(crsp::from_parameters("").parameters() == crsp{}.parameters());
+  CHECK_THROWS_AS(crsp::from_parameters("spheres=twelve"), arges::invalid_argument);
+  CHECK_THROWS_AS(crsp::from_parameters("coefficients=all"), arges::invalid_argument);
+  CHECK_THROWS_AS(crsp::from_parameters("rays=3"), arges::invalid_argument);
+  using arges::attributes::mpeg7;
+  CHECK(mpeg7::from_parameters(mpeg7{}.parameters()).parameters() == mpeg7{}.parameters());
+  CHECK_THROWS_AS(mpeg7::from_parameters("spheres=24"), arges::invalid_argument);
+}
+
 TEST_CASE("crsp: policy members, sizes, delete node") {
   const arges::attributes::crsp c;
   CHECK(c.descriptor_size() == 2 * 24 * 16);

@@ -72,18 +72,19 @@ inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
                                                threads);
 }
 
-// Calls f with a default-constructed attribute policy named `name`.
+// Calls f(std::type_identity<P>{}) for the attribute policy P named `name` (mpeg7, crsp).
 template <class F>
-int with_policy(const std::string& name, F&& f) {
-  if (name == attributes::mpeg7::name) return f(attributes::mpeg7{});
-  if (name == attributes::crsp::name) return f(attributes::crsp{});
-  throw usage_error("unknown attribute set \"" + name + "\" (mpeg7 or crsp)");
+decltype(auto) with_policy_type(std::string_view name, F&& f) {
+  if (name == attributes::mpeg7::name) return f(std::type_identity<attributes::mpeg7>{});
+  if (name == attributes::crsp::name) return f(std::type_identity<attributes::crsp>{});
+  throw usage_error("unknown attribute set \"" + std::string(name) + "\" (mpeg7 or crsp)");
 }
 
 // Calls f with the attribute and segmentation policies a database file was built with.
 template <class F>
 int with_policies(const database_header& h, F&& f) {
-  return with_policy(h.policy_name, [&]<class P>(P policy) {
+  return with_policy_type(h.policy_name, [&]<class P>(std::type_identity<P>) {
+    P policy = P::from_parameters(h.policy_parameters);
     return with_recorded_segmentation(h.segmentation_name, h.segmentation_parameters,
                                       [&]<class S>(S segmentation) {
       return f(std::move(policy), std::move(segmentation));
@@ -281,6 +282,8 @@ inline int run_index(int argc, char** argv) {
     const bool exists = std::filesystem::exists(db_file);
     database_header h;
     h.policy_name = attributes.value_or("mpeg7");
+    h.policy_parameters = detail::with_policy_type(
+        h.policy_name, []<class P>(std::type_identity<P>) { return P{}.parameters(); });
     h.segmentation_name = method.value_or("paper");
     // The parameters of the chosen segmentation with the command line's options, and with none.
     const auto [given, defaults] =

@@ -47,7 +47,7 @@
 
 #include "arges/error.hpp"
 #include "arges/mesh/topology.hpp"
-#include "arges/segmentation/parameters.hpp"
+#include "arges/parameters.hpp"
 #include "arges/segmentation/segmenter.hpp"
 
 namespace arges {
@@ -69,7 +69,7 @@ struct sdf_segmenter {
     /// 0.1% of the area); with the EMD's uniform node weights such an object is near every
     /// other one (its slivers match the delete nodes almost for free), which ruins retrieval.
     double min_area_fraction = 0;
-    /// The fields by name (segmentation/parameters.hpp).
+    /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("clusters", o.clusters);

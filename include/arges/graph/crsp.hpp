@@ -55,6 +55,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,7 @@
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
 #include "arges/graph/part_geometry.hpp"
+#include "arges/parameters.hpp"
 
 namespace arges::attributes {
 
@@ -168,6 +170,18 @@ struct crsp {
   static constexpr std::string_view name = "crsp";
 
   enum class coefficients { per_degree, per_order };
+  friend const char* to_string(coefficients c) {
+    return c == coefficients::per_degree ? "per_degree" : "per_order";
+  }
+  /// Sets `c` from its name; false when `text` names none.
+  friend bool from_string(std::string_view text, coefficients& c) {
+    for (const coefficients x : {coefficients::per_degree, coefficients::per_order})
+      if (text == to_string(x)) {
+        c = x;
+        return true;
+      }
+    return false;
+  }
   /// The header comment says why each default was chosen.
   struct options {
     int spheres = 24;           // concentric shells; see the header for each choice
@@ -175,14 +189,32 @@ struct crsp {
     int grid = 24;              // Gauss-Legendre rings; 2 grid meridians; grid >= bandwidth
     double outer_radius = 2.5;  // outermost sphere, in mean distances of the surface
     coefficients kept = coefficients::per_degree;
+    /// The fields by name (parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("spheres", o.spheres);
+      visit("bandwidth", o.bandwidth);
+      visit("grid", o.grid);
+      visit("outer_radius", o.outer_radius);
+      visit("coefficients", o.kept);
+    }
   };
   options opt{};
 
   std::string parameters() const {
-    return "spheres=" + std::to_string(opt.spheres) +
-           " bandwidth=" + std::to_string(opt.bandwidth) + " grid=" + std::to_string(opt.grid) +
-           " outer_radius=" + std::to_string(opt.outer_radius) +
-           " coefficients=" + (opt.kept == coefficients::per_degree ? "per_degree" : "per_order");
+    std::ostringstream o;
+    o.precision(17);
+    write_parameters(o, opt);
+    return o.str().substr(1);
+  }
+  /// The policy whose `parameters()` are `text` (keys absent keep their defaults). Throws
+  /// `invalid_argument` naming a key that is not an option or a value that does not read.
+  static crsp from_parameters(std::string_view text) {
+    parameter_text p(text);
+    crsp c;
+    p.read(c.opt);
+    p.expect_all_read("crsp");
+    return c;
   }
 
   std::size_t descriptor_size() const {

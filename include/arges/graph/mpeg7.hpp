@@ -37,6 +37,7 @@
 #include <string_view>
 #include <vector>
 
+#include "arges/error.hpp"
 #include "arges/graph/part_geometry.hpp"
 
 namespace arges::attributes {
@@ -91,6 +92,13 @@ struct mpeg7 {
   options opt{};
 
   std::string parameters() const { return "e=sqrt(1-l2/l1),sqrt(1-l3/l1) l=d/(2R)"; }
+  /// It has no options: throws `invalid_argument` unless `text` is its `parameters()`.
+  static mpeg7 from_parameters(std::string_view text) {
+    if (text != mpeg7{}.parameters())
+      throw invalid_argument("mpeg7: the parameters \"" + std::string(text) + "\" are not \"" +
+                             mpeg7{}.parameters() + "\"");
+    return {};
+  }
 
   unary_type delete_unary() const { return {0, 1, 1, 1}; }  // section 3.2
 

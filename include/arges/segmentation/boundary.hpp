@@ -90,7 +90,7 @@ struct paper {
     int steps = 5;        // "fixed steps": not in the paper; 5 steps of 10% D_coremin (README)
     bool keep_without_jump = false;  // no jump: drop the group (false) or cut at D_coremin
     bool extend_below = true;        // a jump at the sweep's first step: look below it
-    /// The fields by name (segmentation/parameters.hpp).
+    /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("delta", o.delta);

@@ -47,7 +47,7 @@ namespace core {
 struct paper {
   struct options {
     double path_fraction = 0.15;  // share of P's vertices the core must contain, 3.1.2
-    /// The fields by name (segmentation/parameters.hpp).
+    /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("path_fraction", o.path_fraction);

@@ -71,7 +71,7 @@ struct sampled {
   static constexpr std::string_view name = "sampled";  // in `segmenter::parameters()`
   struct options {
     int base_vertices = 64;  // B; chosen from the sampled-vs-exact error table (README)
-    /// The fields by name (segmentation/parameters.hpp).
+    /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("B", o.base_vertices);

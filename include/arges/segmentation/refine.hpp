@@ -54,7 +54,7 @@ struct katz_tal {
     double band_high = 1.1;   // to 1.1 AvgGeodDist, 3.1.4
     double convex_eta = 0.1;  // Katz and Tal 2003: small on convex edges (their 0.1 to 0.2)
     bool length_weighted = false;  // multiply each capacity by its edge's length / mean length
-    /// The fields by name (segmentation/parameters.hpp).
+    /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("band_low", o.band_low);

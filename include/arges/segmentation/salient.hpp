@@ -74,7 +74,7 @@ struct paper {
     double group_factor = 0.5;         // group below factor * mean distance, 3.1.1
     /// How points join groups (the paper: "close to each other", see the header comment).
     grouping linkage = grouping::transitive;
-    /// The fields by name (segmentation/parameters.hpp).
+    /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("radius_area_factor", o.radius_area_factor);

@@ -28,9 +28,9 @@
 #include <vector>
 
 #include "arges/mesh/topology.hpp"
+#include "arges/parameters.hpp"
 #include "arges/segmentation/boundary.hpp"
 #include "arges/segmentation/core.hpp"
-#include "arges/segmentation/parameters.hpp"
 #include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/refine.hpp"
 #include "arges/segmentation/salient.hpp"
@@ -80,7 +80,7 @@ concept segmentation_policy = requires(const S& s, const topology& t) {
 
 namespace detail {
 
-// A stage whose options list their fields (segmentation/parameters.hpp): the paper's stages.
+// A stage whose options list their fields (parameters.hpp): the paper's stages.
 template <class Stage>
 concept listed_options = requires(typename Stage::options& o) {
   Stage::options::fields(o, [](std::string_view, auto&) {});

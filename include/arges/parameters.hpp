@@ -1,4 +1,4 @@
-// arges/segmentation/parameters.hpp: a policy's options as the text a database file records
+// arges/parameters.hpp: a policy's options as the text a database file records
 // ("delta=0.40000000000000002 d1=0.10000000000000001 ..."), and the options read back.
 //
 // An options struct lists its fields once, in a static member
