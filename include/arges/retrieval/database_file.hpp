@@ -42,8 +42,9 @@ namespace arges {
 
 /// The version `save_database` writes and the only one `load_database` reads; re-index files
 /// of another. Version 1 had no segmentation fields (every database was "paper"). Version 2
-/// wrote the segmentation parameters in a form the policies' `from_parameters` do not all read
-/// back (the paper's band as "band=low,high"; sdf without min_area_fraction when it was 0).
+/// wrote the policies' parameters in forms their `from_parameters` do not all read back (the
+/// paper's band as "band=low,high"; sdf without min_area_fraction when it was 0; crsp's
+/// outer_radius at 6 decimals).
 inline constexpr std::uint32_t database_file_version = 3;
 
 /// The policies a database file was built with.
