@@ -10,6 +10,7 @@
 // enums by the names of their `to_string`/`from_string` overloads (found by ADL).
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -21,9 +22,10 @@
 
 namespace arges {
 
-/// Appends " key=value" for each field of `opt` to `out`.
+/// Appends " key=value" for each field of `opt` to `out`, doubles at 17 significant digits.
 template <class Options>
 void write_parameters(std::ostream& out, const Options& opt) {
+  const auto precision = out.precision(17);
   Options::fields(opt, [&](std::string_view key, const auto& value) {
     out << ' ' << key << '=';
     if constexpr (std::is_enum_v<std::remove_cvref_t<decltype(value)>>)
@@ -31,6 +33,19 @@ void write_parameters(std::ostream& out, const Options& opt) {
     else
       out << value;
   });
+  out.precision(precision);
+}
+
+/// Sets `e` to the one of `values` whose `to_string` is `text`: the `from_string` of an enum
+/// option. False when none is.
+template <class E, std::size_t N>
+bool enum_from_string(std::string_view text, E& e, const E (&values)[N]) {
+  for (const E x : values)
+    if (text == to_string(x)) {
+      e = x;
+      return true;
+    }
+  return false;
 }
 
 /// "key=value" tokens separated by spaces, as `write_parameters` writes them.
@@ -93,5 +108,27 @@ class parameter_text {
   std::string text_;
   std::map<std::string, std::string, std::less<>> values_;
 };
+
+/// "key=value ..." for each field of `opt`: the `parameters()` of a policy with one options
+/// struct.
+template <class Options>
+std::string parameters_of(const Options& opt) {
+  std::ostringstream o;
+  write_parameters(o, opt);
+  const std::string text = o.str();
+  return text.empty() ? text : text.substr(1);  // without the leading space
+}
+
+/// The options whose `parameters_of` are `text` (keys absent keep their defaults): the
+/// `from_parameters` of a policy with one options struct, `who`, named in the errors. Throws
+/// `invalid_argument` for a key that is not an option or a value that does not read.
+template <class Options>
+Options options_from(std::string_view text, std::string_view who) {
+  parameter_text p(text);
+  Options opt{};
+  p.read(opt);
+  p.expect_all_read(who);
+  return opt;
+}
 
 }  // namespace arges

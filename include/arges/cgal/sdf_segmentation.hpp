@@ -40,7 +40,6 @@
 #include <chrono>
 #include <cstddef>
 #include <numeric>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -83,20 +82,11 @@ struct sdf_segmenter {
 
   /// Its name and options in database files (segmenter.hpp, `segmentation_policy`).
   static constexpr std::string_view name = "sdf";
-  std::string parameters() const {
-    std::ostringstream o;
-    o.precision(17);
-    write_parameters(o, opt);
-    return o.str().substr(1);
-  }
+  std::string parameters() const { return parameters_of(opt); }
   /// The segmenter whose `parameters()` are `text` (keys absent keep their defaults). Throws
   /// `invalid_argument` naming a key that is not an option or a value that does not read.
   static sdf_segmenter from_parameters(std::string_view text) {
-    parameter_text p(text);
-    sdf_segmenter s;
-    p.read(s.opt);
-    p.expect_all_read("sdf_segmenter");
-    return s;
+    return {options_from<options>(text, "sdf_segmenter")};
   }
 
   segmentation operator()(const topology& t) const {

@@ -55,7 +55,6 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -175,12 +174,7 @@ struct crsp {
   }
   /// Sets `c` from its name; false when `text` names none.
   friend bool from_string(std::string_view text, coefficients& c) {
-    for (const coefficients x : {coefficients::per_degree, coefficients::per_order})
-      if (text == to_string(x)) {
-        c = x;
-        return true;
-      }
-    return false;
+    return enum_from_string(text, c, {coefficients::per_degree, coefficients::per_order});
   }
   /// The header comment says why each default was chosen.
   struct options {
@@ -201,20 +195,11 @@ struct crsp {
   };
   options opt{};
 
-  std::string parameters() const {
-    std::ostringstream o;
-    o.precision(17);
-    write_parameters(o, opt);
-    return o.str().substr(1);
-  }
+  std::string parameters() const { return parameters_of(opt); }
   /// The policy whose `parameters()` are `text` (keys absent keep their defaults). Throws
   /// `invalid_argument` naming a key that is not an option or a value that does not read.
   static crsp from_parameters(std::string_view text) {
-    parameter_text p(text);
-    crsp c;
-    p.read(c.opt);
-    p.expect_all_read("crsp");
-    return c;
+    return {options_from<options>(text, "crsp")};
   }
 
   std::size_t descriptor_size() const {

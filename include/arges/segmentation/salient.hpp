@@ -22,6 +22,7 @@
 
 #include "arges/geodesic/dijkstra.hpp"
 #include "arges/mesh/topology.hpp"
+#include "arges/parameters.hpp"
 
 namespace arges {
 
@@ -58,12 +59,7 @@ inline const char* to_string(grouping g) {
 }
 /// Sets `g` from its name; false when `text` names none.
 inline bool from_string(std::string_view text, grouping& g) {
-  for (const grouping x : {grouping::transitive, grouping::representative})
-    if (text == to_string(x)) {
-      g = x;
-      return true;
-    }
-  return false;
+  return enum_from_string(text, g, {grouping::transitive, grouping::representative});
 }
 
 /// The paper's salient points (3.1.1).

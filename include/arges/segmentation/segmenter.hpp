@@ -117,7 +117,6 @@ struct segmenter {
   /// The stages' options ("pf=sampled B=64 ... convex_eta=0.1 length_weighted=0").
   std::string parameters() const {
     std::ostringstream o;
-    o.precision(17);
     if constexpr (requires { Protrusion::name; })
       o << "pf=" << Protrusion::name;
     else
