@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Tests of the arges tool as a user runs it: arges_cli_test ARGES WORKDIR.
 # Generates creatures, segments one, indexes six of two kinds, queries and evaluates, and
-# checks that a broken file gets a message naming it and exit status 1.
+# checks that a broken file gets a message naming it and exit status 1, and that every command
+# follows one exit status: 0 ok, 1 an error in the input or the work, 2 a usage error.
 set -euo pipefail
 arges="$1"
 work="$2"
@@ -53,10 +54,82 @@ grep -q "0 indexed" g4again.txt || fail "resume recomputed: $(cat g4again.txt)"
 "$arges" eval g4.arges >g4eval.txt 2>&1 || fail "eval of a DB with other options: $(cat g4eval.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor 0.3 >g3.txt 2>&1 &&
   fail "index accepted other segmentation options for an existing database"
-grep -q "group_factor=0.40000000000000002" g3.txt || fail "index: $(cat g3.txt)"
+grep -q "g4.arges: built with the segmentation options group_factor=0.40000000000000002, not 0.29999999999999999" g3.txt ||
+  fail "index: $(cat g3.txt)"
+# An option typed at its default value is another value than the database's all the same; the
+# database's own value, or the default on a database built with it, is no change.
+"$arges" index labels.tsv -o g4.arges --group-factor 0.5 >g5.txt 2>&1 &&
+  fail "index accepted --group-factor 0.5 (the default) for a database built with 0.4"
+grep -q "g4.arges: built with the segmentation options group_factor=0.40000000000000002, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
+  fail "index: $(cat g5.txt)"
+"$arges" index labels.tsv -o g4.arges --group-factor=0.4 >g4same.txt 2>&1 ||
+  fail "index refused the database's own option: $(cat g4same.txt)"
+grep -q "0 indexed" g4same.txt || fail "resume recomputed: $(cat g4same.txt)"
+"$arges" index labels.tsv -o db.arges --group-factor 0.5 --grouping transitive >dbsame.txt 2>&1 ||
+  fail "index refused the default options on a default database: $(cat dbsame.txt)"
 "$arges" seg-eval --help | grep -q -- "--method paper|sdf" || fail "seg-eval --help"
 "$arges" segment c5_1.off --group-factor half >bad.txt 2>&1 && fail "segment accepted --group-factor half"
 grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
+
+# The exit status of every command arges --help lists: a usage error (an unknown option, a
+# missing value, a bad value) is 2, with the command's usage line; a missing input file (for
+# creature: an output in a missing folder) is 1; --help is 0 and states the convention.
+run() { "$arges" "$@" >/dev/null 2>status.txt && status=0 || status=$?; }
+expect() {
+  local want="$1"
+  shift
+  run "$@"
+  [[ $status -eq $want ]] || fail "arges $*: exit status $status, not $want: $(cat status.txt)"
+  if [[ $want -eq 2 ]]; then
+    grep -q "^usage: arges $1 " status.txt || fail "arges $*: no usage line: $(cat status.txt)"
+  fi
+}
+commands=$("$arges" --help | sed -n '/^commands:/,/^$/p' | sed -n 's/^  \([a-z-]*\) .*/\1/p')
+[[ $(wc -w <<<"$commands") -ge 7 ]] || fail "arges --help lists no commands: $commands"
+for command in $commands; do
+  expect 2 "$command" --no-such-option
+  "$arges" "$command" --help >help.txt || fail "arges $command --help: exit status $?"
+  grep -q "Exit status: 0 ok, 1 error in the input or the work, 2 usage error" help.txt ||
+    fail "arges $command --help states no exit status: $(cat help.txt)"
+  case "$command" in
+    segment)
+      expect 2 segment c5_1.off --svg
+      expect 2 segment c5_1.off --base-vertices 2.5
+      expect 1 segment no-such.off ;;
+    seg-eval)
+      expect 2 seg-eval . --labels
+      expect 2 seg-eval . --limit none
+      expect 1 seg-eval no-such-folder ;;
+    index)
+      expect 2 index labels.tsv -o
+      expect 2 index labels.tsv -o new.arges --threads 0
+      expect 1 index no-such.tsv -o new.arges ;;
+    merge)
+      expect 2 merge db.arges -o
+      expect 2 merge db.arges
+      expect 1 merge no-such.arges -o new.arges ;;
+    query)
+      expect 2 query db.arges c2_1.off -k
+      expect 2 query db.arges c2_1.off --amplifier cube
+      expect 1 query db.arges no-such.off
+      expect 1 query no-such.arges c2_1.off ;;
+    eval)
+      expect 2 eval db.arges --pr
+      expect 2 eval db.arges --classes ,
+      expect 1 eval no-such.arges ;;
+    creature)
+      expect 2 creature new.off --limbs
+      expect 2 creature new.off --limbs 9
+      expect 1 creature no-such-folder/new.off ;;
+    *) fail "no exit status checks for the command $command" ;;
+  esac
+done
+[[ ! -e new.arges && ! -e new.off ]] || fail "a command that failed wrote its output"
+expect 1 index labels.tsv -o g4.arges --group-factor 0.5
+run no-such-command
+[[ $status -eq 2 ]] || fail "arges no-such-command: exit status $status, not 2"
+run
+[[ $status -eq 2 ]] || fail "arges without a command: exit status $status, not 2"
 
 printf 'OFF\n100 4 0\n0 0 0\n1 0 0\n' >broken.off
 if "$arges" segment broken.off 2>err.txt >/dev/null; then fail "a truncated file was accepted"; fi

@@ -1,40 +1,128 @@
-// examples/arges/cli.hpp: what every command of the `arges` tool shares: argument lists,
-// JSON string escaping, durations, a progress bar on stderr.
+// examples/arges/cli.hpp: what every command of the `arges` tool shares: argument lists and
+// numbers, the exit status and error messages, JSON string escaping, durations, a progress bar
+// on stderr.
 #pragma once
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <mutex>
+#include <exception>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace arges::cli {
 
-/// A usage error: printed with the command's usage line (exit status 2 for the retrieval
-/// commands).
+/// The exit status of every command: the work done; an error in the input or the work (a file
+/// that cannot be read or written, a bad mesh or database); a usage error (an unknown option,
+/// a missing or bad value); done, but some meshes skipped (index, seg-eval).
+inline constexpr int exit_ok = 0, exit_error = 1, exit_usage = 2, exit_skipped = 3;
+
+/// The line of each command's --help that states the convention; `more` adds an outcome of
+/// the command's own (",\n3 ...").
+inline std::string exit_status_help(std::string_view more = "") {
+  return "Exit status: 0 ok, 1 error in the input or the work, 2 usage error" +
+         std::string(more) + ".\n";
+}
+
+/// `prefix` and a usage line ("arges COMMAND ARGS [OPTION] ...") broken before an "[OPTION]"
+/// where a line would pass 92 columns, the lines after the first indented under the command's
+/// arguments.
+inline std::string wrapped_usage(std::string_view usage, std::string_view prefix = "") {
+  // The column after "arges COMMAND ".
+  const std::size_t indent = prefix.size() + usage.find(' ', usage.find(' ') + 1) + 1;
+  std::string out, line(prefix);
+  for (std::size_t start = 0; start < usage.size();) {
+    const std::size_t end = std::min(usage.find(" [", start + 1), usage.size());
+    const std::string_view piece = usage.substr(start, end - start);  // " [...]" but the first
+    if (start > 0 && line.size() + piece.size() > 92) {
+      out += line + '\n';
+      line = std::string(indent - 1, ' ');
+    }
+    line += piece;
+    start = end;
+  }
+  return out + line;
+}
+
+/// A usage error: printed with the command's usage line, exit status `exit_usage`.
 struct usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Runs the body `f` of the command `name` (it returns the exit status) and turns what it
+/// throws into the message and exit status of the convention above: a `usage_error` with the
+/// command's `usage` line, any other exception as it is. Every command goes through here.
+template <class F>
+int run_command(std::string_view name, std::string_view usage, F&& f) {
+  try {
+    return f();
+  } catch (const usage_error& e) {
+    std::cerr << "arges " << name << ": " << e.what() << "\n" << wrapped_usage(usage, "usage: ") << "\n(arges "
+              << name << " --help for more)\n";
+    return exit_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "arges " << name << ": " << e.what() << '\n';
+    return exit_error;
+  }
+}
+
+/// `text`, the value of `option`, as a T: a whole number for an integral T, a finite one for a
+/// floating-point T, and at least `min`; else a `usage_error` naming the option and the text.
+template <class T>
+T number(std::string_view option, const std::string& text,
+         T min = std::numeric_limits<T>::lowest()) {
+  std::size_t used = 0;
+  bool ok = false;
+  T x{};
+  try {
+    if constexpr (std::is_integral_v<T>) {
+      const long long v = std::stoll(text, &used);
+      ok = std::cmp_greater_equal(v, min) &&
+           std::cmp_less_equal(v, std::numeric_limits<T>::max());
+      x = static_cast<T>(v);
+    } else {
+      x = static_cast<T>(std::stod(text, &used));
+      ok = std::isfinite(x) && x >= min;
+    }
+  } catch (const std::exception&) {
+    ok = false;  // not a number, or out of range
+  }
+  if (!ok || used != text.size()) {
+    std::ostringstream want;
+    want << (std::is_integral_v<T> ? "an integer" : "a number");
+    if (min != std::numeric_limits<T>::lowest()) want << " >= " << min;
+    throw usage_error(std::string(option) + " wants " + want.str() + ", not \"" + text + "\"");
+  }
+  return x;
+}
+
 /// The arguments of one command, taken either by name (`flag("--json")`, `option("-o")` or
-/// `--svg=OUT`, then `positional()`) or in order (`take()`, `value(option)`).
+/// `--svg=OUT`, then `positional()`) or in order (`take()`, `value(option)`). What was taken by
+/// name is kept (`taken()`), as `--name value` tokens, to be read again.
 class arguments {
  public:
   arguments(int argc, char** argv) : args_(argv, argv + argc) {}
+  explicit arguments(std::vector<std::string> args) : args_(std::move(args)) {}
 
   bool flag(std::string_view name) {
     for (std::size_t i = 0; i < args_.size(); ++i)
       if (args_[i] == name) {
-        args_.erase(args_.begin() + static_cast<std::ptrdiff_t>(i));
+        erase(i, 1);
+        taken_.emplace_back(name);
         return true;
       }
     return false;
@@ -42,16 +130,19 @@ class arguments {
 
   std::optional<std::string> option(std::string_view name) {
     for (std::size_t i = 0; i < args_.size(); ++i) {
+      std::optional<std::string> v;
       if (args_[i] == name) {
         if (i + 1 >= args_.size()) throw usage_error(std::string(name) + " needs a value");
-        std::string v = args_[i + 1];
-        args_.erase(args_.begin() + static_cast<std::ptrdiff_t>(i), args_.begin() + static_cast<std::ptrdiff_t>(i) + 2);
-        return v;
+        v = args_[i + 1];
+        erase(i, 2);
+      } else if (const std::string prefix = std::string(name) + "=";
+                 args_[i].rfind(prefix, 0) == 0) {
+        v = args_[i].substr(prefix.size());
+        erase(i, 1);
       }
-      const std::string prefix = std::string(name) + "=";
-      if (args_[i].rfind(prefix, 0) == 0) {
-        std::string v = args_[i].substr(prefix.size());
-        args_.erase(args_.begin() + static_cast<std::ptrdiff_t>(i));
+      if (v) {
+        taken_.emplace_back(name);
+        taken_.push_back(*v);
         return v;
       }
     }
@@ -64,6 +155,9 @@ class arguments {
       if (a.size() > 1 && a[0] == '-') throw usage_error("unknown option " + a);
     return args_;
   }
+
+  /// The flags and options taken by name so far, in the order they were taken.
+  const std::vector<std::string>& taken() const { return taken_; }
 
   bool empty() const { return args_.empty(); }
   const std::string& peek() const { return args_.front(); }
@@ -79,7 +173,12 @@ class arguments {
   }
 
  private:
-  std::vector<std::string> args_;
+  void erase(std::size_t i, std::size_t n) {
+    const auto first = args_.begin() + static_cast<std::ptrdiff_t>(i);
+    args_.erase(first, first + static_cast<std::ptrdiff_t>(n));
+  }
+
+  std::vector<std::string> args_, taken_;
 };
 
 /// The items of a comma-separated option value (`--classes A,B`), empty ones left out; a

@@ -12,7 +12,11 @@
 
 namespace arges::cli {
 
-inline constexpr const char* creature_help = R"(arges creature OUT [--limbs K] [--bend RADIANS] [--vertices N] [--jitter X] [--seed S] [--labels OUT.seg]
+inline constexpr const char* creature_usage =
+    "arges creature OUT [--limbs K] [--bend RADIANS] [--vertices N] [--jitter X] [--seed S] "
+    "[--labels OUT.seg]";
+
+inline constexpr const char* creature_help = R"(
 
 Writes a generated creature, a closed manifold body with K limbs (0..8, default 4) bent at a
 knee by RADIANS (default 0), to OUT (.off, .obj, .ply or .stl by its extension); --labels also
@@ -21,34 +25,45 @@ same options give the same mesh, bit for bit.
 )";
 
 inline int run_creature(int argc, char** argv) {
-  arguments args(argc, argv);
-  if (args.flag("--help") || args.flag("-h")) {
-    std::cout << creature_help;
-    return 0;
-  }
-  creature_options o;
-  if (const auto v = args.option("--limbs")) o.limbs = std::stoi(*v);
-  if (const auto v = args.option("--bend")) o.bend = std::stod(*v);
-  if (const auto v = args.option("--vertices")) o.vertices = std::stoi(*v);
-  if (const auto v = args.option("--jitter")) o.jitter = std::stod(*v);
-  if (const auto v = args.option("--seed")) o.seed = static_cast<unsigned>(std::stoul(*v));
-  const auto labels = args.option("--labels");
-  const auto pos = args.positional();
-  if (pos.size() != 1) throw std::runtime_error("creature takes one output file (see arges creature --help)");
-  const creature c = make_creature(o);
-  std::vector<cgal_point> points;
-  for (Eigen::Index v = 0; v < c.mesh.V.rows(); ++v)
-    points.emplace_back(c.mesh.V(v, 0), c.mesh.V(v, 1), c.mesh.V(v, 2));
-  std::vector<std::vector<std::size_t>> faces;
-  for (Eigen::Index f = 0; f < c.mesh.F.rows(); ++f)
-    faces.push_back({static_cast<std::size_t>(c.mesh.F(f, 0)), static_cast<std::size_t>(c.mesh.F(f, 1)),
-                     static_cast<std::size_t>(c.mesh.F(f, 2))});
-  if (!CGAL::IO::write_polygon_soup(pos[0], points, faces, CGAL::parameters::stream_precision(17)))
-    throw std::runtime_error("cannot write " + pos[0]);
-  if (labels) write_seg(*labels, c.labels);
-  std::printf("%s: creature with %d limbs, %zu vertices, %zu faces\n", pos[0].c_str(), o.limbs,
-              points.size(), faces.size());
-  return 0;
+  return run_command("creature", creature_usage, [&] {
+    arguments args(argc, argv);
+    if (args.flag("--help") || args.flag("-h")) {
+      std::cout << wrapped_usage(creature_usage) << creature_help << exit_status_help();
+      return exit_ok;
+    }
+    creature_options o;
+    if (const auto v = args.option("--limbs")) o.limbs = number<int>("--limbs", *v);
+    if (const auto v = args.option("--bend")) o.bend = number<double>("--bend", *v);
+    if (const auto v = args.option("--vertices")) o.vertices = number<int>("--vertices", *v);
+    if (const auto v = args.option("--jitter")) o.jitter = number<double>("--jitter", *v);
+    if (const auto v = args.option("--seed")) o.seed = number<unsigned>("--seed", *v);
+    const auto labels = args.option("--labels");
+    const auto pos = args.positional();
+    if (pos.size() != 1) throw usage_error("creature takes one output file");
+    // The options are all make_creature reads: an option out of its range is a usage error.
+    const creature c = [&] {
+      try {
+        return make_creature(o);
+      } catch (const invalid_argument& e) {
+        throw usage_error(e.what());
+      }
+    }();
+    std::vector<cgal_point> points;
+    for (Eigen::Index v = 0; v < c.mesh.V.rows(); ++v)
+      points.emplace_back(c.mesh.V(v, 0), c.mesh.V(v, 1), c.mesh.V(v, 2));
+    std::vector<std::vector<std::size_t>> faces;
+    for (Eigen::Index f = 0; f < c.mesh.F.rows(); ++f)
+      faces.push_back({static_cast<std::size_t>(c.mesh.F(f, 0)),
+                       static_cast<std::size_t>(c.mesh.F(f, 1)),
+                       static_cast<std::size_t>(c.mesh.F(f, 2))});
+    if (!CGAL::IO::write_polygon_soup(pos[0], points, faces,
+                                      CGAL::parameters::stream_precision(17)))
+      throw std::runtime_error("cannot write " + pos[0]);
+    if (labels) write_seg(*labels, c.labels);
+    std::printf("%s: creature with %d limbs, %zu vertices, %zu faces\n", pos[0].c_str(), o.limbs,
+                points.size(), faces.size());
+    return exit_ok;
+  });
 }
 
 }  // namespace arges::cli

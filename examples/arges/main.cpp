@@ -1,7 +1,6 @@
 // arges: the command-line tool. A thin shell over the library: each command parses its
 // arguments, calls the library and prints; no algorithm lives here.
 #include <cstring>
-#include <exception>
 #include <iostream>
 
 #include "creature_command.hpp"
@@ -29,30 +28,32 @@ commands:
   creature OUT     write a generated creature (a body with limbs) as a mesh file
 
 Meshes are OFF, OBJ, PLY or STL files of single closed, oriented 2-manifolds. A file that is
-not gets a message naming the file, the defect and where, and exit status 1.
+not gets a message naming the file, the defect and where.
+
+Exit status, of every command: 0 ok, 1 error in the input or the work (a file that cannot be
+read or written, a bad mesh or database), 2 usage error (an unknown command or option, a
+missing or bad value; printed with the command's usage line), 3 done, but some meshes skipped
+(index, seg-eval).
 )";
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  using namespace arges;
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
-    std::cout << help;
-    return argc < 2 ? 1 : 0;
+    (argc < 2 ? std::cerr : std::cout) << help;
+    return argc < 2 ? cli::exit_usage : cli::exit_ok;
   }
+  // Each command reports its own errors and returns its exit status (cli::run_command).
   const std::string command = argv[1];
-  try {
-    if (command == "segment") return arges::cli::run_segment(argc - 2, argv + 2);
-    if (command == "seg-eval") return arges::cli::run_seg_eval(argc - 2, argv + 2);
-    if (command == "creature") return arges::cli::run_creature(argc - 2, argv + 2);
-    if (command == "index") return arges::tool::run_index(argc - 1, argv + 1);
-    if (command == "merge") return arges::tool::run_merge(argc - 1, argv + 1);
-    if (command == "query") return arges::tool::run_query(argc - 1, argv + 1);
-    if (command == "eval") return arges::tool::run_eval(argc - 1, argv + 1);
-    std::cerr << "arges: unknown command '" << command << "' (see arges --help)\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "arges " << command << ": " << e.what() << "\n";
-    return 1;
-  }
+  if (command == "segment") return cli::run_segment(argc - 2, argv + 2);
+  if (command == "seg-eval") return cli::run_seg_eval(argc - 2, argv + 2);
+  if (command == "creature") return cli::run_creature(argc - 2, argv + 2);
+  if (command == "index") return tool::run_index(argc - 1, argv + 1);
+  if (command == "merge") return tool::run_merge(argc - 1, argv + 1);
+  if (command == "query") return tool::run_query(argc - 1, argv + 1);
+  if (command == "eval") return tool::run_eval(argc - 1, argv + 1);
+  std::cerr << "arges: unknown command '" << command << "' (see arges --help)\n";
+  return cli::exit_usage;
 }

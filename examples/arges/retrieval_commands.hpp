@@ -3,8 +3,8 @@
 // command's name and its arguments after it. A thin shell over retrieval/database.hpp,
 // retrieval/database_file.hpp, retrieval/labels.hpp and retrieval/measures.hpp.
 //
-// Exit status: 0 done; 1 an error (a message on stderr names the file and what is wrong);
-// 2 a usage error; 3 (`index` only) done, but some meshes were skipped (listed on stderr).
+// Exit status: that of every command (cli.hpp, cli::run_command), and 3 (`index`) done, but some
+// meshes were skipped (listed on stderr).
 #pragma once
 
 #include <tbb/global_control.h>
@@ -54,16 +54,7 @@ using cli::usage_error;
 using cli::with_recorded_segmentation;
 
 inline std::size_t positive(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  long v = 0;
-  try {
-    v = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || v < 1)
-    throw usage_error(option + " wants a positive integer, not \"" + text + "\"");
-  return static_cast<std::size_t>(v);
+  return cli::number<std::size_t>(option, text, 1);
 }
 
 inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
@@ -80,9 +71,22 @@ decltype(auto) with_policy_type(std::string_view name, F&& f) {
   throw usage_error("unknown attribute set \"" + std::string(name) + "\" (mpeg7 or crsp)");
 }
 
-// Calls f with the attribute and segmentation policies a database file was built with.
+// Throws `format_error` naming `file` when the policies its header `h` names are not the tool's
+// (a file of another program or version): an error in the input, not in the usage.
+inline void check_policy_names(const std::filesystem::path& file, const database_header& h) {
+  try {
+    with_policy_type(h.policy_name, [](auto) { return 0; });
+    cli::with_segmentation_type(h.segmentation_name, [](auto) { return 0; });
+  } catch (const usage_error& e) {
+    throw format_error(file.string() + ": " + e.what());
+  }
+}
+
+// Calls f with the attribute and segmentation policies the database file `file`, of header
+// `h`, was built with.
 template <class F>
-int with_policies(const database_header& h, F&& f) {
+int with_policies(const std::filesystem::path& file, const database_header& h, F&& f) {
+  check_policy_names(file, h);
   return with_policy_type(h.policy_name, [&]<class P>(std::type_identity<P>) {
     P policy = P::from_parameters(h.policy_parameters);
     return with_recorded_segmentation(h.segmentation_name, h.segmentation_parameters,
@@ -118,24 +122,40 @@ inline double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// A usage error or an exception as the tool reports them; returns the exit status.
-template <class F>
-int guarded(const char* usage, F&& f) {
-  try {
-    return f();
-  } catch (const usage_error& e) {
-    std::cerr << "arges: " << e.what() << "\nusage: " << usage << "\n(--help for more)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "arges: " << e.what() << '\n';
-    return 1;
-  }
+// The `parameters()` of the policy named `name` among `offered`.
+inline std::string parameters_named(std::string_view name,
+                                    const cli::offered_segmentations& offered) {
+  return cli::with_segmentation_type(name, [&]<class S>(std::type_identity<S>) {
+    return std::get<S>(offered).parameters();
+  });
 }
 
-inline bool wants_help(int argc, char** argv, const char* help) {
+// The "key=value" tokens of `given` that differ from those of `recorded`, both `parameters()`
+// of one policy type (the same keys in the same order): "key=recorded, not value; ...".
+inline std::string differences(const std::string& recorded, const std::string& given) {
+  std::istringstream r(recorded), g(given);
+  std::string out;
+  for (std::string a, b; r >> a && g >> b;)
+    if (a != b) {
+      const auto eq = b.find('=');
+      out += (out.empty() ? "" : "; ") + a + ", not " + b.substr(eq + 1);
+    }
+  return out;
+}
+
+// The words separated by spaces.
+inline std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+// Prints `help` with the exit status line when the arguments ask for it.
+inline bool wants_help(int argc, char** argv, const std::string& help,
+                       std::string_view more_exit_status = "") {
   for (int i = 1; i < argc; ++i)
     if (std::string_view(argv[i]) == "--help" || std::string_view(argv[i]) == "-h") {
-      std::cout << help;
+      std::cout << help << cli::exit_status_help(more_exit_status);
       return true;
     }
   return false;
@@ -207,7 +227,8 @@ inline void write_pr_svg(const std::filesystem::path& file,
 inline topology read_input(const std::filesystem::path& path, bool strict) {
   if (strict) return read_topology(path);
   repaired_mesh r = read_repaired(path);
-  if (r.report.changed) std::fprintf(stderr, "%s: %s\n", path.c_str(), r.report.to_string().c_str());
+  if (r.report.changed)
+    std::fprintf(stderr, "%s: %s\n", path.c_str(), r.report.to_string().c_str());
   return std::move(r.topo);
 }
 
@@ -246,13 +267,14 @@ inline int run_index(int argc, char** argv) {
       "                    them (repairs are reported on stderr)\n"
       "A mesh that cannot be read, validated or segmented is reported with the reason and\n"
       "skipped; the others are indexed. A progress bar is drawn on stderr when it is a terminal,\n"
-      "a one-line summary is printed otherwise.\n"
-      "Exit status: 0 all indexed, 3 some meshes skipped, 1 error, 2 usage error.\n";
-  if (detail::wants_help(argc, argv, (std::string(help) + cli::segmenter_options_help).c_str()))
-    return 0;
-  return detail::guarded(index_usage, [&] {
+      "a one-line summary is printed otherwise.\n";
+  if (detail::wants_help(argc, argv, std::string(help) + cli::segmenter_options_help + '\n',
+                         ",\n3 done, but some meshes skipped (listed on stderr)"))
+    return cli::exit_ok;
+  return cli::run_command("index", index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
     const cli::offered_segmentations offered = cli::segmentations_from(args);
+    const std::vector<std::string> typed = args.taken();  // the segmentation options
     std::optional<std::string> labels, output, attributes, method;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
@@ -270,7 +292,7 @@ inline int run_index(int argc, char** argv) {
         if (slash == std::string::npos) throw detail::usage_error("--shard wants I/N, not " + v);
         shards = detail::positive(a, v.substr(slash + 1));
         const std::string i = v.substr(0, slash);
-        shard = i == "0" ? 0 : detail::positive(a, i);
+        shard = cli::number<std::size_t>(a, i);
         if (shard >= shards) throw detail::usage_error("--shard I/N wants 0 <= I < N, not " + v);
       } else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
       else if (!labels) labels = a;
@@ -285,24 +307,28 @@ inline int run_index(int argc, char** argv) {
     h.policy_parameters = detail::with_policy_type(
         h.policy_name, []<class P>(std::type_identity<P>) { return P{}.parameters(); });
     h.segmentation_name = method.value_or("paper");
-    // The parameters of the chosen segmentation with the command line's options, and with none.
-    const auto [given, defaults] =
-        cli::with_segmentation_type(h.segmentation_name, [&]<class S>(std::type_identity<S>) {
-          return std::pair{std::get<S>(offered).parameters(), S{}.parameters()};
-        });
-    h.segmentation_parameters = given;
+    h.segmentation_parameters = detail::parameters_named(h.segmentation_name, offered);
     if (exists) {
       h = read_database_header(db_file);
+      detail::check_policy_names(db_file, h);
       if (attributes && *attributes != h.policy_name)
         throw format_error(db_file.string() + ": built with the attributes " + h.policy_name +
                            ", not " + *attributes);
       if (method && *method != h.segmentation_name)
         throw format_error(db_file.string() + ": built with the segmentation " +
                            h.segmentation_name + ", not " + *method);
-      // Resuming needs no options again; other options than the file's are an error.
-      if (given != defaults && given != h.segmentation_parameters)
-        throw format_error(db_file.string() + ": built with the segmentation options \"" +
-                           h.segmentation_parameters + "\", not \"" + given + "\"");
+      // Resuming needs no options again, so the run's are the file's with the typed ones set
+      // on them; any that differs is an error, whether or not its value is the default.
+      const cli::offered_segmentations recorded =
+          cli::recorded_segmentations(h.segmentation_name, h.segmentation_parameters);
+      cli::arguments again(typed);
+      const std::string run =
+          detail::parameters_named(h.segmentation_name, cli::segmentations_from(again, recorded));
+      const std::string built = detail::parameters_named(h.segmentation_name, recorded);
+      if (run != built)
+        throw format_error(db_file.string() + ": built with the segmentation options " +
+                           detail::differences(built, run) + " (the command line: " +
+                           detail::joined(typed) + "); resuming needs none of them");
     }
     const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;
@@ -312,7 +338,7 @@ inline int run_index(int argc, char** argv) {
       ordinals.push_back(i);
     }
     const auto limit = detail::thread_limit(threads);
-    return detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
+    return detail::with_policies(db_file, h, [&]<class P, class S>(P policy, S segmentation) {
       database<P, S> db = exists ? load_database<P, S>(db_file, policy, segmentation)
                                  : database<P, S>(policy, segmentation);
       detail::progress_bar bar("indexing");
@@ -337,7 +363,7 @@ inline int run_index(int argc, char** argv) {
         std::cerr << ", " << std::setprecision(3) << elapsed / static_cast<double>(computed)
                   << " s per mesh";
       std::cerr << '\n';
-      return r.skipped.empty() && r.skipped_before.empty() ? 0 : 3;
+      return r.skipped.empty() && r.skipped_before.empty() ? cli::exit_ok : cli::exit_skipped;
     });
   });
 }
@@ -351,10 +377,9 @@ inline int run_merge(int argc, char** argv) {
       "\n"
       "Joins database files built with the same attributes (the shards of arges index --shard)\n"
       "into one, in the order of the labels file. An object in two inputs must have the same\n"
-      "class and graph. The output may be one of the inputs.\n"
-      "Exit status: 0 done, 1 error, 2 usage error.\n";
-  if (detail::wants_help(argc, argv, help)) return 0;
-  return detail::guarded(merge_usage, [&] {
+      "class and graph. The output may be one of the inputs.\n";
+  if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
+  return cli::run_command("merge", merge_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
     std::vector<std::filesystem::path> inputs;
     std::optional<std::filesystem::path> output;
@@ -367,7 +392,8 @@ inline int run_merge(int argc, char** argv) {
     if (inputs.empty()) throw detail::usage_error("no database to merge");
     if (!output) throw detail::usage_error("no output database (-o DB)");
     const database_header first = read_database_header(inputs.front());
-    return detail::with_policies(first, [&]<class P, class S>(P policy, S segmentation) {
+    const std::filesystem::path& file = inputs.front();
+    return detail::with_policies(file, first, [&]<class P, class S>(P policy, S segmentation) {
       std::vector<database<P, S>> parts;
       for (const auto& f : inputs) parts.push_back(load_database<P, S>(f, policy, segmentation));
       const database<P, S> merged = merge<P, S>(parts);
@@ -395,10 +421,9 @@ inline int run_query(int argc, char** argv) {
       "  --json            {\"query\": MESH, \"parts\": P, \"results\": [{\"rank\": 1,\n"
       "                    \"name\": N, \"class\": C, \"distance\": D}, ...], \"time_ms\": T}\n"
       "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
-      "  --threads N       worker threads (default: all cores)\n"
-      "Exit status: 0 done, 1 error (the mesh cannot be read or segmented, a bad DB), 2 usage.\n";
-  if (detail::wants_help(argc, argv, help)) return 0;
-  return detail::guarded(query_usage, [&] {
+      "  --threads N       worker threads (default: all cores)\n";
+  if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
+  return cli::run_command("query", query_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
     std::vector<std::string> positional;
     std::size_t k = 10, threads = 0;
@@ -417,7 +442,7 @@ inline int run_query(int argc, char** argv) {
     if (positional.size() != 2) throw detail::usage_error("wants a database and a mesh");
     const auto limit = detail::thread_limit(threads);
     const database_header h = read_database_header(positional[0]);
-    return detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
+    return detail::with_policies(positional[0], h, [&]<class P, class S>(P policy, S segmentation) {
       const database<P, S> db = load_database<P, S>(positional[0], policy, segmentation);
       const auto t0 = std::chrono::steady_clock::now();
       const auto g = object_arg(detail::read_input(positional[1], strict), db.segmentation(),
@@ -484,10 +509,9 @@ inline int run_eval(int argc, char** argv) {
       "  --pr OUT.svg      writes the precision-recall plot: one curve per DB, or with\n"
       "                    --pr-classes one per class of the (first) DB\n"
       "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
-      "  --threads N       worker threads (default: all cores)\n"
-      "Exit status: 0 done, 1 error, 2 usage error.\n";
-  if (detail::wants_help(argc, argv, help)) return 0;
-  return detail::guarded(eval_usage, [&] {
+      "  --threads N       worker threads (default: all cores)\n";
+  if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
+  return cli::run_command("eval", eval_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
     std::vector<std::string> files;
     std::optional<std::string> pr;
@@ -518,7 +542,7 @@ inline int run_eval(int argc, char** argv) {
     std::vector<method_result> results;
     for (const auto& file : files) {
       const database_header h = read_database_header(file);
-      detail::with_policies(h, [&]<class P, class S>(P policy, S segmentation) {
+      detail::with_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
         const database<P, S> loaded = load_database<P, S>(file, policy, segmentation);
         // The sub-collection of the chosen classes, so that only its pairs are computed.
         for (const auto& c : classes)

@@ -41,8 +41,11 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
   return r;
 }
 
-inline constexpr const char* segment_help =
-    R"(arges segment MESH [--ply OUT.ply] [--svg OUT.svg] [--seg OUT.seg] [--json]
+inline constexpr const char* segment_usage =
+    "arges segment MESH [--ply OUT.ply] [--svg OUT.svg] [--seg OUT.seg] [--strict] [--json] "
+    "[--method paper|sdf|whole] [segmentation options]";
+
+inline constexpr const char* segment_help = R"(
 
 Segments a closed triangle mesh (OFF, OBJ, PLY or STL) into its core and protrusions with the
 method of Agathos et al. 2009, section 3.1, and prints the parts (faces, area share,
@@ -65,74 +68,79 @@ representative salient point) and the time of each stage.
 )";
 
 inline int run_segment(int argc, char** argv) {
-  arguments args(argc, argv);
-  if (args.flag("--help") || args.flag("-h")) {
-    std::cout << segment_help << segmenter_options_help;
-    return 0;
-  }
-  const offered_segmentations offered = segmentations_from(args);
-  const auto pipeline = segmentation_named(args.option("--method").value_or("paper"), offered);
-  const bool json = args.flag("--json");
-  const bool strict = args.flag("--strict");
-  const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
-  const auto pos = args.positional();
-  if (pos.size() != 1)
-    throw std::runtime_error("segment takes one mesh (see arges segment --help)");
-  const auto start = std::chrono::steady_clock::now();
-  const repaired_mesh input = read_for_segmentation(pos[0], strict);
-  const topology& t = input.topo;
-  const double read_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  const segmentation s = pipeline(t);
-  if (ply) {
-    std::ofstream out(*ply);
-    write_segmentation_ply(out, t, s.labels);
-    if (!out) throw std::runtime_error("cannot write " + *ply);
-  }
-  if (svg) {
-    std::ofstream out(*svg);
-    write_segmentation_svg(out, t, s, {.title = std::filesystem::path(pos[0]).filename().string()});
-    if (!out) throw std::runtime_error("cannot write " + *svg);
-  }
-  if (seg) write_seg(*seg, s.labels);
-  if (json) {
-    std::cout << "{\"mesh\": " << json_string(pos[0]) << ", \"vertices\": " << t.vertex_count()
-              << ", \"faces\": " << t.face_count() << ", \"parts\": [";
-    for (std::size_t i = 0; i < s.parts.size(); ++i) {
-      const auto& p = s.parts[i];
-      std::cout << (i ? ", " : "") << "{\"label\": " << p.label
-                << ", \"kind\": " << (p.label == 0 ? "\"core\"" : "\"protrusion\"")
-                << ", \"faces\": " << p.faces << ", \"area_fraction\": " << p.area_fraction;
-      if (p.label > 0)
-        std::cout << ", \"representative\": " << p.representative << ", \"source\": " << p.source;
-      std::cout << "}";
+  return run_command("segment", segment_usage, [&] {
+    arguments args(argc, argv);
+    if (args.flag("--help") || args.flag("-h")) {
+      std::cout << wrapped_usage(segment_usage) << segment_help << segmenter_options_help << '\n'
+                << exit_status_help();
+      return exit_ok;
     }
-    std::cout << "], \"salient_points\": " << s.salient.points.size()
-              << ", \"groups\": " << s.salient.group_count()
-              << ", \"repair\": " << input.report.to_json()
-              << ", \"timings_ms\": {\"read\": " << read_ms;
-    for (const auto& [stage, ms] : s.timings_ms)
-      std::cout << ", " << json_string(stage) << ": " << ms;
-    std::cout << "}}\n";
-    return 0;
-  }
-  std::printf("%s: %zu vertices, %zu faces, %zu salient points in %zu groups, %zu protrusions\n",
-              pos[0].c_str(), t.vertex_count(), t.face_count(), s.salient.points.size(),
-              s.salient.group_count(), s.protrusion_count());
-  std::printf("  part  kind        faces   area  representative\n");
-  for (const auto& p : s.parts)
-    std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, p.label == 0 ? "core" : "protrusion",
-                p.faces, 100 * p.area_fraction,
-                p.label == 0 ? "" : std::to_string(p.representative).c_str());
-  std::printf("  time:  read %.1f ms", read_ms);
-  for (const auto& [stage, ms] : s.timings_ms) std::printf(", %s %.1f ms", stage.c_str(), ms);
-  std::printf("\n");
-  return 0;
+    const offered_segmentations offered = segmentations_from(args);
+    const auto pipeline = segmentation_named(args.option("--method").value_or("paper"), offered);
+    const bool json = args.flag("--json");
+    const bool strict = args.flag("--strict");
+    const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
+    const auto pos = args.positional();
+    if (pos.size() != 1) throw usage_error("segment takes one mesh");
+    const auto start = std::chrono::steady_clock::now();
+    const repaired_mesh input = read_for_segmentation(pos[0], strict);
+    const topology& t = input.topo;
+    const double read_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const segmentation s = pipeline(t);
+    if (ply) {
+      std::ofstream out(*ply);
+      write_segmentation_ply(out, t, s.labels);
+      if (!out) throw std::runtime_error("cannot write " + *ply);
+    }
+    if (svg) {
+      std::ofstream out(*svg);
+      write_segmentation_svg(out, t, s,
+                             {.title = std::filesystem::path(pos[0]).filename().string()});
+      if (!out) throw std::runtime_error("cannot write " + *svg);
+    }
+    if (seg) write_seg(*seg, s.labels);
+    if (json) {
+      std::cout << "{\"mesh\": " << json_string(pos[0]) << ", \"vertices\": " << t.vertex_count()
+                << ", \"faces\": " << t.face_count() << ", \"parts\": [";
+      for (std::size_t i = 0; i < s.parts.size(); ++i) {
+        const auto& p = s.parts[i];
+        std::cout << (i ? ", " : "") << "{\"label\": " << p.label
+                  << ", \"kind\": " << (p.label == 0 ? "\"core\"" : "\"protrusion\"")
+                  << ", \"faces\": " << p.faces << ", \"area_fraction\": " << p.area_fraction;
+        if (p.label > 0)
+          std::cout << ", \"representative\": " << p.representative << ", \"source\": " << p.source;
+        std::cout << "}";
+      }
+      std::cout << "], \"salient_points\": " << s.salient.points.size()
+                << ", \"groups\": " << s.salient.group_count()
+                << ", \"repair\": " << input.report.to_json()
+                << ", \"timings_ms\": {\"read\": " << read_ms;
+      for (const auto& [stage, ms] : s.timings_ms)
+        std::cout << ", " << json_string(stage) << ": " << ms;
+      std::cout << "}}\n";
+      return exit_ok;
+    }
+    std::printf("%s: %zu vertices, %zu faces, %zu salient points in %zu groups, %zu protrusions\n",
+                pos[0].c_str(), t.vertex_count(), t.face_count(), s.salient.points.size(),
+                s.salient.group_count(), s.protrusion_count());
+    std::printf("  part  kind        faces   area  representative\n");
+    for (const auto& p : s.parts)
+      std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, p.label == 0 ? "core" : "protrusion",
+                  p.faces, 100 * p.area_fraction,
+                  p.label == 0 ? "" : std::to_string(p.representative).c_str());
+    std::printf("  time:  read %.1f ms", read_ms);
+    for (const auto& [stage, ms] : s.timings_ms) std::printf(", %s %.1f ms", stage.c_str(), ms);
+    std::printf("\n");
+    return exit_ok;
+  });
 }
 
-inline constexpr const char* seg_eval_help =
-    R"(arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json]
-                   [--threads N] [--limit N] [--strict]
+inline constexpr const char* seg_eval_usage =
+    "arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json] "
+    "[--threads N] [--limit N] [--strict] [segmentation options]";
+
+inline constexpr const char* seg_eval_help = R"(
 
 Scores segmentations against the human segmentations of a folder laid out like the Princeton
 Segmentation Benchmark: DIR/labels.tsv (path<TAB>class), DIR/off/N.off, DIR/seg/N/N_K.seg.
@@ -156,181 +164,187 @@ the time per mesh of each.
 
 inline int run_seg_eval(int argc, char** argv) {
   namespace fs = std::filesystem;
-  arguments args(argc, argv);
-  if (args.flag("--help") || args.flag("-h")) {
-    std::cout << seg_eval_help << segmenter_options_help;
-    return 0;
-  }
-  const offered_segmentations offered = segmentations_from(args);
-  const std::vector<std::string> methods =
-      comma_list("--method", args.option("--method").value_or("paper"));
-  const bool json = args.flag("--json");
-  const bool strict = args.flag("--strict");
-  const auto labels_dir = args.option("--labels");
-  const auto threads = args.option("--threads");
-  const auto limit = args.option("--limit");
-  std::vector<std::string> classes;
-  if (const auto list = args.option("--classes")) classes = comma_list("--classes", *list);
-  const auto pos = args.positional();
-  if (pos.size() != 1)
-    throw std::runtime_error("seg-eval takes one folder (see arges seg-eval --help)");
-  const fs::path dir = pos[0];
-  // The labels file of the retrieval commands (retrieval/labels.hpp): the same format, the
-  // same checks. A mesh's human segmentations are in seg/<its file's stem>/.
-  struct item {
-    fs::path mesh;
-    std::string name, cls;
-  };
-  std::vector<item> items;
-  std::map<std::string, int> per_class;
-  for (const labelled_mesh& m : read_labels(dir / "labels.tsv")) {
-    if (!classes.empty() && std::find(classes.begin(), classes.end(), m.label) == classes.end())
-      continue;
-    if (limit && per_class[m.label] >= std::stoi(*limit)) continue;
-    ++per_class[m.label];
-    items.push_back({m.path, m.path.stem().string(), m.label});
-  }
-  for (const auto& c : classes)
-    if (!per_class.contains(c))
-      throw std::runtime_error((dir / "labels.tsv").string() + ": no mesh of the class \"" + c +
-                               "\" (--classes)");
-  std::optional<tbb::global_control> control;
-  if (threads) control.emplace(tbb::global_control::max_allowed_parallelism, std::stoul(*threads));
-
-  // One method's scores: per class and over all meshes, with the time per mesh of each.
-  struct method_scores {
-    std::string name;
-    std::map<std::string, segmentation_scores> classes;
-    std::map<std::string, std::pair<std::size_t, double>> class_time;  // meshes, seconds
-    segmentation_scores all;
-    std::size_t meshes = 0, failed = 0;
-    double seconds = 0;
-  };
-  std::vector<method_scores> results;
-  const auto evaluate = [&](const std::string& name) {
-    const auto pipeline = segmentation_named(name, offered);
-    method_scores r;
-    r.name = name;
-    std::vector<std::optional<segmentation_scores>> scores(items.size());
-    std::vector<std::string> errors(items.size());
-    std::vector<double> seconds(items.size());
-    progress_bar bar("seg-eval " + name);
-    std::atomic<std::size_t> done = 0;
-    tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
-      try {
-        const auto start = std::chrono::steady_clock::now();
-        const repaired_mesh input = read_for_segmentation(items[i].mesh, strict);
-        const topology& t = input.topo;
-        std::vector<int> labels;
-        if (labels_dir)
-          labels = read_seg(fs::path(*labels_dir) / (items[i].name + ".seg"), t.face_count());
-        else
-          labels = pipeline(t).labels;
-        seconds[i] =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::vector<std::vector<int>> humans;
-        std::vector<fs::path> files;
-        for (const auto& e : fs::directory_iterator(dir / "seg" / items[i].name))
-          files.push_back(e.path());
-        std::sort(files.begin(), files.end());
-        for (const auto& f : files) humans.push_back(read_seg(f, t.face_count()));
-        scores[i] = score_against_references(t, labels, humans);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-      bar.update(++done, items.size());
-    });
-    bar.finish();
-
-    std::map<std::string, std::vector<segmentation_scores>> by_class;
-    std::vector<segmentation_scores> meshes;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      if (!scores[i]) {
-        ++r.failed;
-        std::fprintf(stderr, "seg-eval: skipped %s: %s\n", items[i].mesh.c_str(),
-                     errors[i].c_str());
-        continue;
-      }
-      by_class[items[i].cls].push_back(*scores[i]);
-      meshes.push_back(*scores[i]);
-      auto& [n, sec] = r.class_time[items[i].cls];
-      ++n;
-      sec += seconds[i];
-      r.seconds += seconds[i];
+  return run_command("seg-eval", seg_eval_usage, [&] {
+    arguments args(argc, argv);
+    if (args.flag("--help") || args.flag("-h")) {
+      std::cout << wrapped_usage(seg_eval_usage) << seg_eval_help << segmenter_options_help << '\n'
+                << exit_status_help(",\n3 done, but some meshes skipped (listed on stderr)");
+      return exit_ok;
     }
-    for (const auto& [cls, v] : by_class) r.classes[cls] = mean_scores(v);
-    // Over all meshes: the mean of every mesh's figure (classes have equal sizes in the PSB).
-    r.meshes = meshes.size();
-    if (!meshes.empty()) r.all = mean_scores(meshes);
-    results.push_back(std::move(r));
-  };
-  for (const auto& m : methods) evaluate(m);
-
-  const auto per_mesh = [](std::size_t n, double seconds) {
-    return n ? seconds / static_cast<double>(n) : 0.0;
-  };
-  const auto cd = [](const segmentation_scores& s) {
-    return s.cut_discrepancy ? *s.cut_discrepancy : NAN;
-  };
-  std::size_t skipped = 0;
-  for (const auto& r : results) skipped += r.failed;
-  if (json) {
-    const auto obj = [&](const segmentation_scores& s, std::size_t n, double seconds) {
-      std::ostringstream o;
-      o << "{\"RI\": " << s.rand_index << ", \"HD\": " << s.hamming << ", \"Rm\": " << s.hamming_rm
-        << ", \"Rf\": " << s.hamming_rf << ", \"GCE\": " << s.gce << ", \"LCE\": " << s.lce
-        << ", \"CD\": ";
-      if (s.cut_discrepancy)
-        o << *s.cut_discrepancy;
-      else
-        o << "null";
-      o << ", \"meshes\": " << n << ", \"seconds_per_mesh\": " << per_mesh(n, seconds) << "}";
-      return o.str();
+    const offered_segmentations offered = segmentations_from(args);
+    const std::vector<std::string> methods =
+        comma_list("--method", args.option("--method").value_or("paper"));
+    const bool json = args.flag("--json");
+    const bool strict = args.flag("--strict");
+    const auto labels_dir = args.option("--labels");
+    const auto threads = args.option("--threads");
+    const auto limit = args.option("--limit");
+    const auto thread_count = threads ? number<std::size_t>("--threads", *threads, 1) : 0;
+    const auto per_class_limit = limit ? number<int>("--limit", *limit, 1) : 0;
+    std::vector<std::string> classes;
+    if (const auto list = args.option("--classes")) classes = comma_list("--classes", *list);
+    const auto pos = args.positional();
+    if (pos.size() != 1) throw usage_error("seg-eval takes one folder");
+    const fs::path dir = pos[0];
+    // The labels file of the retrieval commands (retrieval/labels.hpp): the same format, the
+    // same checks. A mesh's human segmentations are in seg/<its file's stem>/.
+    struct item {
+      fs::path mesh;
+      std::string name, cls;
     };
-    if (results.size() > 1) std::cout << "{\"methods\": {";
-    for (std::size_t m = 0; m < results.size(); ++m) {
-      const auto& r = results[m];
-      if (results.size() > 1) std::cout << (m ? ", " : "") << json_string(r.name) << ": ";
-      std::cout << "{\"all\": " << obj(r.all, r.meshes, r.seconds) << ", \"classes\": {";
-      bool first = true;
-      for (const auto& [cls, s] : r.classes) {
-        const auto& [n, sec] = r.class_time.at(cls);
-        std::cout << (first ? "" : ", ") << json_string(cls) << ": " << obj(s, n, sec);
-        first = false;
-      }
-      std::cout << "}, \"meshes\": " << r.meshes << ", \"skipped\": " << r.failed
-                << ", \"seconds_per_mesh\": " << per_mesh(r.meshes, r.seconds) << "}";
+    std::vector<item> items;
+    std::map<std::string, int> per_class;
+    for (const labelled_mesh& m : read_labels(dir / "labels.tsv")) {
+      if (!classes.empty() && std::find(classes.begin(), classes.end(), m.label) == classes.end())
+        continue;
+      if (limit && per_class[m.label] >= per_class_limit) continue;
+      ++per_class[m.label];
+      items.push_back({m.path, m.path.stem().string(), m.label});
     }
-    std::cout << (results.size() > 1 ? "}}\n" : "\n");
-    return skipped ? 2 : 0;
-  }
-  // Per class, one row per method (the layout of arges eval), then the overall rows.
-  std::printf("%-12s %-8s %6s %6s %6s %6s %6s %6s %6s %6s %8s\n", "class", "method", "meshes",
-              "RI", "HD", "Rm", "Rf", "GCE", "LCE", "CD", "s/mesh");
-  const auto row = [&](const std::string& label, const std::string& name,
-                       const segmentation_scores& s, std::size_t n, double seconds) {
-    std::printf("%-12s %-8s %6zu %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8.2f\n",
-                label.c_str(), name.c_str(), n, s.rand_index, s.hamming, s.hamming_rm,
-                s.hamming_rf, s.gce, s.lce, cd(s), per_mesh(n, seconds));
-  };
-  std::set<std::string> names;
-  for (const auto& r : results)
-    for (const auto& [cls, s] : r.classes) names.insert(cls);
-  for (const auto& cls : names) {
-    for (const auto& r : results)
-      if (r.classes.contains(cls)) {
-        const auto& [n, sec] = r.class_time.at(cls);
-        row(cls, r.name, r.classes.at(cls), n, sec);
+    for (const auto& c : classes)
+      if (!per_class.contains(c))
+        throw std::runtime_error((dir / "labels.tsv").string() + ": no mesh of the class \"" + c +
+                                 "\" (--classes)");
+    std::optional<tbb::global_control> control;
+    if (threads) control.emplace(tbb::global_control::max_allowed_parallelism, thread_count);
+
+    // One method's scores: per class and over all meshes, with the time per mesh of each.
+    struct method_scores {
+      std::string name;
+      std::map<std::string, segmentation_scores> classes;
+      std::map<std::string, std::pair<std::size_t, double>> class_time;  // meshes, seconds
+      segmentation_scores all;
+      std::size_t meshes = 0, failed = 0;
+      double seconds = 0;
+    };
+    std::vector<method_scores> results;
+    const auto evaluate = [&](const std::string& name) {
+      const auto pipeline = segmentation_named(name, offered);
+      method_scores r;
+      r.name = name;
+      std::vector<std::optional<segmentation_scores>> scores(items.size());
+      std::vector<std::string> errors(items.size());
+      std::vector<double> seconds(items.size());
+      progress_bar bar("seg-eval " + name);
+      std::atomic<std::size_t> done = 0;
+      tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
+        try {
+          const auto start = std::chrono::steady_clock::now();
+          const repaired_mesh input = read_for_segmentation(items[i].mesh, strict);
+          const topology& t = input.topo;
+          std::vector<int> labels;
+          if (labels_dir)
+            labels = read_seg(fs::path(*labels_dir) / (items[i].name + ".seg"), t.face_count());
+          else
+            labels = pipeline(t).labels;
+          seconds[i] =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::vector<std::vector<int>> humans;
+          std::vector<fs::path> files;
+          for (const auto& e : fs::directory_iterator(dir / "seg" / items[i].name))
+            files.push_back(e.path());
+          std::sort(files.begin(), files.end());
+          for (const auto& f : files) humans.push_back(read_seg(f, t.face_count()));
+          scores[i] = score_against_references(t, labels, humans);
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+        }
+        bar.update(++done, items.size());
+      });
+      bar.finish();
+
+      std::map<std::string, std::vector<segmentation_scores>> by_class;
+      std::vector<segmentation_scores> meshes;
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        if (!scores[i]) {
+          ++r.failed;
+          std::fprintf(stderr, "seg-eval: skipped %s: %s\n", items[i].mesh.c_str(),
+                       errors[i].c_str());
+          continue;
+        }
+        by_class[items[i].cls].push_back(*scores[i]);
+        meshes.push_back(*scores[i]);
+        auto& [n, sec] = r.class_time[items[i].cls];
+        ++n;
+        sec += seconds[i];
+        r.seconds += seconds[i];
       }
-    if (results.size() > 1) std::printf("\n");
-  }
-  for (const auto& r : results) row(classes.empty() ? "all" : "selected", r.name, r.all, r.meshes, r.seconds);
-  for (const auto& r : results)
-    std::printf("%s: %zu meshes scored, %zu skipped; s/mesh is the wall time of reading and %s one "
-                "mesh, %s at a time\n",
-                r.name.c_str(), r.meshes, r.failed, labels_dir ? "reading its labels" : "segmenting",
-                threads ? threads->c_str() : "as many as cores");
-  return skipped ? 2 : 0;
+      for (const auto& [cls, v] : by_class) r.classes[cls] = mean_scores(v);
+      // Over all meshes: the mean of every mesh's figure (classes have equal sizes in the PSB).
+      r.meshes = meshes.size();
+      if (!meshes.empty()) r.all = mean_scores(meshes);
+      results.push_back(std::move(r));
+    };
+    for (const auto& m : methods) evaluate(m);
+
+    const auto per_mesh = [](std::size_t n, double seconds) {
+      return n ? seconds / static_cast<double>(n) : 0.0;
+    };
+    const auto cd = [](const segmentation_scores& s) {
+      return s.cut_discrepancy ? *s.cut_discrepancy : NAN;
+    };
+    std::size_t skipped = 0;
+    for (const auto& r : results) skipped += r.failed;
+    if (json) {
+      const auto obj = [&](const segmentation_scores& s, std::size_t n, double seconds) {
+        std::ostringstream o;
+        o << "{\"RI\": " << s.rand_index << ", \"HD\": " << s.hamming
+          << ", \"Rm\": " << s.hamming_rm << ", \"Rf\": " << s.hamming_rf
+          << ", \"GCE\": " << s.gce << ", \"LCE\": " << s.lce << ", \"CD\": ";
+        if (s.cut_discrepancy)
+          o << *s.cut_discrepancy;
+        else
+          o << "null";
+        o << ", \"meshes\": " << n << ", \"seconds_per_mesh\": " << per_mesh(n, seconds) << "}";
+        return o.str();
+      };
+      if (results.size() > 1) std::cout << "{\"methods\": {";
+      for (std::size_t m = 0; m < results.size(); ++m) {
+        const auto& r = results[m];
+        if (results.size() > 1) std::cout << (m ? ", " : "") << json_string(r.name) << ": ";
+        std::cout << "{\"all\": " << obj(r.all, r.meshes, r.seconds) << ", \"classes\": {";
+        bool first = true;
+        for (const auto& [cls, s] : r.classes) {
+          const auto& [n, sec] = r.class_time.at(cls);
+          std::cout << (first ? "" : ", ") << json_string(cls) << ": " << obj(s, n, sec);
+          first = false;
+        }
+        std::cout << "}, \"meshes\": " << r.meshes << ", \"skipped\": " << r.failed
+                  << ", \"seconds_per_mesh\": " << per_mesh(r.meshes, r.seconds) << "}";
+      }
+      std::cout << (results.size() > 1 ? "}}\n" : "\n");
+      return skipped ? exit_skipped : exit_ok;
+    }
+    // Per class, one row per method (the layout of arges eval), then the overall rows.
+    std::printf("%-12s %-8s %6s %6s %6s %6s %6s %6s %6s %6s %8s\n", "class", "method", "meshes",
+                "RI", "HD", "Rm", "Rf", "GCE", "LCE", "CD", "s/mesh");
+    const auto row = [&](const std::string& label, const std::string& name,
+                         const segmentation_scores& s, std::size_t n, double seconds) {
+      std::printf("%-12s %-8s %6zu %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8.2f\n",
+                  label.c_str(), name.c_str(), n, s.rand_index, s.hamming, s.hamming_rm,
+                  s.hamming_rf, s.gce, s.lce, cd(s), per_mesh(n, seconds));
+    };
+    std::set<std::string> names;
+    for (const auto& r : results)
+      for (const auto& [cls, s] : r.classes) names.insert(cls);
+    for (const auto& cls : names) {
+      for (const auto& r : results)
+        if (r.classes.contains(cls)) {
+          const auto& [n, sec] = r.class_time.at(cls);
+          row(cls, r.name, r.classes.at(cls), n, sec);
+        }
+      if (results.size() > 1) std::printf("\n");
+    }
+    for (const auto& r : results)
+      row(classes.empty() ? "all" : "selected", r.name, r.all, r.meshes, r.seconds);
+    for (const auto& r : results)
+      std::printf("%s: %zu meshes scored, %zu skipped; s/mesh is the wall time of reading and %s "
+                  "one mesh, %s at a time\n",
+                  r.name.c_str(), r.meshes, r.failed,
+                  labels_dir ? "reading its labels" : "segmenting",
+                  threads ? threads->c_str() : "as many as cores");
+    return skipped ? exit_skipped : exit_ok;
+  });
 }
 
 }  // namespace arges::cli

@@ -9,10 +9,12 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "cli.hpp"
 
@@ -71,45 +73,46 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
 
-/// Every offered policy with the options a command line gives; the options are taken from
-/// `args` whichever method is chosen, so none of them is left over as unknown.
-inline offered_segmentations segmentations_from(arguments& args) {
-  segmenter<> seg;
-  const auto number = [&](std::string_view name, auto& field) {
+/// Every offered policy with the options a command line gives, set on `base` (the defaults,
+/// or the policies a database was built with: `recorded_segmentations`); the options are taken
+/// from `args` whichever method is chosen, so none of them is left over as unknown.
+inline offered_segmentations segmentations_from(arguments& args, offered_segmentations base = {}) {
+  auto& seg = std::get<segmenter<>>(base);
+  auto& sdf = std::get<sdf_segmenter>(base);
+  const auto set = [&](std::string_view name, auto& field) {
     using T = std::remove_reference_t<decltype(field)>;
-    const auto v = args.option(name);
-    if (!v) return;
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(*v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != v->size() || !std::isfinite(x) || (std::is_integral_v<T> && x < 0))
-      throw usage_error(std::string(name) + " wants a number" +
-                        (std::is_integral_v<T> ? " >= 0" : "") + ", not \"" + *v + "\"");
-    field = static_cast<T>(x);
+    const T min = std::is_integral_v<T> ? T{0} : std::numeric_limits<T>::lowest();  // counts
+    if (const auto v = args.option(name)) field = number<T>(name, *v, min);
   };
-  number("--base-vertices", seg.protrusion.opt.base_vertices);
-  number("--min-relative-pf", seg.salient.opt.min_relative_pf);
-  number("--group-factor", seg.salient.opt.group_factor);
-  number("--delta", seg.boundary.opt.delta);
-  number("--steps", seg.boundary.opt.steps);
-  number("--rmax", seg.boundary.opt.r_max);
-  number("--d1", seg.boundary.opt.d1);
-  number("--d2", seg.boundary.opt.d2);
+  set("--base-vertices", seg.protrusion.opt.base_vertices);
+  set("--min-relative-pf", seg.salient.opt.min_relative_pf);
+  set("--group-factor", seg.salient.opt.group_factor);
+  set("--delta", seg.boundary.opt.delta);
+  set("--steps", seg.boundary.opt.steps);
+  set("--rmax", seg.boundary.opt.r_max);
+  set("--d1", seg.boundary.opt.d1);
+  set("--d2", seg.boundary.opt.d2);
   if (const auto g = args.option("--grouping"); g && !from_string(*g, seg.salient.opt.linkage))
     throw usage_error("--grouping is transitive or representative, not " + *g);
   if (args.flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
   if (args.flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
   if (args.flag("--length-weighted")) seg.refine.opt.length_weighted = true;
 
-  sdf_segmenter sdf;
-  number("--clusters", sdf.opt.clusters);
-  number("--lambda", sdf.opt.smoothing_lambda);
-  number("--min-part-area", sdf.opt.min_area_fraction);
-  return {seg, sdf, whole_object{}};
+  set("--clusters", sdf.opt.clusters);
+  set("--lambda", sdf.opt.smoothing_lambda);
+  set("--min-part-area", sdf.opt.min_area_fraction);
+  return base;
+}
+
+/// The offered policies, the one named `name` rebuilt from the `parameters` a database
+/// recorded and the others at their defaults: what `segmentations_from` sets a resumed run's
+/// options on.
+inline offered_segmentations recorded_segmentations(std::string_view name,
+                                                    std::string_view parameters) {
+  offered_segmentations offered;
+  with_recorded_segmentation(name, parameters,
+                             [&]<class S>(S s) { std::get<S>(offered) = std::move(s); });
+  return offered;
 }
 
 }  // namespace arges::cli
