@@ -54,13 +54,13 @@ grep -q "0 indexed" g4again.txt || fail "resume recomputed: $(cat g4again.txt)"
 "$arges" eval g4.arges >g4eval.txt 2>&1 || fail "eval of a DB with other options: $(cat g4eval.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor 0.3 >g3.txt 2>&1 &&
   fail "index accepted other segmentation options for an existing database"
-grep -q "g4.arges: built with the segmentation options group_factor=0.40000000000000002, not 0.29999999999999999" g3.txt ||
-  fail "index: $(cat g3.txt)"
+built="g4.arges: built with the segmentation options group_factor=0.40000000000000002"
+grep -q "$built, not 0.29999999999999999" g3.txt || fail "index: $(cat g3.txt)"
 # An option typed at its default value is another value than the database's all the same; the
 # database's own value, or the default on a database built with it, is no change.
 "$arges" index labels.tsv -o g4.arges --group-factor 0.5 >g5.txt 2>&1 &&
   fail "index accepted --group-factor 0.5 (the default) for a database built with 0.4"
-grep -q "g4.arges: built with the segmentation options group_factor=0.40000000000000002, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
+grep -q "$built, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
   fail "index: $(cat g5.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor=0.4 >g4same.txt 2>&1 ||
   fail "index refused the database's own option: $(cat g4same.txt)"

@@ -71,8 +71,8 @@ int run_command(std::string_view name, std::string_view usage, F&& f) {
   try {
     return f();
   } catch (const usage_error& e) {
-    std::cerr << "arges " << name << ": " << e.what() << "\n" << wrapped_usage(usage, "usage: ") << "\n(arges "
-              << name << " --help for more)\n";
+    std::cerr << "arges " << name << ": " << e.what() << '\n' << wrapped_usage(usage, "usage: ")
+              << "\n(arges " << name << " --help for more)\n";
     return exit_usage;
   } catch (const std::exception& e) {
     std::cerr << "arges " << name << ": " << e.what() << '\n';
