@@ -25,7 +25,8 @@ const topology& mesh(int size) {
   std::filesystem::path file = std::filesystem::path(dir ? dir : "/work/shared/data/psb") / "off" /
                                (std::string(psb.at(size)) + ".off");
   if (std::filesystem::exists(file)) return cache[size] = read_topology(file);
-  return cache[size] = make_topology(make_creature({.limbs = 6, .bend = 0.5, .vertices = size * 1000}).mesh);
+  return cache[size] =
+             make_topology(make_creature({.limbs = 6, .bend = 0.5, .vertices = size * 1000}).mesh);
 }
 
 struct stages {

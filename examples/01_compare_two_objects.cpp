@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
     a = arges::make_topology(ma);  // any triangle_mesh: Surface_mesh, eigen_mesh, your own
     b = arges::make_topology(mb);
   } else {
-    a = arges::make_topology(arges::make_creature({.limbs = 5, .bend = 0.3, .vertices = 3000}).mesh);
-    b = arges::make_topology(arges::make_creature({.limbs = 5, .bend = 0.8, .vertices = 3000}).mesh);
+    a = arges::make_topology(
+        arges::make_creature({.limbs = 5, .bend = 0.3, .vertices = 3000}).mesh);
+    b = arges::make_topology(
+        arges::make_creature({.limbs = 5, .bend = 0.8, .vertices = 3000}).mesh);
   }
   const arges::segmentation sa = arges::segment(a), sb = arges::segment(b);
   std::printf("parts: %zu and %zu protrusions\n", sa.protrusion_count(), sb.protrusion_count());

@@ -55,7 +55,8 @@ inline void write_segmentation_svg(std::ostream& out, const topology& t, const s
   };
   std::array<int, 3> axis = {0, 1, 2};  // by increasing extent
   std::sort(axis.begin(), axis.end(), [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
-  const std::array<view, 2> views = {{{axis[1], axis[2], axis[0], 1.0}, {axis[0], axis[2], axis[1], -1.0}}};
+  const std::array<view, 2> views = {
+      {{axis[1], axis[2], axis[0], 1.0}, {axis[0], axis[2], axis[1], -1.0}}};
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
@@ -76,13 +77,15 @@ inline void write_segmentation_svg(std::ostream& out, const topology& t, const s
     const auto depth = [&](const Eigen::Vector3d& p) { return v.depth_sign * p[v.depth]; };
     std::vector<std::size_t> order;
     for (std::size_t f = 0; f < t.face_count(); ++f)
-      if (v.depth_sign * t.face_normal(static_cast<index_t>(f))[v.depth] > 0) order.push_back(f);  // facing the viewer
+      if (v.depth_sign * t.face_normal(static_cast<index_t>(f))[v.depth] > 0)
+        order.push_back(f);  // facing the viewer
     std::vector<double> key(t.face_count());
     for (std::size_t f : order) {
       const auto& q = t.faces[f];
       key[f] = depth(t.positions[q[0]] + t.positions[q[1]] + t.positions[q[2]]);
     }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     out << "<g stroke-width=\"0.3\" stroke-linejoin=\"round\">\n";
     for (std::size_t f : order) {
       const auto& q = t.faces[f];
@@ -113,13 +116,15 @@ inline void write_segmentation_svg(std::ostream& out, const topology& t, const s
     if (opt.draw_salient) {
       for (index_t p : s.salient.points) {
         const auto x = project(t.positions[p]);
-        std::snprintf(buf, sizeof buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2.5\" fill=\"black\"/>\n", x[0], x[1]);
+        std::snprintf(buf, sizeof buf,
+                      "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2.5\" fill=\"black\"/>\n", x[0], x[1]);
         out << buf;
       }
       for (index_t p : s.salient.representatives) {
         const auto x = project(t.positions[p]);
         std::snprintf(buf, sizeof buf,
-                      "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"5\" fill=\"yellow\" stroke=\"black\"/>\n",
+                      "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"5\" fill=\"yellow\" "
+                      "stroke=\"black\"/>\n",
                       x[0], x[1]);
         out << buf;
       }

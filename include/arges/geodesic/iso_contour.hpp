@@ -23,7 +23,8 @@ struct contour_loop {
 };
 
 /// The loops of the iso-contour f = level, in a deterministic order (by their smallest edge).
-inline std::vector<contour_loop> iso_contours(const topology& t, std::span<const double> f, double level) {
+inline std::vector<contour_loop> iso_contours(const topology& t, std::span<const double> f,
+                                              double level) {
   const std::size_t ne = t.edge_count();
   const auto crosses = [&](index_t e) {
     const auto [a, b] = t.edge_vertices[e];

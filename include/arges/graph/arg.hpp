@@ -44,7 +44,9 @@ struct arg {
 
   std::size_t node_count() const { return unary.size(); }
   std::size_t protrusion_count() const { return unary.empty() ? 0 : unary.size() - 1; }
-  node_kind kind(std::size_t node) const { return node == 0 ? node_kind::fixed : node_kind::normal; }
+  node_kind kind(std::size_t node) const {
+    return node == 0 ? node_kind::fixed : node_kind::normal;
+  }
 
   bool operator==(const arg&) const = default;
 };
@@ -74,13 +76,15 @@ struct attribute_io<std::vector<double>> {
   static void write(std::ostream& out, const std::vector<double>& a) {
     const auto n = static_cast<std::uint32_t>(a.size());
     out.write(reinterpret_cast<const char*>(&n), sizeof n);
-    out.write(reinterpret_cast<const char*>(a.data()), static_cast<std::streamsize>(sizeof(double) * n));
+    out.write(reinterpret_cast<const char*>(a.data()),
+              static_cast<std::streamsize>(sizeof(double) * n));
   }
   static void read(std::istream& in, std::vector<double>& a) {
     std::uint32_t n = 0;
     in.read(reinterpret_cast<char*>(&n), sizeof n);
     // A corrupt length must not allocate gigabytes: attributes are at most a few thousand values.
-    if (!in || n > (1u << 20)) throw format_error("ARG: corrupt attribute length " + std::to_string(n));
+    if (!in || n > (1u << 20))
+      throw format_error("ARG: corrupt attribute length " + std::to_string(n));
     a.resize(n);
     in.read(reinterpret_cast<char*>(a.data()), static_cast<std::streamsize>(sizeof(double) * n));
   }

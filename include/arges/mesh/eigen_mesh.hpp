@@ -17,8 +17,12 @@ struct eigen_mesh {
 
 template <>
 struct mesh_traits<eigen_mesh> {
-  static std::size_t vertex_count(const eigen_mesh& m) { return static_cast<std::size_t>(m.V.rows()); }
-  static std::size_t face_count(const eigen_mesh& m) { return static_cast<std::size_t>(m.F.rows()); }
+  static std::size_t vertex_count(const eigen_mesh& m) {
+    return static_cast<std::size_t>(m.V.rows());
+  }
+  static std::size_t face_count(const eigen_mesh& m) {
+    return static_cast<std::size_t>(m.F.rows());
+  }
   static Eigen::Vector3d position(const eigen_mesh& m, std::size_t v) {
     return m.V.row(static_cast<Eigen::Index>(v)).transpose();
   }

@@ -31,7 +31,9 @@ struct core_approximation {
   std::vector<index_t> paths;
   double pf_threshold = 0;
 
-  std::size_t size() const { return static_cast<std::size_t>(std::count(in_core.begin(), in_core.end(), 1)); }
+  std::size_t size() const {
+    return static_cast<std::size_t>(std::count(in_core.begin(), in_core.end(), 1));
+  }
 };
 
 /// A stage that approximates the core from the protrusion function and the salient points.

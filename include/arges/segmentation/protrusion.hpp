@@ -50,15 +50,16 @@ struct exact {
     std::vector<double> pf(n, 0.0);
     // pf(v) = sum_p g(v, p) a(p) = sum_p g(p, v) a(p): row v of the symmetric distance matrix,
     // so each task computes its own vertices' values from their own searches.
-    tbb::parallel_for(tbb::blocked_range<index_t>(0, n, 16), [&](const tbb::blocked_range<index_t>& r) {
-      dijkstra_search<> search(t);
-      for (index_t v = r.begin(); v != r.end(); ++v) {
-        search.run(v);
-        double sum = 0;
-        for (index_t p = 0; p < n; ++p) sum += search.distance(p) * t.vertex_areas[p];
-        pf[v] = sum;
-      }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<index_t>(0, n, 16), [&](const tbb::blocked_range<index_t>& r) {
+          dijkstra_search<> search(t);
+          for (index_t v = r.begin(); v != r.end(); ++v) {
+            search.run(v);
+            double sum = 0;
+            for (index_t p = 0; p < n; ++p) sum += search.distance(p) * t.vertex_areas[p];
+            pf[v] = sum;
+          }
+        });
     return pf;
   }
 };

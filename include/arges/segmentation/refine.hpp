@@ -155,7 +155,8 @@ struct katz_tal {
         }
       }
     }
-    lemon::Preflow<lemon::SmartDigraph, lemon::SmartDigraph::ArcMap<double>> flow(net, cap, s_node, t_node);
+    lemon::Preflow<lemon::SmartDigraph, lemon::SmartDigraph::ArcMap<double>> flow(net, cap, s_node,
+                                                                                  t_node);
     flow.runMinCut();
     for (std::size_t f = 0; f < nf; ++f)
       if (region[f] == in_a || (region[f] == in_c && flow.minCut(net.nodeFromId(node_of[f]))))

@@ -88,7 +88,9 @@ struct paper {
     const auto [lo, hi] = std::minmax_element(pf.begin(), pf.end());
     const double floor = *lo + opt.min_relative_pf * (*hi - *lo);
     // (pf, vertex) ordering: a plateau of equal values yields one maximum, the smallest index.
-    const auto above = [&](index_t a, index_t b) { return pf[a] > pf[b] || (pf[a] == pf[b] && a < b); };
+    const auto above = [&](index_t a, index_t b) {
+      return pf[a] > pf[b] || (pf[a] == pf[b] && a < b);
+    };
 
     dijkstra_search<> search(t);
     for (index_t v = 0; v < n; ++v) {

@@ -12,8 +12,9 @@
 // and its faces return to the core. So is a protrusion that would leave the core without a
 // face: its cut went round the body, not round a protrusion. (Dropping also the protrusions
 // that hold half of the core approximation's vertices was measured on the PSB: Rand Index
-// error 0.233 against 0.218 without, so it is not done.) Protrusions are numbered by decreasing pf of their
-// representative salient point, so the numbering follows the geometry, not the vertex order.
+// error 0.233 against 0.218 without, so it is not done.) Protrusions are numbered by
+// decreasing pf of their representative salient point, so the numbering follows the geometry,
+// not the vertex order.
 #pragma once
 
 #include <algorithm>
@@ -101,9 +102,9 @@ void describe(std::ostream& o, const Stage& s) {
 }  // namespace detail
 
 /// The segmentation pipeline of section 3.1, one policy per stage.
-template <protrusion_policy Protrusion = protrusion::sampled, salient_policy Salient = salient::paper,
-          core_policy Core = core::paper, boundary_policy Boundary = boundary::paper,
-          refine_policy Refine = refine::katz_tal>
+template <protrusion_policy Protrusion = protrusion::sampled,
+          salient_policy Salient = salient::paper, core_policy Core = core::paper,
+          boundary_policy Boundary = boundary::paper, refine_policy Refine = refine::katz_tal>
 struct segmenter {
   Protrusion protrusion{};
   Salient salient{};
@@ -159,7 +160,8 @@ struct segmenter {
     auto start = clock::now();
     const auto lap = [&](const char* stage) {
       const auto now = clock::now();
-      s.timings_ms.emplace_back(stage, std::chrono::duration<double, std::milli>(now - start).count());
+      s.timings_ms.emplace_back(stage,
+                                std::chrono::duration<double, std::milli>(now - start).count());
       start = now;
     };
     s.pf = protrusion(t);
