@@ -144,6 +144,42 @@ void arg_part_costs(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+// The costs of CRSP attributes (graph/crsp.hpp): one unary vector of 768 values (2 frames x 24
+// spheres x 16 degrees), the L1 norm, no binary attributes; pairs as arg_pool's.
+using crsp_like = arg<std::vector<double>, no_binary>;
+
+void arg_part_costs_crsp(benchmark::State& state) {
+  const auto nodes = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 rng(nodes);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::uniform_int_distribution<std::size_t> fewer(0, nodes >= 5 ? 2 : nodes - 3);
+  auto random_arg = [&](std::size_t size) {
+    crsp_like g;
+    g.unary.assign(size, std::vector<double>(768));
+    g.binary.resize(size);
+    for (auto& u : g.unary)
+      for (auto& x : u) x = u01(rng);
+    return g;
+  };
+  std::vector<std::pair<crsp_like, crsp_like>> pairs;
+  for (int k = 0; k < 8; ++k) pairs.emplace_back(random_arg(nodes), random_arg(nodes - fewer(rng)));
+  const arg_ground_distance<amplify::power, norm::l1> d{};
+  std::vector<double> buffer(16 * 16 + 17);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [g, h] = pairs[k++ % pairs.size()];
+    const bool g_smaller = g.node_count() <= h.node_count();
+    const auto& s = g_smaller ? g : h;
+    const auto& l = g_smaller ? h : g;
+    const std::size_t cells = (s.node_count() - 1) * (l.node_count() - 1);
+    double* m = buffer.data();
+    detail::arg_costs(s, l, g_smaller, d, m, m + cells, m + cells + l.node_count() - 1);
+    benchmark::DoNotOptimize(m);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 void arg_part_solve(benchmark::State& state) {
   const auto problems = arg_cost_pool(static_cast<std::size_t>(state.range(0)),
                                       arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}});
@@ -176,7 +212,8 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 // Names: solver/weights/n for the dense problems, arg_solver/largest node count for ARGs
 // (arg_assignment: the structured path; arg_assignment_padded: the same solver on the padded
 // problem, as arg_lemon and arg_simplex; arg_part_costs and arg_part_solve: the two parts of
-// arg_assignment; arg_uneven_solver/n: 13 nodes against n).
+// arg_assignment; arg_part_costs_crsp: the costs of CRSP attributes; arg_uneven_solver/n: 13
+// nodes against n).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
@@ -199,6 +236,7 @@ BENCHMARK(arg_assignment_padded)->Apply(arg_sizes);
 BENCHMARK(arg_simplex)->Apply(arg_sizes);
 BENCHMARK(arg_lemon)->Apply(arg_sizes);
 BENCHMARK(arg_part_costs)->Apply(arg_sizes);
+BENCHMARK(arg_part_costs_crsp)->Apply(arg_sizes);
 BENCHMARK(arg_part_solve)->Apply(arg_sizes);
 BENCHMARK(arg_uneven_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_uneven_lemon)->Apply(arg_sizes);

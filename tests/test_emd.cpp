@@ -587,6 +587,76 @@ TEST_CASE("arg_distance with assignment: the structured path equals the generic 
 }
 
 namespace {
+
+// arg_costs of g against h (g the smaller) against `d` called pair by pair: equal bits, or the
+// first difference.
+template <class G, class D>
+std::string costs_differ(const G& g, const G& h, const D& d) {
+  const std::size_t p = g.node_count() - 1, q = h.node_count() - 1;
+  std::vector<double> c(p * q + q + 1);
+  detail::arg_costs(g, h, true, d, c.data(), c.data() + p * q, c.data() + p * q + q);
+  using node = arg_node<typename G::unary_type, typename G::binary_type>;
+  const auto at = [](const G& x, std::size_t i) {
+    return node{x.kind(i), &x.unary[i], &x.binary[i]};
+  };
+  const node deleted{node_kind::deleted, nullptr, nullptr};
+  for (std::size_t i = 0; i < p; ++i)
+    for (std::size_t j = 0; j < q; ++j)
+      if (c[i * q + j] != d(at(g, i + 1), at(h, j + 1)))
+        return "pair " + std::to_string(i + 1) + ", " + std::to_string(j + 1);
+  for (std::size_t j = 0; j < q; ++j)
+    if (c[p * q + j] != d(at(h, j + 1), deleted)) return "delete " + std::to_string(j + 1);
+  if (c[p * q + q] != d(at(g, 0), at(h, 0))) return "cores";
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("arg_costs: the vectorised kernel gives the ground distance's bits, on every lane set") {
+  using detail::lane_set;
+  using long_arg = arg<std::vector<double>, no_binary>;  // CRSP's shape: one long vector
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::uniform_int_distribution<std::size_t> nodes(1, 20);
+  const auto long_random = [&](std::size_t n, std::size_t size) {
+    long_arg g;
+    g.unary.assign(n, std::vector<double>(size));
+    g.binary.resize(n);
+    for (auto& u : g.unary)
+      for (auto& x : u) x = u01(rng) * 4 - 2;
+    return g;
+  };
+  const lane_set widest = detail::widest_lane_set();
+  int kernel = 0;  // pairs on the kernel's path (8 columns or more, or long attributes)
+  for (int set = 0; set <= static_cast<int>(widest); ++set) {
+    detail::lane_set_in_use() = static_cast<lane_set>(set);
+    CAPTURE(set);
+    for (int t = 0; t < 300; ++t) {
+      std::size_t ng = nodes(rng), nh = nodes(rng);
+      if (ng > nh) std::swap(ng, nh);
+      const auto g = random_arg(rng, ng), h = random_arg(rng, nh);
+      kernel += nh >= 9;
+      CHECK(costs_differ(g, h, arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}}) == "");
+      CHECK(costs_differ(g, h, arg_ground_distance<amplify::coefficient, norm::l1>{}) == "");
+      const std::size_t size = 1 + t % 40;
+      const auto lg = long_random(ng, size), lh = long_random(nh, size);
+      kernel += nh >= 9 || (nh >= 5 && size >= 32);
+      CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::power, norm::l1>{}) == "");
+      CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::coefficient, norm::l2>{}) == "");
+    }
+  }
+  CHECK(kernel > 100 * (static_cast<int>(widest) + 1));
+  detail::lane_set_in_use() = widest;
+  // A vector of another length, on the kernel's path: the norms' error, naming both lengths.
+  auto g = long_random(3, 40), h = long_random(12, 40);
+  h.unary[7].resize(39);
+  emd_workspace<assignment> ws;
+  const arg_ground_distance<amplify::power, norm::l1> d;
+  CHECK_THROWS_WITH_AS((void)arg_distance(g, h, d, ws),
+                       "ground distance: attribute vectors of lengths 39 and 40", invalid_argument);
+}
+
+namespace {
 // A feature type with nothing but copy: what `emd` may ask of features.
 struct archetype_feature {
   int id;

@@ -35,13 +35,14 @@
 #include <span>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "arges/emd/column_distances.hpp"
 #include "arges/emd/emd.hpp"
 #include "arges/emd/ground_distance.hpp"
 #include "arges/graph/arg.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace arges {
 
@@ -166,44 +167,6 @@ signature<arg_node<U, B>> arg_signature(const arg<U, B>& g, std::size_t n) {
 
 namespace detail {
 
-// arg_distance on the n x n padded problem, n the larger node count: any solver.
-template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
-const emd_result& arg_padded(const arg<U, B>& g, const arg<U, B>& h,
-                             const arg_ground_distance<Amplifier, Norm>& d,
-                             emd_workspace<Solver>& ws) {
-  constexpr double forbidden = std::numeric_limits<double>::infinity();
-  const std::size_t ng = g.node_count(), nh = h.node_count(), n = std::max(ng, nh);
-  const auto weights = ws.uniform_weights(n);
-  return ws.solve_with(
-      n, n,
-      [&](std::span<double> cost) {
-        // The ARG is a star: node 0 is the core (fixed), the others are protrusions (normal).
-        double* row = cost.data();
-        row[0] = d.amplify.matched(d.fixed(g.unary[0], h.unary[0]));
-        std::fill(row + 1, row + n, forbidden);
-        for (std::size_t i = 1; i < ng; ++i) {
-          row = cost.data() + i * n;
-          row[0] = forbidden;
-          // Roots first, amplifier in a second loop: the divisions then pipeline (or vectorise).
-          for (std::size_t j = 1; j < nh; ++j)
-            row[j] = std::sqrt(d.normal_squared(g.unary[i], g.binary[i], h.unary[j], h.binary[j]));
-          for (std::size_t j = 1; j < nh; ++j) row[j] = d.amplify.matched(row[j]);
-          // Padding is on one side only, and a delete column costs the same all along a row.
-          if (nh < n) std::fill(row + nh, row + n, d.deleted(g.unary[i]));
-        }
-        for (std::size_t i = ng; i < n; ++i) {
-          row = cost.data() + i * n;
-          if (i > ng) {
-            std::copy(row - n, row, row);
-            continue;
-          }
-          row[0] = forbidden;
-          for (std::size_t j = 1; j < n; ++j) row[j] = d.deleted(h.unary[j]);
-        }
-      },
-      weights, weights);
-}
-
 // Square roots of x[0..n) in place, two at a time with SSE2: std::sqrt's errno handling keeps
 // the compiler from vectorising the loop. Correctly rounded either way, so the same values.
 inline void sqrt_in_place(double* x, std::size_t n) {
@@ -214,29 +177,14 @@ inline void sqrt_in_place(double* x, std::size_t n) {
   for (; k < n; ++k) x[k] = std::sqrt(x[k]);
 }
 
-// Whether x[0..n) are all finite and >= +0 (-0 counts as negative: arg_assignment then hands
-// the problem to the generic path, which solves it the same). On the bits, a branch-free OR
-// that vectorises where comparisons of doubles do not: the sign bit is set in x, or in x +
-// 2^52 when the exponent is all ones (infinity, NaN).
-inline bool finite_non_negative(const double* x, std::size_t n) {
-  std::uint64_t flags = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto bits = std::bit_cast<std::uint64_t>(x[k]);
-    flags |= bits | (bits + (std::uint64_t{1} << 52));
-  }
-  return (flags >> 63) == 0;
-}
-
-// The costs of arg_assignment: A(D_normal) of protrusion i + 1 of s against j + 1 of l into
-// matched[i * q + j] (p x q), B(D_delete) of l's protrusion j + 1 into deleted[j] (q), A(D_fixed)
-// of the cores into *core; in g, h order as the generic path, which then sees bit-identical
-// costs. Sums first, then every root in one pass and the amplifiers in two more: the roots and
-// divisions, the bulk of the time, pipeline two at a time (sqrt_in_place) instead of one after
-// the other. With L2, D_delete and D_fixed are roots of squared norms too and join that pass.
+// arg_costs pair by pair, any norm. Sums first, then every root in one pass and the amplifiers
+// in two more: the roots and divisions, the bulk of the time, pipeline two at a time
+// (sqrt_in_place) instead of one after the other. With L2, D_delete and D_fixed are roots of
+// squared norms too and join that pass.
 template <class U, class B, class Amplifier, class Norm>
-void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
-               const arg_ground_distance<Amplifier, Norm>& d, double* matched, double* deleted,
-               double* core) {
+void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+                        const arg_ground_distance<Amplifier, Norm>& d, double* matched,
+                        double* deleted, double* core) {
   const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
   for (std::size_t i = 0; i < p; ++i) {
     double* row = matched + i * q;
@@ -258,7 +206,7 @@ void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
       deleted[j] = d.norm.squared(values, d.delete_values(values.size()));
     }
     *core = d.norm.squared(attribute_values(gu), attribute_values(hu));
-    // matched, deleted and core are contiguous (arg_assignment's buffer).
+    // matched, deleted and core are contiguous (arg_costs' contract).
     sqrt_in_place(matched, cells + q + 1);
     for (std::size_t j = 0; j < q; ++j) deleted[j] = d.amplify.deleted(deleted[j]);
   } else {
@@ -268,6 +216,116 @@ void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
   }
   for (std::size_t k = 0; k < cells; ++k) matched[k] = d.amplify.matched(matched[k]);
   *core = d.amplify.matched(*core);
+}
+
+// arg_costs with the vectorised kernel (column_distances.hpp), for the L2 and L1 norms: l's
+// protrusions are its columns, s's its rows, u_delete one more row; the kernel applies the
+// amplifiers. The core pair is d's own.
+template <class U, class B, class Amplifier, class Norm>
+void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+                          const arg_ground_distance<Amplifier, Norm>& d, double* matched,
+                          double* deleted, double* core) {
+  constexpr bool l2 = std::same_as<Norm, norm::l2>;
+  constexpr auto sums = l2 ? component_sum::squares : component_sum::magnitudes;
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
+  const std::size_t unary_size = attribute_values(l.unary[1]).size();
+  const std::size_t binary_size = attribute_values(l.binary[1]).size();
+  const auto checked = [](std::span<const double> x, std::size_t size) {
+    if (x.size() != size) throw_length_mismatch(x.size(), size);  // the norms' error
+    return x;
+  };
+  thread_local attribute_columns columns;
+  thread_local std::vector<const double*> rows;
+  columns.reset(q, unary_size, binary_size);
+  for (std::size_t j = 0; j < q; ++j)
+    columns.set(j, checked(attribute_values(l.unary[j + 1]), unary_size),
+                checked(attribute_values(l.binary[j + 1]), binary_size));
+  rows.resize(2 * p);
+  for (std::size_t i = 0; i < p; ++i) {
+    rows[i] = checked(attribute_values(s.unary[i + 1]), unary_size).data();
+    rows[p + i] = checked(attribute_values(s.binary[i + 1]), binary_size).data();
+  }
+  const std::span<const double* const> all(rows.data(), 2 * p);
+  column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::root_of_squares>(
+      {all.first(p), binary_size > 0 ? all.subspan(p) : all.first(0)}, columns, matched, q,
+      [&](double x) { return d.amplify.matched(x); });
+  const double* deleting[] = {checked(d.delete_values(unary_size), unary_size).data()};
+  column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::unary_sum, 1>(
+      {deleting, {}}, columns, deleted, q, [&](double x) { return d.amplify.deleted(x); });
+  const U& gu = s_is_g ? s.unary[0] : l.unary[0];
+  const U& hu = s_is_g ? l.unary[0] : s.unary[0];
+  *core = d.amplify.matched(d.fixed(gu, hu));
+}
+
+// The costs of two ARGs, for both paths of arg_distance: A(D_normal) of protrusion i + 1 of s
+// against j + 1 of l into matched[i * q + j] (p x q), B(D_delete) of l's protrusion j + 1 into
+// deleted[j] (q), A(D_fixed) of the cores into *core, the three contiguous; s_is_g: s is the
+// first argument of the ground distance. The star shape of the ARG makes these all the costs
+// of the padded problem (padding on s's side only, and a delete node costs the same against
+// every row). Both ways give the bits of `d` called pair by pair. The columns' way pays from 8
+// columns (a vector of AVX-512), or from 4 with long attributes (bench_emd, arg_part_costs and
+// arg_part_costs_crsp): a vector of fewer columns waits on its chain of additions, root and
+// division, where pair by pair the chains of different pairs overlap.
+template <class U, class B, class Amplifier, class Norm>
+void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+               const arg_ground_distance<Amplifier, Norm>& d, double* matched, double* deleted,
+               double* core) {
+  if constexpr (std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>) {
+    const std::size_t q = l.node_count() - 1;
+    const std::size_t values =
+        q == 0 ? 0 : attribute_values(l.unary[1]).size() + attribute_values(l.binary[1]).size();
+    if (q >= 8 || (q >= 4 && values >= 32))
+      return arg_costs_by_columns(s, l, s_is_g, d, matched, deleted, core);
+  }
+  arg_costs_by_pairs(s, l, s_is_g, d, matched, deleted, core);
+}
+
+// arg_distance on the n x n padded problem, n the larger node count: any solver. The costs are
+// arg_costs', laid out with g's nodes as rows.
+template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
+const emd_result& arg_padded(const arg<U, B>& g, const arg<U, B>& h,
+                             const arg_ground_distance<Amplifier, Norm>& d,
+                             emd_workspace<Solver>& ws) {
+  constexpr double forbidden = std::numeric_limits<double>::infinity();
+  const std::size_t ng = g.node_count(), nh = h.node_count(), n = std::max(ng, nh);
+  const bool g_smaller = ng <= nh;
+  const arg<U, B>& s = g_smaller ? g : h;
+  const arg<U, B>& l = g_smaller ? h : g;
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
+  thread_local std::vector<double> costs;
+  costs.resize(p * q + q + 1);
+  double* matched = costs.data();
+  double* deleted = matched + p * q;
+  arg_costs(s, l, g_smaller, d, matched, deleted, deleted + q);
+  const auto weights = ws.uniform_weights(n);
+  return ws.solve_with(
+      n, n,
+      [&](std::span<double> cost) {
+        std::fill(cost.begin(), cost.end(), forbidden);
+        cost[0] = deleted[q];
+        for (std::size_t i = 1; i < n; ++i) {
+          double* row = cost.data() + i * n;
+          for (std::size_t j = 1; j < n; ++j)
+            if (g_smaller)  // rows: s's protrusions, then its delete nodes
+              row[j] = i <= p ? matched[(i - 1) * q + j - 1] : deleted[j - 1];
+            else  // columns: s's protrusions, then its delete nodes
+              row[j] = j <= p ? matched[(j - 1) * q + i - 1] : deleted[i - 1];
+        }
+      },
+      weights, weights);
+}
+
+// Whether x[0..n) are all finite and >= +0 (-0 counts as negative: arg_assignment then hands
+// the problem to the generic path, which solves it the same). On the bits, a branch-free OR
+// that vectorises where comparisons of doubles do not: the sign bit is set in x, or in x +
+// 2^52 when the exponent is all ones (infinity, NaN).
+inline bool finite_non_negative(const double* x, std::size_t n) {
+  std::uint64_t flags = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto bits = std::bit_cast<std::uint64_t>(x[k]);
+    flags |= bits | (bits + (std::uint64_t{1} << 52));
+  }
+  return (flags >> 63) == 0;
 }
 
 // arg_distance with `assignment`, on the structure of the padded problem: s, the graph with

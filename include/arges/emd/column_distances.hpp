@@ -1,0 +1,288 @@
+// arges/emd/column_distances.hpp: the attribute distances of many pairs at once, vectorised
+// across columns; the kernel of the ARG costs (arg_ground_distance.hpp).
+//
+// For rows r (each a unary and a binary attribute vector) against columns j stored transposed
+// (value k of column j at values[k * stride + j]), every lane of a SIMD register takes one
+// column: per component k it adds f(x_r[k] - y_j[k]), f the square (L2) or the magnitude (L1),
+// in the order k = 0, 1, ... of the norms of ground_distance.hpp, from 0, and with correctly
+// rounded operations only (sub, mul, add, sqrt; products kept out of fused multiply-adds), so
+// each lane's value is the scalar norm's bit for bit, on any instruction set. (Unless the
+// build lets the compiler fuse the norms' products into multiply-adds: -mfma or an -march
+// that has them, with GCC's default -ffp-contract=fast; the two may then differ in the last
+// bit. The default x86-64 build has none. Keeping the norms unfused too would cost them a
+// quarter of their speed: the compiler then no longer pairs their products.) Rows go four at
+// a time, which reuses each loaded column and hides the latency of the additions.
+//
+// Instruction sets: AVX-512F (8 lanes) or AVX2 (4), picked at run time from the CPU (GCC and
+// Clang on x86-64; the functions carry their own target attribute, so no build flag is
+// needed), else SSE2 (2) on x86-64 and one lane elsewhere. Measured in benchmarks/bench_emd.cpp
+// (arg_part_costs, arg_part_costs_crsp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <span>
+#include <vector>
+
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+#define ARGES_X86_LANES 1
+#include <immintrin.h>
+#endif
+
+namespace arges::detail {
+
+/// The instruction sets of the kernel, narrowest first.
+enum class lane_set { scalar, sse2, avx2, avx512 };
+
+/// The widest lane set this CPU runs, detected once. Tests lower it (`lane_set_in_use`) to
+/// check that every set computes the same bits.
+inline lane_set widest_lane_set() {
+#ifdef ARGES_X86_LANES
+  static const lane_set widest = [] {
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) return lane_set::avx512;
+    if (__builtin_cpu_supports("avx2")) return lane_set::avx2;
+    return lane_set::sse2;
+  }();
+  return widest;
+#else
+  return lane_set::scalar;
+#endif
+}
+
+/// The lane set the kernel uses: the widest one unless lowered (tests, comparisons).
+inline lane_set& lane_set_in_use() {
+  static lane_set in_use = widest_lane_set();
+  return in_use;
+}
+
+/// What a lane adds per component: d * d (L2) or |d| (L1).
+enum class component_sum { squares, magnitudes };
+
+/// What a lane writes from its unary sum su and binary sum sb:
+///   root_of_sum      sqrt(su + sb)          L2: D_normal of eq. 5; with no binary, |u - v|
+///   root_of_squares  sqrt(su^2 + sb^2)      L1: D_normal of eq. 5
+///   unary_sum        su                     L1: |u - v| itself
+enum class lane_result { root_of_sum, root_of_squares, unary_sum };
+
+/// Columns stored transposed: unary value k of column j at unary[k * stride + j], binary value k
+/// at binary[k * stride + j]; stride >= the column count, rounded up to 8, the padding zeros
+/// (its lanes compute finite values that are never stored).
+struct attribute_columns {
+  std::vector<double> unary, binary;
+  std::size_t count = 0, stride = 0, unary_size = 0, binary_size = 0;
+
+  /// Room for `columns` columns of the given sizes, the padding zeroed (values to `set`).
+  void reset(std::size_t columns, std::size_t unary_values, std::size_t binary_values) {
+    count = columns;
+    stride = (columns + 7) / 8 * 8;
+    unary_size = unary_values;
+    binary_size = binary_values;
+    unary.resize(stride * unary_values);
+    binary.resize(stride * binary_values);
+    for (std::size_t k = 0; k < unary_values; ++k)
+      std::fill(unary.begin() + k * stride + count, unary.begin() + (k + 1) * stride, 0.0);
+    for (std::size_t k = 0; k < binary_values; ++k)
+      std::fill(binary.begin() + k * stride + count, binary.begin() + (k + 1) * stride, 0.0);
+  }
+  void set(std::size_t j, std::span<const double> u, std::span<const double> b) {
+    for (std::size_t k = 0; k < u.size(); ++k) unary[k * stride + j] = u[k];
+    for (std::size_t k = 0; k < b.size(); ++k) binary[k * stride + j] = b[k];
+  }
+};
+
+/// Rows of attributes against `attribute_columns`: unary[r] with as many values as the
+/// columns' unary ones, binary[r] likewise; no binary rows: the binary sums are 0.
+struct attribute_rows {
+  std::span<const double* const> unary, binary;
+};
+
+// A product the compiler may not fuse with the addition that follows (the asm hides it), so
+// that no instruction set's multiply-add enters the kernel. Costs no instruction.
+template <class T>
+T unfused(T product) {
+#ifdef ARGES_X86_LANES
+  asm("" : "+v"(product));
+#endif
+  return product;
+}
+
+// The lane sets: the same few operations at each width. Every function carries its target, and
+// the entry points of each set inline them all (flatten); `mul` is unfused.
+#ifdef ARGES_X86_LANES
+struct sse2_lanes {
+  static constexpr std::size_t width = 2;
+  using vec = __m128d;
+  static vec zero() { return _mm_setzero_pd(); }
+  static vec broadcast(double x) { return _mm_set1_pd(x); }
+  static vec load(const double* p) { return _mm_loadu_pd(p); }
+  static vec sub(vec a, vec b) { return _mm_sub_pd(a, b); }
+  static vec add(vec a, vec b) { return _mm_add_pd(a, b); }
+  static vec mul(vec a, vec b) { return unfused(_mm_mul_pd(a, b)); }
+  static vec abs(vec a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
+  static vec sqrt(vec a) { return _mm_sqrt_pd(a); }
+  static void store(double* p, vec a, std::size_t n) {
+    alignas(16) double lanes[width];
+    _mm_store_pd(lanes, a);
+    std::memcpy(p, lanes, n * sizeof(double));
+  }
+};
+
+struct avx2_lanes {
+  static constexpr std::size_t width = 4;
+  using vec = __m256d;
+  [[gnu::target("avx2")]] static vec zero() { return _mm256_setzero_pd(); }
+  [[gnu::target("avx2")]] static vec broadcast(double x) { return _mm256_set1_pd(x); }
+  [[gnu::target("avx2")]] static vec load(const double* p) { return _mm256_loadu_pd(p); }
+  [[gnu::target("avx2")]] static vec sub(vec a, vec b) { return _mm256_sub_pd(a, b); }
+  [[gnu::target("avx2")]] static vec add(vec a, vec b) { return _mm256_add_pd(a, b); }
+  [[gnu::target("avx2")]] static vec mul(vec a, vec b) {
+    vec p = _mm256_mul_pd(a, b);
+    asm("" : "+x"(p));  // as unfused, which would pass a vector without the target
+    return p;
+  }
+  [[gnu::target("avx2")]] static vec abs(vec a) {
+    return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a);
+  }
+  [[gnu::target("avx2")]] static vec sqrt(vec a) { return _mm256_sqrt_pd(a); }
+  [[gnu::target("avx2")]] static void store(double* p, vec a, std::size_t n) {
+    alignas(32) double lanes[width];
+    _mm256_store_pd(lanes, a);
+    std::memcpy(p, lanes, n * sizeof(double));
+  }
+};
+
+struct avx512_lanes {
+  static constexpr std::size_t width = 8;
+  using vec = __m512d;
+  [[gnu::target("avx512f")]] static vec zero() { return _mm512_setzero_pd(); }
+  [[gnu::target("avx512f")]] static vec broadcast(double x) { return _mm512_set1_pd(x); }
+  [[gnu::target("avx512f")]] static vec load(const double* p) { return _mm512_loadu_pd(p); }
+  [[gnu::target("avx512f")]] static vec sub(vec a, vec b) { return _mm512_sub_pd(a, b); }
+  [[gnu::target("avx512f")]] static vec add(vec a, vec b) { return _mm512_add_pd(a, b); }
+  [[gnu::target("avx512f")]] static vec mul(vec a, vec b) {
+    vec p = _mm512_mul_pd(a, b);
+    asm("" : "+v"(p));  // as unfused, which would pass a vector without the target
+    return p;
+  }
+  [[gnu::target("avx512f")]] static vec abs(vec a) { return _mm512_abs_pd(a); }
+  // Masked with a as the source: the plain form reads an undefined register, which GCC 12
+  // warns of.
+  [[gnu::target("avx512f")]] static vec sqrt(vec a) { return _mm512_mask_sqrt_pd(a, 0xff, a); }
+  [[gnu::target("avx512f")]] static void store(double* p, vec a, std::size_t n) {
+    _mm512_mask_storeu_pd(p, static_cast<__mmask8>((1u << n) - 1), a);
+  }
+};
+#endif
+
+struct scalar_lanes {
+  static constexpr std::size_t width = 1;
+  using vec = double;
+  static vec zero() { return 0.0; }
+  static vec broadcast(double x) { return x; }
+  static vec load(const double* p) { return *p; }
+  static vec sub(vec a, vec b) { return a - b; }
+  static vec add(vec a, vec b) { return a + b; }
+  static vec mul(vec a, vec b) { return unfused(a * b); }
+  static vec abs(vec a) { return std::abs(a); }
+  static vec sqrt(vec a) { return std::sqrt(a); }
+  static void store(double* p, vec a, std::size_t) { *p = a; }
+};
+
+// The kernel at one lane set: `block` rows against every column, `width` columns a time, each
+// lane's result through `map` before it is stored (in a loop of its own over the lanes, which
+// the compiler vectorises at the set's width when `map` allows: the amplifiers). Written
+// once for every set, so without a target of its own: GCC then warns (-Wpsabi) that vectors
+// returned to it would change the ABI, but each instance is inlined whole into the entry point
+// of its set (flatten) and never called across the difference.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+template <class L, component_sum S, lane_result R, std::size_t block, class Map>
+void column_distances_with(attribute_rows rows, const attribute_columns& c, double* out,
+                           std::size_t out_stride, const Map& map) {
+  using vec = typename L::vec;
+  constexpr bool squares = S == component_sum::squares;
+  const std::size_t n = rows.unary.size();
+  const std::size_t binary_size = rows.binary.empty() ? 0 : c.binary_size;
+  for (std::size_t r0 = 0; r0 < n; r0 += block) {
+    const std::size_t live = std::min(block, n - r0);
+    // A short last block repeats its last row; the repeats are not stored.
+    const double* xu[block];
+    const double* xb[block];
+    for (std::size_t r = 0; r < block; ++r) {
+      xu[r] = rows.unary[r0 + std::min(r, live - 1)];
+      xb[r] = binary_size > 0 ? rows.binary[r0 + std::min(r, live - 1)] : nullptr;
+    }
+    for (std::size_t j = 0; j < c.count; j += L::width) {
+      vec su[block], sb[block];
+      for (std::size_t r = 0; r < block; ++r) su[r] = sb[r] = L::zero();
+      for (std::size_t k = 0; k < c.unary_size; ++k) {
+        const vec y = L::load(c.unary.data() + k * c.stride + j);
+        for (std::size_t r = 0; r < block; ++r) {
+          const vec d = L::sub(L::broadcast(xu[r][k]), y);
+          su[r] = L::add(su[r], squares ? L::mul(d, d) : L::abs(d));
+        }
+      }
+      for (std::size_t k = 0; k < binary_size; ++k) {
+        const vec y = L::load(c.binary.data() + k * c.stride + j);
+        for (std::size_t r = 0; r < block; ++r) {
+          const vec d = L::sub(L::broadcast(xb[r][k]), y);
+          sb[r] = L::add(sb[r], squares ? L::mul(d, d) : L::abs(d));
+        }
+      }
+      const std::size_t lanes = std::min(L::width, c.count - j);
+      for (std::size_t r = 0; r < live; ++r) {
+        vec v = su[r];
+        if constexpr (R == lane_result::root_of_sum)
+          v = L::sqrt(L::add(su[r], sb[r]));
+        else if constexpr (R == lane_result::root_of_squares)
+          v = L::sqrt(L::add(L::mul(su[r], su[r]), L::mul(sb[r], sb[r])));
+        alignas(64) double mapped[L::width];
+        L::store(mapped, v, L::width);
+        for (std::size_t t = 0; t < L::width; ++t) mapped[t] = map(mapped[t]);
+        L::store(out + (r0 + r) * out_stride + j, L::load(mapped), lanes);
+      }
+    }
+  }
+}
+#pragma GCC diagnostic pop
+
+#ifdef ARGES_X86_LANES
+template <component_sum S, lane_result R, std::size_t block, class Map>
+[[gnu::target("avx512f"), gnu::flatten]] void column_distances_avx512(
+    attribute_rows rows, const attribute_columns& c, double* out, std::size_t out_stride,
+    const Map& map) {
+  column_distances_with<avx512_lanes, S, R, block>(rows, c, out, out_stride, map);
+}
+template <component_sum S, lane_result R, std::size_t block, class Map>
+[[gnu::target("avx2"), gnu::flatten]] void column_distances_avx2(
+    attribute_rows rows, const attribute_columns& c, double* out, std::size_t out_stride,
+    const Map& map) {
+  column_distances_with<avx2_lanes, S, R, block>(rows, c, out, out_stride, map);
+}
+#endif
+
+/// out[r * out_stride + j] = map(x), for each row r and column j < c.count, x the lane result R
+/// of the component sums S of row r against column j; rows go `block` at a time (4 for many
+/// rows; 1 for one). The lane set is `lane_set_in_use()`. `map` (double -> double) runs at the
+/// lane set's width: a product and sum of its may fuse there where it does not in scalar code.
+template <component_sum S, lane_result R, std::size_t block = 4, class Map>
+void column_distances(attribute_rows rows, const attribute_columns& c, double* out,
+                      std::size_t out_stride, const Map& map) {
+  switch (lane_set_in_use()) {
+#ifdef ARGES_X86_LANES
+    case lane_set::avx512:
+      return column_distances_avx512<S, R, block>(rows, c, out, out_stride, map);
+    case lane_set::avx2:
+      return column_distances_avx2<S, R, block>(rows, c, out, out_stride, map);
+    case lane_set::sse2:
+      return column_distances_with<sse2_lanes, S, R, block>(rows, c, out, out_stride, map);
+#endif
+    default:
+      return column_distances_with<scalar_lanes, S, R, block>(rows, c, out, out_stride, map);
+  }
+}
+
+}  // namespace arges::detail
