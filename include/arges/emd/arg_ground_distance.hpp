@@ -235,19 +235,22 @@ void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
     return x;
   };
   thread_local attribute_columns columns;
-  thread_local std::vector<const double*> rows;
-  columns.reset(q, unary_size, binary_size);
-  for (std::size_t j = 0; j < q; ++j)
-    columns.set(j, checked(attribute_values(l.unary[j + 1]), unary_size),
-                checked(attribute_values(l.binary[j + 1]), binary_size));
-  rows.resize(2 * p);
-  for (std::size_t i = 0; i < p; ++i) {
-    rows[i] = checked(attribute_values(s.unary[i + 1]), unary_size).data();
-    rows[p + i] = checked(attribute_values(s.binary[i + 1]), binary_size).data();
+  thread_local std::vector<const double*> pointers;  // l's unary, l's binary, s's, s's
+  pointers.resize(2 * (q + p));
+  const auto l_unary = std::span(pointers).first(q), l_binary = std::span(pointers).subspan(q, q);
+  const auto s_unary = std::span(pointers).subspan(2 * q, p);
+  const auto s_binary = std::span(pointers).subspan(2 * q + p, p);
+  for (std::size_t j = 0; j < q; ++j) {
+    l_unary[j] = checked(attribute_values(l.unary[j + 1]), unary_size).data();
+    l_binary[j] = checked(attribute_values(l.binary[j + 1]), binary_size).data();
   }
-  const std::span<const double* const> all(rows.data(), 2 * p);
+  for (std::size_t i = 0; i < p; ++i) {
+    s_unary[i] = checked(attribute_values(s.unary[i + 1]), unary_size).data();
+    s_binary[i] = checked(attribute_values(s.binary[i + 1]), binary_size).data();
+  }
+  columns.assign(l_unary, l_binary, unary_size, binary_size);
   column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::root_of_squares>(
-      {all.first(p), binary_size > 0 ? all.subspan(p) : all.first(0)}, columns, matched, q,
+      {s_unary, binary_size > 0 ? s_binary : s_binary.first(0)}, columns, matched, q,
       [&](double x) { return d.amplify.matched(x); });
   const double* deleting[] = {checked(d.delete_values(unary_size), unary_size).data()};
   column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::unary_sum, 1>(

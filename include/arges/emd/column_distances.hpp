@@ -74,22 +74,27 @@ struct attribute_columns {
   std::vector<double> unary, binary;
   std::size_t count = 0, stride = 0, unary_size = 0, binary_size = 0;
 
-  /// Room for `columns` columns of the given sizes, the padding zeroed (values to `set`).
-  void reset(std::size_t columns, std::size_t unary_values, std::size_t binary_values) {
-    count = columns;
-    stride = (columns + 7) / 8 * 8;
+  /// The columns whose unary values are at unary_of[j] (`unary_values` of them) and binary ones
+  /// at binary_of[j]. Component by component, so the stores are contiguous and the loads run
+  /// along each column: of the two orders, the one that keeps the transposition of long
+  /// attributes (CRSP's 768 values) from costing more than the distances.
+  void assign(std::span<const double* const> unary_of, std::span<const double* const> binary_of,
+              std::size_t unary_values, std::size_t binary_values) {
+    count = unary_of.size();
+    stride = (count + 7) / 8 * 8;
     unary_size = unary_values;
     binary_size = binary_values;
-    unary.resize(stride * unary_values);
-    binary.resize(stride * binary_values);
-    for (std::size_t k = 0; k < unary_values; ++k)
-      std::fill(unary.begin() + k * stride + count, unary.begin() + (k + 1) * stride, 0.0);
-    for (std::size_t k = 0; k < binary_values; ++k)
-      std::fill(binary.begin() + k * stride + count, binary.begin() + (k + 1) * stride, 0.0);
-  }
-  void set(std::size_t j, std::span<const double> u, std::span<const double> b) {
-    for (std::size_t k = 0; k < u.size(); ++k) unary[k * stride + j] = u[k];
-    for (std::size_t k = 0; k < b.size(); ++k) binary[k * stride + j] = b[k];
+    const auto transpose = [&](std::vector<double>& out, std::span<const double* const> of,
+                               std::size_t values) {
+      out.resize(stride * values);
+      for (std::size_t k = 0; k < values; ++k) {
+        double* row = out.data() + k * stride;
+        for (std::size_t j = 0; j < count; ++j) row[j] = of[j][k];
+        std::fill(row + count, row + stride, 0.0);
+      }
+    };
+    transpose(unary, unary_of, unary_values);
+    transpose(binary, binary_of, binary_values);
   }
 };
 
