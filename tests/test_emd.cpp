@@ -627,7 +627,7 @@ TEST_CASE("arg_costs: the vectorised kernel gives the ground distance's bits, on
     return g;
   };
   const lane_set widest = detail::widest_lane_set();
-  int kernel = 0;  // pairs on the kernel's path (8 columns or more, or long attributes)
+  int kernel = 0;  // pairs on the kernel's path (8 columns and 4 rows, or long attributes)
   for (int set = 0; set <= static_cast<int>(widest); ++set) {
     detail::lane_set_in_use() = static_cast<lane_set>(set);
     CAPTURE(set);
@@ -635,12 +635,12 @@ TEST_CASE("arg_costs: the vectorised kernel gives the ground distance's bits, on
       std::size_t ng = nodes(rng), nh = nodes(rng);
       if (ng > nh) std::swap(ng, nh);
       const auto g = random_arg(rng, ng), h = random_arg(rng, nh);
-      kernel += nh >= 9;
+      kernel += nh >= 9 && ng >= 5;
       CHECK(costs_differ(g, h, arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}}) == "");
       CHECK(costs_differ(g, h, arg_ground_distance<amplify::coefficient, norm::l1>{}) == "");
       const std::size_t size = 1 + t % 40;
       const auto lg = long_random(ng, size), lh = long_random(nh, size);
-      kernel += nh >= 9 || (nh >= 5 && size >= 32);
+      kernel += (nh >= 9 && ng >= 5) || (nh >= 5 && size >= 32);
       CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::power, norm::l1>{}) == "");
       CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::coefficient, norm::l2>{}) == "");
     }

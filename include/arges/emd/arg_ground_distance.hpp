@@ -266,18 +266,19 @@ void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
 // first argument of the ground distance. The star shape of the ARG makes these all the costs
 // of the padded problem (padding on s's side only, and a delete node costs the same against
 // every row). Both ways give the bits of `d` called pair by pair. The columns' way pays from 8
-// columns (a vector of AVX-512), or from 4 with long attributes (bench_emd, arg_part_costs and
-// arg_part_costs_crsp): a vector of fewer columns waits on its chain of additions, root and
-// division, where pair by pair the chains of different pairs overlap.
+// columns (a vector of AVX-512) and 4 rows (a block of the kernel), or from 4 columns with long
+// attributes (bench_emd: arg_part_costs, arg_uneven_assignment, arg_part_costs_crsp): a vector
+// of fewer columns waits on its chain of additions, root and division, where pair by pair the
+// chains of different pairs overlap, and a block of fewer rows computes some twice.
 template <class U, class B, class Amplifier, class Norm>
 void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
                const arg_ground_distance<Amplifier, Norm>& d, double* matched, double* deleted,
                double* core) {
   if constexpr (std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>) {
-    const std::size_t q = l.node_count() - 1;
+    const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
     const std::size_t values =
         q == 0 ? 0 : attribute_values(l.unary[1]).size() + attribute_values(l.binary[1]).size();
-    if (q >= 8 || (q >= 4 && values >= 32))
+    if ((q >= 8 && p >= 4) || (q >= 4 && values >= 32))
       return arg_costs_by_columns(s, l, s_is_g, d, matched, deleted, core);
   }
   arg_costs_by_pairs(s, l, s_is_g, d, matched, deleted, core);
