@@ -417,7 +417,9 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
 /// arg_assignment: the cores' pair forced, the smaller graph's protrusions assigned into the
 /// larger one's, O(p q) costs instead of n^2); it returns optimal potentials of the padded
 /// problem: 0 for g's core, the core cost for h's, 0 for every delete node. Other solvers get
-/// the n x n padded problem, each row's delete cost computed once.
+/// the n x n padded problem, laid out from the same O(p q) costs. Those come from a kernel
+/// vectorised at run time for the L2 and L1 norms (column_distances.hpp; the bits of `d`
+/// called pair by pair), when the graphs are large enough for it to pay.
 template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
 const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h,
                                const arg_ground_distance<Amplifier, Norm>& d,
