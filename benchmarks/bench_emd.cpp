@@ -125,9 +125,9 @@ std::vector<arg_costs_of> arg_cost_pool(std::size_t nodes, const arg_ground_dist
   return out;
 }
 
-void arg_part_costs(benchmark::State& state) {
-  const auto pairs = arg_pool(static_cast<std::size_t>(state.range(0)));
-  const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};
+// detail::arg_costs on `pairs` in turn (up to 16 x 16 nodes).
+template <class G, class D>
+void time_costs(benchmark::State& state, const std::vector<std::pair<G, G>>& pairs, const D& d) {
   std::vector<double> buffer(16 * 16 + 17);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -142,6 +142,11 @@ void arg_part_costs(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+void arg_part_costs(benchmark::State& state) {
+  time_costs(state, arg_pool(static_cast<std::size_t>(state.range(0))),
+             arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}});
 }
 
 // The costs of CRSP attributes (graph/crsp.hpp): one unary vector of 768 values (2 frames x 24
@@ -163,21 +168,7 @@ void arg_part_costs_crsp(benchmark::State& state) {
   };
   std::vector<std::pair<crsp_like, crsp_like>> pairs;
   for (int k = 0; k < 8; ++k) pairs.emplace_back(random_arg(nodes), random_arg(nodes - fewer(rng)));
-  const arg_ground_distance<amplify::power, norm::l1> d{};
-  std::vector<double> buffer(16 * 16 + 17);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const auto& [g, h] = pairs[k++ % pairs.size()];
-    const bool g_smaller = g.node_count() <= h.node_count();
-    const auto& s = g_smaller ? g : h;
-    const auto& l = g_smaller ? h : g;
-    const std::size_t cells = (s.node_count() - 1) * (l.node_count() - 1);
-    double* m = buffer.data();
-    detail::arg_costs(s, l, g_smaller, d, m, m + cells, m + cells + l.node_count() - 1);
-    benchmark::DoNotOptimize(m);
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  time_costs(state, pairs, arg_ground_distance<amplify::power, norm::l1>{});
 }
 
 void arg_part_solve(benchmark::State& state) {
