@@ -220,9 +220,10 @@ void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
 
 // arg_costs with the vectorised kernel (column_distances.hpp), for the L2 and L1 norms: l's
 // protrusions are its columns, s's its rows, u_delete one more row; the kernel applies the
-// amplifiers. The core pair is d's own.
+// amplifiers. The core pair is d's own. Out of line: inlined, it made the small matches of a
+// database scan, which take the pairs' way, 5% slower (bench_retrieval, query/100000/1).
 template <class U, class B, class Amplifier, class Norm>
-void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
+[[gnu::noinline]] void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
                           const arg_ground_distance<Amplifier, Norm>& d, double* matched,
                           double* deleted, double* core) {
   constexpr bool l2 = std::same_as<Norm, norm::l2>;
