@@ -178,23 +178,10 @@ struct assignment {
     std::size_t current = 0, steps = 0;
     while (cols >= 2 && current < free_rows) {  // one column: nothing to reduce
       const auto i = static_cast<std::size_t>(queue[current++]);
-      const double* row = rows_at(i);
-      double u1 = row[0] - v[0], u2 = inf;
-      std::size_t j1 = 0, j2 = cols;
-      for (std::size_t j = 1; j < cols; ++j) {
-        const double h = row[j] - v[j];
-        if (h < u2) {
-          if (h < u1) {
-            u2 = u1;
-            j2 = j1;
-            u1 = h;
-            j1 = j;
-          } else {
-            u2 = h;
-            j2 = j;
-          }
-        }
-      }
+      const least_two l = least_reduced(rows_at(i), v, cols);
+      const double u1 = l.first, u2 = l.second;
+      std::size_t j1 = l.at;
+      const std::size_t j2 = l.second_at;
       index_t evicted = row_of[j1];
       const double lowered = v[j1] - (u2 - u1);
       const bool lowers = lowered < v[j1];
@@ -237,6 +224,32 @@ struct assignment {
   }
 
  private:
+  // The least and second least reduced costs row[j] - v[j] of a row and their columns (with
+  // one column the second is +inf at `cols`); ties keep the first. For the row reduction and
+  // solve_two_rows.
+  struct least_two {
+    double first, second;
+    std::size_t at, second_at;
+  };
+  static least_two least_reduced(const double* row, const double* v, std::size_t cols) {
+    least_two b{row[0] - v[0], std::numeric_limits<double>::infinity(), 0, cols};
+    for (std::size_t j = 1; j < cols; ++j) {
+      const double h = row[j] - v[j];
+      if (h < b.second) {
+        if (h < b.first) {
+          b.second = b.first;
+          b.second_at = b.at;
+          b.first = h;
+          b.at = j;
+        } else {
+          b.second = h;
+          b.second_at = j;
+        }
+      }
+    }
+    return b;
+  }
+
   // Row i of the cost matrix: real rows from `cost`, rows from `rows` on (padding) `free_cost`.
   struct rows_of {
     const double* cost;
@@ -285,37 +298,16 @@ struct assignment {
       v[j] = free_cost[j];
       w.row_of[j] = -1;
     }
-    struct least {
-      double first, second;
-      std::size_t at, second_at;
-    };
-    const auto best_two = [&](std::size_t i) {
-      const double* row = cost + i * cols;
-      least b{row[0] - v[0], std::numeric_limits<double>::infinity(), 0, 0};
-      for (std::size_t j = 1; j < cols; ++j) {
-        const double h = row[j] - v[j];
-        if (h < b.first) {
-          b.second = b.first;
-          b.second_at = b.at;
-          b.first = h;
-          b.at = j;
-        } else if (h < b.second) {
-          b.second = h;
-          b.second_at = j;
-        }
-      }
-      return b;
-    };
     const auto match = [&](std::size_t i, std::size_t j) {
       w.col_of[i] = static_cast<index_t>(j);
       w.row_of[j] = static_cast<index_t>(i);
     };
-    const least a = best_two(0);
+    const least_two a = least_reduced(cost, v, cols);
     if (rows == 1) {
       u[0] = a.first;
       return match(0, a.at);
     }
-    const least b = best_two(1);
+    const least_two b = least_reduced(cost + cols, v, cols);
     if (a.at != b.at) {
       u[0] = a.first;
       u[1] = b.first;
@@ -324,8 +316,8 @@ struct assignment {
     }
     const bool first_keeps = a.first + b.second <= a.second + b.first;
     const std::size_t keeper = first_keeps ? 0 : 1;
-    const least& k = first_keeps ? a : b;
-    const least& o = first_keeps ? b : a;
+    const least_two& k = first_keeps ? a : b;
+    const least_two& o = first_keeps ? b : a;
     const double loss = o.second - o.first;
     v[k.at] -= loss;
     u[keeper] = k.first + loss;
