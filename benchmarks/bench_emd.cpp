@@ -186,6 +186,33 @@ void arg_part_solve(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+// The solvers alone on the padded problems of arg_pool's pairs, costs computed beforehand:
+// the same n x n instances, checked and solved by emd_workspace::solve, for any solver.
+template <class Solver>
+void arg_solve(benchmark::State& state) {
+  struct padded {
+    std::size_t n;
+    std::vector<double> cost, weights;
+  };
+  const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};
+  std::vector<padded> problems;
+  for (const auto& [g, h] : arg_pool(static_cast<std::size_t>(state.range(0)))) {
+    const std::size_t n = std::max(g.node_count(), h.node_count());
+    const auto a = arg_signature(g, n), b = arg_signature(h, n);
+    padded p{n, {}, a.weights};
+    for (const auto& x : a.features)
+      for (const auto& y : b.features) p.cost.push_back(d(x, y));
+    problems.push_back(std::move(p));
+  }
+  emd_workspace<Solver> ws;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& p = problems[k++ % problems.size()];
+    benchmark::DoNotOptimize(ws.solve(p.n, p.n, p.cost, p.weights, p.weights).distance);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {2, 4, 8, 16, 32, 64}) b->Arg(n);
 }
@@ -204,7 +231,7 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 // (arg_assignment: the structured path; arg_assignment_padded: the same solver on the padded
 // problem, as arg_lemon and arg_simplex; arg_part_costs and arg_part_solve: the two parts of
 // arg_assignment; arg_part_costs_crsp: the costs of CRSP attributes; arg_uneven_solver/n: 13
-// nodes against n).
+// nodes against n; arg_solve_solver: the solver alone on the padded problem, costs given).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
@@ -216,6 +243,8 @@ void arg_simplex(benchmark::State& s) { arg_match<transportation_simplex>(s); }
 void arg_lemon(benchmark::State& s) { arg_match<lemon_network_simplex>(s); }
 void arg_uneven_assignment(benchmark::State& s) { arg_uneven<assignment>(s); }
 void arg_uneven_lemon(benchmark::State& s) { arg_uneven<lemon_network_simplex>(s); }
+void arg_solve_assignment(benchmark::State& s) { arg_solve<assignment>(s); }
+void arg_solve_lemon(benchmark::State& s) { arg_solve<lemon_network_simplex>(s); }
 
 BENCHMARK(assignment_uniform)->Apply(sizes);
 BENCHMARK(simplex_uniform)->Apply(sizes);
@@ -231,3 +260,5 @@ BENCHMARK(arg_part_costs_crsp)->Apply(arg_sizes);
 BENCHMARK(arg_part_solve)->Apply(arg_sizes);
 BENCHMARK(arg_uneven_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_uneven_lemon)->Apply(arg_sizes);
+BENCHMARK(arg_solve_assignment)->Apply(arg_sizes);
+BENCHMARK(arg_solve_lemon)->Apply(arg_sizes);

@@ -612,7 +612,7 @@ std::string costs_differ(const G& g, const G& h, const D& d) {
 
 }  // namespace
 
-TEST_CASE("arg_costs: the vectorised kernel gives the ground distance's bits, on every lane set") {
+TEST_CASE("arg_costs: every vectorised way gives the ground distance's bits, on every lane set") {
   using detail::lane_set;
   using long_arg = arg<std::vector<double>, no_binary>;  // CRSP's shape: one long vector
   std::mt19937_64 rng(77);

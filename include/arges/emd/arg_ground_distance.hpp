@@ -40,9 +40,6 @@
 #include "arges/emd/ground_distance.hpp"
 #include "arges/graph/arg.hpp"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace arges {
 
@@ -167,20 +164,9 @@ signature<arg_node<U, B>> arg_signature(const arg<U, B>& g, std::size_t n) {
 
 namespace detail {
 
-// Square roots of x[0..n) in place, two at a time with SSE2: std::sqrt's errno handling keeps
-// the compiler from vectorising the loop. Correctly rounded either way, so the same values.
-inline void sqrt_in_place(double* x, std::size_t n) {
-  std::size_t k = 0;
-#if defined(__SSE2__)
-  for (; k + 2 <= n; k += 2) _mm_storeu_pd(x + k, _mm_sqrt_pd(_mm_loadu_pd(x + k)));
-#endif
-  for (; k < n; ++k) x[k] = std::sqrt(x[k]);
-}
-
-// arg_costs pair by pair, any norm. Sums first, then every root in one pass and the amplifiers
-// in two more: the roots and divisions, the bulk of the time, pipeline two at a time
-// (sqrt_in_place) instead of one after the other. With L2, D_delete and D_fixed are roots of
-// squared norms too and join that pass.
+// arg_costs pair by pair, any norm: the sums pair by pair, then the roots and amplifiers in a
+// pass of vectors (map_in_place): they were the bulk of the time, and a vector of AVX-512
+// computes 8 roots or divisions in the time of one.
 template <class U, class B, class Amplifier, class Norm>
 void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
                         const arg_ground_distance<Amplifier, Norm>& d, double* matched,
@@ -199,23 +185,18 @@ void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
   }
   const U& gu = s_is_g ? s.unary[0] : l.unary[0];
   const U& hu = s_is_g ? l.unary[0] : s.unary[0];
-  if constexpr (std::same_as<Norm, norm::l2>) {
-    // l2's distance is std::sqrt of its square: the same values as d.deleted and d.fixed.
-    for (std::size_t j = 0; j < q; ++j) {
-      const auto values = attribute_values(l.unary[j + 1]);
-      deleted[j] = d.norm.squared(values, d.delete_values(values.size()));
-    }
-    *core = d.norm.squared(attribute_values(gu), attribute_values(hu));
-    // matched, deleted and core are contiguous (arg_costs' contract).
-    sqrt_in_place(matched, cells + q + 1);
-    for (std::size_t j = 0; j < q; ++j) deleted[j] = d.amplify.deleted(deleted[j]);
-  } else {
-    sqrt_in_place(matched, cells);
-    for (std::size_t j = 0; j < q; ++j) deleted[j] = d.deleted(l.unary[j + 1]);
-    *core = d.fixed(gu, hu);
+  const auto matched_map = [&](double x) { return d.amplify.matched(x); };
+  const auto deleted_map = [&](double x) { return d.amplify.deleted(x); };
+  map_in_place<true>(matched, cells, matched_map);
+  // l2's distance is std::sqrt of its square: the root in the pass gives d.deleted's bits.
+  constexpr bool l2 = std::same_as<Norm, norm::l2>;
+  for (std::size_t j = 0; j < q; ++j) {
+    const auto values = attribute_values(l.unary[j + 1]);
+    const auto to = d.delete_values(values.size());
+    deleted[j] = l2 ? d.norm.squared(values, to) : d.norm(values, to);
   }
-  for (std::size_t k = 0; k < cells; ++k) matched[k] = d.amplify.matched(matched[k]);
-  *core = d.amplify.matched(*core);
+  map_in_place<l2>(deleted, q, deleted_map);
+  *core = d.amplify.matched(d.fixed(gu, hu));
 }
 
 // arg_costs with the vectorised kernel (column_distances.hpp), for the L2 and L1 norms: l's

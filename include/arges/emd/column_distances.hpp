@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 #include <span>
 #include <vector>
 
@@ -123,15 +122,17 @@ struct sse2_lanes {
   static vec zero() { return _mm_setzero_pd(); }
   static vec broadcast(double x) { return _mm_set1_pd(x); }
   static vec load(const double* p) { return _mm_loadu_pd(p); }
+  static vec load(const double* p, std::size_t n) { return n == 2 ? load(p) : _mm_load_sd(p); }
   static vec sub(vec a, vec b) { return _mm_sub_pd(a, b); }
   static vec add(vec a, vec b) { return _mm_add_pd(a, b); }
   static vec mul(vec a, vec b) { return unfused(_mm_mul_pd(a, b)); }
   static vec abs(vec a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
   static vec sqrt(vec a) { return _mm_sqrt_pd(a); }
   static void store(double* p, vec a, std::size_t n) {
-    alignas(16) double lanes[width];
-    _mm_store_pd(lanes, a);
-    std::memcpy(p, lanes, n * sizeof(double));
+    if (n == 2)
+      _mm_storeu_pd(p, a);
+    else
+      _mm_store_sd(p, a);
   }
 };
 
@@ -141,6 +142,14 @@ struct avx2_lanes {
   [[gnu::target("avx2")]] static vec zero() { return _mm256_setzero_pd(); }
   [[gnu::target("avx2")]] static vec broadcast(double x) { return _mm256_set1_pd(x); }
   [[gnu::target("avx2")]] static vec load(const double* p) { return _mm256_loadu_pd(p); }
+  // The first n lanes: the mask of the partial loads and stores.
+  [[gnu::target("avx2")]] static __m256i first(std::size_t n) {
+    return _mm256_cmpgt_epi64(_mm256_set1_epi64x(static_cast<long long>(n)),
+                              _mm256_set_epi64x(3, 2, 1, 0));
+  }
+  [[gnu::target("avx2")]] static vec load(const double* p, std::size_t n) {
+    return _mm256_maskload_pd(p, first(n));
+  }
   [[gnu::target("avx2")]] static vec sub(vec a, vec b) { return _mm256_sub_pd(a, b); }
   [[gnu::target("avx2")]] static vec add(vec a, vec b) { return _mm256_add_pd(a, b); }
   [[gnu::target("avx2")]] static vec mul(vec a, vec b) {
@@ -153,9 +162,7 @@ struct avx2_lanes {
   }
   [[gnu::target("avx2")]] static vec sqrt(vec a) { return _mm256_sqrt_pd(a); }
   [[gnu::target("avx2")]] static void store(double* p, vec a, std::size_t n) {
-    alignas(32) double lanes[width];
-    _mm256_store_pd(lanes, a);
-    std::memcpy(p, lanes, n * sizeof(double));
+    _mm256_maskstore_pd(p, first(n), a);
   }
 };
 
@@ -165,6 +172,9 @@ struct avx512_lanes {
   [[gnu::target("avx512f")]] static vec zero() { return _mm512_setzero_pd(); }
   [[gnu::target("avx512f")]] static vec broadcast(double x) { return _mm512_set1_pd(x); }
   [[gnu::target("avx512f")]] static vec load(const double* p) { return _mm512_loadu_pd(p); }
+  [[gnu::target("avx512f")]] static vec load(const double* p, std::size_t n) {
+    return _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << n) - 1), p);
+  }
   [[gnu::target("avx512f")]] static vec sub(vec a, vec b) { return _mm512_sub_pd(a, b); }
   [[gnu::target("avx512f")]] static vec add(vec a, vec b) { return _mm512_add_pd(a, b); }
   [[gnu::target("avx512f")]] static vec mul(vec a, vec b) {
@@ -188,6 +198,7 @@ struct scalar_lanes {
   static vec zero() { return 0.0; }
   static vec broadcast(double x) { return x; }
   static vec load(const double* p) { return *p; }
+  static vec load(const double* p, std::size_t) { return *p; }
   static vec sub(vec a, vec b) { return a - b; }
   static vec add(vec a, vec b) { return a + b; }
   static vec mul(vec a, vec b) { return unfused(a * b); }
@@ -196,14 +207,25 @@ struct scalar_lanes {
   static void store(double* p, vec a, std::size_t) { *p = a; }
 };
 
-// The kernel at one lane set: `block` rows against every column, `width` columns a time, each
-// lane's result through `map` before it is stored (in a loop of its own over the lanes, which
-// the compiler vectorises at the set's width when `map` allows: the amplifiers). Written
-// once for every set, so without a target of its own: GCC then warns (-Wpsabi) that vectors
-// returned to it would change the ABI, but each instance is inlined whole into the entry point
-// of its set (flatten) and never called across the difference.
+// The kernels, written once for every lane set L, so without a target of their own: GCC then
+// warns (-Wpsabi) that vectors passed to them would change the ABI, but each instance is inlined
+// whole into the entry point of its set (with_lane_set, flatten) and never called across the
+// difference.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
+
+// The first `lanes` lanes of v through `map` to out[0..lanes), in a loop of its own over the
+// lanes, which the compiler vectorises at the set's width when `map` allows (the amplifiers).
+// v by reference: a vector passed or returned by value warns of the ABI even here.
+template <class L, class Map>
+void store_mapped(double* out, const typename L::vec& v, std::size_t lanes, const Map& map) {
+  alignas(64) double mapped[L::width];
+  L::store(mapped, v, L::width);
+  for (std::size_t t = 0; t < L::width; ++t) mapped[t] = map(mapped[t]);
+  L::store(out, L::load(mapped), lanes);
+}
+
+// column_distances at lane set L: `block` rows against every column, `width` columns a time.
 template <class L, component_sum S, lane_result R, std::size_t block, class Map>
 void column_distances_with(attribute_rows rows, const attribute_columns& c, double* out,
                            std::size_t out_stride, const Map& map) {
@@ -244,30 +266,51 @@ void column_distances_with(attribute_rows rows, const attribute_columns& c, doub
           v = L::sqrt(L::add(su[r], sb[r]));
         else if constexpr (R == lane_result::root_of_squares)
           v = L::sqrt(L::add(L::mul(su[r], su[r]), L::mul(sb[r], sb[r])));
-        alignas(64) double mapped[L::width];
-        L::store(mapped, v, L::width);
-        for (std::size_t t = 0; t < L::width; ++t) mapped[t] = map(mapped[t]);
-        L::store(out + (r0 + r) * out_stride + j, L::load(mapped), lanes);
+        store_mapped<L>(out + (r0 + r) * out_stride + j, v, lanes, map);
       }
     }
+  }
+}
+
+// map_in_place at lane set L.
+template <class L, bool root, class Map>
+void map_in_place_with(double* x, std::size_t n, const Map& map) {
+  for (std::size_t k = 0; k < n; k += L::width) {
+    const std::size_t lanes = std::min(L::width, n - k);
+    typename L::vec v = L::load(x + k, lanes);
+    if constexpr (root) v = L::sqrt(v);
+    store_mapped<L>(x + k, v, lanes, map);
   }
 }
 #pragma GCC diagnostic pop
 
 #ifdef ARGES_X86_LANES
-template <component_sum S, lane_result R, std::size_t block, class Map>
-[[gnu::target("avx512f"), gnu::flatten]] void column_distances_avx512(
-    attribute_rows rows, const attribute_columns& c, double* out, std::size_t out_stride,
-    const Map& map) {
-  column_distances_with<avx512_lanes, S, R, block>(rows, c, out, out_stride, map);
+template <class Kernel>
+[[gnu::target("avx512f"), gnu::flatten]] void run_avx512(const Kernel& kernel) {
+  kernel.template operator()<avx512_lanes>();
 }
-template <component_sum S, lane_result R, std::size_t block, class Map>
-[[gnu::target("avx2"), gnu::flatten]] void column_distances_avx2(
-    attribute_rows rows, const attribute_columns& c, double* out, std::size_t out_stride,
-    const Map& map) {
-  column_distances_with<avx2_lanes, S, R, block>(rows, c, out, out_stride, map);
+template <class Kernel>
+[[gnu::target("avx2"), gnu::flatten]] void run_avx2(const Kernel& kernel) {
+  kernel.template operator()<avx2_lanes>();
 }
 #endif
+
+// Runs kernel.operator()<L>() at L, the lane set in use (`lane_set_in_use()`).
+template <class Kernel>
+void with_lane_set(const Kernel& kernel) {
+  switch (lane_set_in_use()) {
+#ifdef ARGES_X86_LANES
+    case lane_set::avx512:
+      return run_avx512(kernel);
+    case lane_set::avx2:
+      return run_avx2(kernel);
+    case lane_set::sse2:
+      return kernel.template operator()<sse2_lanes>();
+#endif
+    default:
+      return kernel.template operator()<scalar_lanes>();
+  }
+}
 
 /// out[r * out_stride + j] = map(x), for each row r and column j < c.count, x the lane result R
 /// of the component sums S of row r against column j; rows go `block` at a time (4 for many
@@ -276,18 +319,23 @@ template <component_sum S, lane_result R, std::size_t block, class Map>
 template <component_sum S, lane_result R, std::size_t block = 4, class Map>
 void column_distances(attribute_rows rows, const attribute_columns& c, double* out,
                       std::size_t out_stride, const Map& map) {
-  switch (lane_set_in_use()) {
-#ifdef ARGES_X86_LANES
-    case lane_set::avx512:
-      return column_distances_avx512<S, R, block>(rows, c, out, out_stride, map);
-    case lane_set::avx2:
-      return column_distances_avx2<S, R, block>(rows, c, out, out_stride, map);
-    case lane_set::sse2:
-      return column_distances_with<sse2_lanes, S, R, block>(rows, c, out, out_stride, map);
-#endif
-    default:
-      return column_distances_with<scalar_lanes, S, R, block>(rows, c, out, out_stride, map);
+  with_lane_set(
+      [&]<class L>() { column_distances_with<L, S, R, block>(rows, c, out, out_stride, map); });
+}
+
+/// x[k] = map(sqrt(x[k])) (`root`) or map(x[k]) for k < n, a vector of the lane set in use at a
+/// time: the roots and divisions of the costs computed pair by pair (arg_ground_distance.hpp),
+/// which a vector of AVX-512 computes 8 at a time in the time of one. The same bits as in
+/// scalar code, with column_distances' caveat on `map`. Fewer than 8 values go one by one: a
+/// vector load of values just stored one by one waits for the stores to retire, which cost
+/// the 3-node matches of bench_emd a quarter of their time (arg_part_costs/3: 35 ns to 54).
+template <bool root, class Map>
+void map_in_place(double* x, std::size_t n, const Map& map) {
+  if (n < 8) {
+    for (std::size_t k = 0; k < n; ++k) x[k] = map(root ? std::sqrt(x[k]) : x[k]);
+    return;
   }
+  with_lane_set([&]<class L>() { map_in_place_with<L, root>(x, n, map); });
 }
 
 }  // namespace arges::detail
