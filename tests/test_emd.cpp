@@ -65,6 +65,10 @@ std::string certificate_violation(const instance& p, const emd_result& r) {
   for (double x : r.potentials_b) scale = std::max(scale, std::abs(x));
   const double tol = 1e-9 * scale, ftol = 1e-9 * std::max(A, B);
   if (r.potentials_a.size() != p.n || r.potentials_b.size() != p.m) return "no potentials";
+  // Finite, or the tolerances below, scaled by the potentials, would pass anything.
+  for (const auto* pot : {&r.potentials_a, &r.potentials_b})
+    for (double x : *pot)
+      if (!std::isfinite(x)) return "a potential is not finite";
   std::vector<double> out(p.n, 0), in(p.m, 0);
   double cost = 0;
   for (const auto& f : r.flows) {
@@ -359,6 +363,23 @@ TEST_CASE("hand-made cases: one against one, partial matching, infeasible") {
     CHECK(res.status == emd_status::optimal);
     CHECK(res.distance == doctest::Approx(0.25));
   }
+  // A row with one allowed column, taken by another row after the column reduction: the row
+  // reduction gives it that column without lowering its potential by an infinite second least
+  // (which would leave the flows right and the potentials infinite).
+  const double table[3][3] = {{0, 2, 2}, {0, inf, inf}, {3, 1, 1}};
+  const auto one_way = [&](std::size_t i, std::size_t j) { return table[i][j]; };
+  const signature<int> three{{0, 1, 2}, {1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  const emd_result e = emd(three, three, one_way, assignment{});
+  REQUIRE(e.status == emd_status::optimal);
+  CHECK(e.distance == doctest::Approx(1.0));
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      CAPTURE(i);
+      CAPTURE(j);
+      REQUIRE(std::isfinite(e.potentials_a[i]));
+      REQUIRE(std::isfinite(e.potentials_b[j]));
+      CHECK(e.potentials_a[i] + e.potentials_b[j] <= table[i][j] + 1e-12);
+    }
 }
 
 TEST_CASE("bad input is rejected with the entry named") {

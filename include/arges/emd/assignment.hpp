@@ -3,17 +3,17 @@
 // With n = m and every weight equal (the paper after padding: all weights 1/n, section 3.2),
 // the vertices of the transportation polytope are permutation matrices scaled by the weight
 // (Birkhoff), so the EMD is an assignment problem. Solved as Jonker and Volgenant (1987) do:
-// column reduction gives feasible potentials and a partial matching for free, then each row left
-// free gets the cheapest augmenting path by a Dijkstra on reduced costs, with the potentials
-// updated once per path from the path lengths (Crouse 2016, IEEE TAES 52(4), as in SciPy's
-// linear_sum_assignment). O(n^3) worst case, no allocation once the workspace is warm.
-// Infinite costs are arcs no path uses: a row that reaches no free column, or a column with no
-// allowed arc, proves the problem infeasible. The potentials are an optimal dual solution.
+// column reduction gives feasible potentials and a partial matching for free, their augmenting
+// row reduction matches more rows cheaply, then each row left free gets the cheapest augmenting
+// path by a Dijkstra on reduced costs, with the potentials updated once per path from the path
+// lengths (Crouse 2016, IEEE TAES 52(4), as in SciPy's linear_sum_assignment). O(n^3) worst
+// case, no allocation once the workspace is warm. Infinite costs are arcs nothing uses: a
+// column or row with no allowed arc, or a row that reaches no free column, proves the problem
+// infeasible. The potentials are an optimal dual solution.
 // `solve_rectangular` solves a rows x cols problem (rows <= cols, each row to its own column, a
-// price for each column left free): near square, as the square problem with cols - rows
-// implicit rows of those prices; with many free columns, on the rows alone with the prices as
-// the columns' starting potentials. Both add the augmenting row reduction of Jonker and
-// Volgenant before the augmentations; one or two rows are solved in closed form. It is
+// price for each column left free) the same way: near square, as the square problem with
+// cols - rows implicit rows of those prices; with many free columns, on the rows alone with the
+// prices as the columns' starting potentials; one or two rows in closed form. It is
 // arg_distance's structured path.
 #pragma once
 
@@ -58,39 +58,15 @@ struct assignment {
       throw invalid_argument("assignment: needs equal sizes and equal weights (got " +
                              std::to_string(p.n) + " x " + std::to_string(p.m) +
                              " with unequal weights or sizes); use transportation_simplex");
-    constexpr double inf = std::numeric_limits<double>::infinity();
     const std::size_t n = p.n;
-    prepare(n, n, w);
-    double* v = w.v.data();
-    index_t* row_of = w.row_of.data();
-    index_t* col_of = w.col_of.data();
-    const double* cost = p.cost.data();
     r.flows.clear();
-    auto infeasible = [&] {
+    if (!reduce_and_augment<true>(n, n, p.cost.data(), nullptr, w)) {
       r.status = emd_status::infeasible;
       r.potentials_a.clear();
       r.potentials_b.clear();
-    };
-    // Column reduction: v_j = least cost of column j, which goes to its cheapest row if that
-    // row is still free. With u = 0 the potentials are feasible and the matched arcs tight.
-    for (std::size_t j = 0; j < n; ++j) {
-      double best = inf;
-      std::size_t bi = n;
-      for (std::size_t i = 0; i < n; ++i)
-        if (cost[i * n + j] < best) {
-          best = cost[i * n + j];
-          bi = i;
-        }
-      if (bi == n) return infeasible();  // a column with no allowed arc
-      v[j] = best;
-      if (col_of[bi] < 0) {
-        col_of[bi] = static_cast<index_t>(j);
-        row_of[j] = static_cast<index_t>(bi);
-      }
+      return;
     }
-    const rows_of rows_at{cost, nullptr, n, n};
-    for (std::size_t start = 0; start < n; ++start)
-      if (col_of[start] < 0 && !augment(start, n, rows_at, w)) return infeasible();
+    const index_t* col_of = w.col_of.data();
     const double amount = p.a[0];
     r.status = emd_status::optimal;
     for (std::size_t i = 0; i < n; ++i)
@@ -114,6 +90,18 @@ struct assignment {
       reserve(rows, cols, w);
       return solve_two_rows(rows, cols, cost.data(), free_cost.data(), w);
     }
+    reduce_and_augment<false>(rows, cols, cost.data(), free_cost.data(), w);
+  }
+
+ private:
+  // solve_rectangular past its closed forms, and the square solve (free_cost null, rows =
+  // cols). With `forbids`, +infinity forbids an arc: false if no assignment of every row exists
+  // (a column or row with no allowed arc, or a row that reaches no free column). Without, the
+  // costs are finite and the checks compiled out (2% of arg_distance's instructions at 13
+  // nodes).
+  template <bool forbids>
+  static bool reduce_and_augment(std::size_t rows, std::size_t cols, const double* cost,
+                                 const double* free_cost, workspace& w) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     // Two starts, by shape. With few padding rows (cols - rows <= rows / 2), the square problem
     // with the padding rows implicit, from Jonker and Volgenant's column reduction. With many,
@@ -128,7 +116,7 @@ struct assignment {
     double* v = w.v.data();
     index_t* row_of = w.row_of.data();
     index_t* col_of = w.col_of.data();
-    const rows_of rows_at{cost.data(), free_cost.data(), rows, cols};
+    const rows_of rows_at{cost, free_cost, rows, cols};
     if (!padded) {
       for (std::size_t j = 0; j < cols; ++j) v[j] = free_cost[j];
     } else {
@@ -145,7 +133,7 @@ struct assignment {
         least_row[j] = static_cast<index_t>(n);
       }
       for (std::size_t i = 0; i < rows; ++i) {
-        const double* row = cost.data() + i * cols;
+        const double* row = cost + i * cols;
         for (std::size_t j = 0; j < cols; ++j) {
           const bool less = row[j] < v[j];  // ties keep the first row
           v[j] = less ? row[j] : v[j];
@@ -159,6 +147,7 @@ struct assignment {
           v[j] = free_cost[j];
           bi = next_padding;  // n once every padding row is taken
         }
+        if (forbids && v[j] == inf) return false;  // a column with no allowed arc
         if (bi < n && col_of[bi] < 0) {
           col_of[bi] = static_cast<index_t>(j);
           row_of[j] = static_cast<index_t>(bi);
@@ -180,17 +169,19 @@ struct assignment {
       const auto i = static_cast<std::size_t>(queue[current++]);
       const least_two l = least_reduced(rows_at(i), v, cols);
       const double u1 = l.first, u2 = l.second;
+      if (forbids && u1 == inf) return false;  // a row with no allowed arc
       std::size_t j1 = l.at;
-      const std::size_t j2 = l.second_at;
       index_t evicted = row_of[j1];
+      // A row with one allowed column (u2 infinite) takes it and lowers nothing.
+      const bool second = !forbids || u2 < inf;
       const double lowered = v[j1] - (u2 - u1);
-      const bool lowers = lowered < v[j1];
+      const bool lowers = second && lowered < v[j1];
       if (++steps < 2 * n) {
         if (lowers)
           v[j1] = lowered;
-        else if (evicted >= 0) {
-          j1 = j2;
-          evicted = row_of[j2];
+        else if (evicted >= 0 && second) {
+          j1 = l.second_at;
+          evicted = row_of[j1];
         }
         if (evicted >= 0 && lowers) queue[--current] = evicted;  // served next
       }
@@ -208,22 +199,23 @@ struct assignment {
       }
       double best = row[0] - v[0];
       for (std::size_t j = 1; j < cols; ++j) best = std::min(best, row[j] - v[j]);
+      if (forbids && best == inf) return false;
       u[i] = best;
     }
     for (std::size_t start = 0; start < n; ++start)
-      if (col_of[start] < 0) augment(start, cols, rows_at, w);
+      if (col_of[start] < 0 && !augment(start, cols, rows_at, w) && forbids) return false;
     // The padding rows' potential to 0: the same shift down for the rows, up for the columns.
     // Columns of padding rows are the free ones.
-    if (rows == n) return;
+    if (rows == n) return true;
     const double shift = u[rows];
     for (std::size_t i = 0; i < rows; ++i) u[i] -= shift;
     for (std::size_t j = 0; j < cols; ++j) {
       v[j] += shift;
       if (static_cast<std::size_t>(row_of[j]) >= rows) row_of[j] = -1;
     }
+    return true;
   }
 
- private:
   // The least and second least reduced costs row[j] - v[j] of a row and their columns (with
   // one column the second is +inf at `cols`); ties keep the first. For the row reduction and
   // solve_two_rows.
