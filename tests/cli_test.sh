@@ -12,14 +12,17 @@ fail() { echo "cli test: $*" >&2; exit 1; }
 printf 'path\tclass\n' >labels.tsv
 for k in 2 5; do
   for s in 1 2 3; do
-    "$arges" creature "c${k}_$s.off" --limbs "$k" --bend 0.$s --jitter 0.1 --seed "$s" --vertices 1500 >/dev/null
+    "$arges" creature "c${k}_$s.off" --limbs "$k" --bend 0.$s --jitter 0.1 --seed "$s" \
+      --vertices 1500 >/dev/null
     printf 'c%s_%s.off\tlimbs%s\n' "$k" "$s" "$k" >>labels.tsv
   done
 done
 
 "$arges" segment c5_1.off --json --svg c5.svg --ply c5.ply --seg c5.seg >seg.json
-[[ $(grep -o '"kind": "protrusion"' seg.json | wc -l) -eq 5 ]] || fail "segment: not 5 protrusions: $(cat seg.json)"
-[[ $(wc -l <c5.seg) -eq $(grep -o '"faces": [0-9]*' seg.json | head -1 | tr -dc 0-9) ]] || fail "segment --seg: not one line per face"
+[[ $(grep -o '"kind": "protrusion"' seg.json | wc -l) -eq 5 ]] ||
+  fail "segment: not 5 protrusions: $(cat seg.json)"
+[[ $(wc -l <c5.seg) -eq $(grep -o '"faces": [0-9]*' seg.json | head -1 | tr -dc 0-9) ]] ||
+  fail "segment --seg: not one line per face"
 grep -q '<svg' c5.svg || fail "segment --svg wrote no SVG"
 head -1 c5.ply | grep -q ply || fail "segment --ply wrote no PLY"
 
@@ -48,16 +51,29 @@ grep -q 'limbs2' both.txt && fail "eval --classes kept another class: $(cat both
 
 # A database of other segmentation options: recorded, resumed without them, read back by
 # eval, and refused with yet other options.
-"$arges" index labels.tsv -o g4.arges --group-factor 0.4 >g4.txt 2>&1 || fail "index --group-factor: $(cat g4.txt)"
-"$arges" index labels.tsv -o g4.arges >g4again.txt 2>&1 || fail "resume without the options: $(cat g4again.txt)"
+"$arges" index labels.tsv -o g4.arges --group-factor 0.4 >g4.txt 2>&1 ||
+  fail "index --group-factor: $(cat g4.txt)"
+"$arges" index labels.tsv -o g4.arges >g4again.txt 2>&1 ||
+  fail "resume without the options: $(cat g4again.txt)"
 grep -q "0 indexed" g4again.txt || fail "resume recomputed: $(cat g4again.txt)"
 "$arges" eval g4.arges >g4eval.txt 2>&1 || fail "eval of a DB with other options: $(cat g4eval.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor 0.3 >g3.txt 2>&1 &&
   fail "index accepted other segmentation options for an existing database"
-built="g4.arges: built with the segmentation options group_factor=0.40000000000000002"
-grep -q "$built, not 0.29999999999999999" g3.txt || fail "index: $(cat g3.txt)"
+# The values as a user types them: the shortest text that reads back to the same double, not
+# the 17 digits the file records.
+built="g4.arges: built with the segmentation options group_factor=0.4"
+grep -q "$built, not 0.3 (the command line: --group-factor 0.3)" g3.txt ||
+  fail "index: $(cat g3.txt)"
+# Every option that differs, a number, an enum, a bool, each with the recorded and the given
+# value, in the order of the database's parameters.
+"$arges" index labels.tsv -o g4.arges --length-weighted --delta 0.55 --grouping representative \
+  --group-factor 0.3 >gmany.txt 2>&1 && fail "index accepted other segmentation options"
+many="$built, not 0.3; grouping=transitive, not representative; delta=0.4, not 0.55"
+grep -q "$many; length_weighted=0, not 1 (the command line: " gmany.txt ||
+  fail "index: $(cat gmany.txt)"
 # An option typed at its default value is another value than the database's all the same; the
-# database's own value, or the default on a database built with it, is no change.
+# database's own value (in any text that reads as the same number), or the default on a
+# database built with it, is no change.
 "$arges" index labels.tsv -o g4.arges --group-factor 0.5 >g5.txt 2>&1 &&
   fail "index accepted --group-factor 0.5 (the default) for a database built with 0.4"
 grep -q "$built, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
@@ -65,10 +81,41 @@ grep -q "$built, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
 "$arges" index labels.tsv -o g4.arges --group-factor=0.4 >g4same.txt 2>&1 ||
   fail "index refused the database's own option: $(cat g4same.txt)"
 grep -q "0 indexed" g4same.txt || fail "resume recomputed: $(cat g4same.txt)"
+"$arges" index labels.tsv -o g4.arges --group-factor 0.400 >g4same.txt 2>&1 ||
+  fail "index refused the database's own option as 0.400: $(cat g4same.txt)"
 "$arges" index labels.tsv -o db.arges --group-factor 0.5 --grouping transitive >dbsame.txt 2>&1 ||
   fail "index refused the default options on a default database: $(cat dbsame.txt)"
+
+# An option of another method than the database's would be ignored: refused, naming the
+# option, its method and the database's (exit status 1, as the other disagreements with the
+# file); on a new database, one of another method than --method is a usage error (below).
+"$arges" index labels.tsv -o db.arges --clusters 5 >foreign.txt 2>&1 &&
+  fail "index accepted --clusters (sdf) for a paper database"
+no_option="built with the segmentation paper, which has no option"
+grep -q "db.arges: $no_option --clusters (an option of sdf)" foreign.txt ||
+  fail "index: $(cat foreign.txt)"
+"$arges" index labels.tsv -o global.arges --delta 0.3 >foreign.txt 2>&1 &&
+  fail "index accepted --delta (paper) for a whole database"
+no_option="built with the segmentation whole, which has no option"
+grep -q "global.arges: $no_option --delta (an option of paper)" foreign.txt ||
+  fail "index: $(cat foreign.txt)"
+# An sdf database of one mesh: its options are taken, the paper's refused.
+printf 'path\tclass\nc2_1.off\tlimbs2\n' >one.tsv
+"$arges" index one.tsv -o sdf.arges --method sdf --clusters 3 --lambda 0.3 >sdf.txt 2>&1 ||
+  fail "index --method sdf --clusters: $(cat sdf.txt)"
+"$arges" index one.tsv -o sdf.arges --clusters 3 --lambda 0.30 >sdf.txt 2>&1 ||
+  fail "index refused an sdf database's own options: $(cat sdf.txt)"
+"$arges" index one.tsv -o sdf.arges --clusters 4 >sdf.txt 2>&1 &&
+  fail "index accepted --clusters 4"
+grep -q "sdf.arges: built with the segmentation options clusters=3, not 4 (" sdf.txt ||
+  fail "index: $(cat sdf.txt)"
+"$arges" index one.tsv -o sdf.arges --rmax 1.2 >sdf.txt 2>&1 &&
+  fail "index accepted --rmax (paper)"
+no_option="built with the segmentation sdf, which has no option"
+grep -q "sdf.arges: $no_option --rmax (an option of paper)" sdf.txt || fail "index: $(cat sdf.txt)"
 "$arges" seg-eval --help | grep -q -- "--method paper|sdf" || fail "seg-eval --help"
-"$arges" segment c5_1.off --group-factor half >bad.txt 2>&1 && fail "segment accepted --group-factor half"
+"$arges" segment c5_1.off --group-factor half >bad.txt 2>&1 &&
+  fail "segment accepted --group-factor half"
 grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
 
 # The exit status of every command arges --help lists: a usage error (an unknown option, a
@@ -103,6 +150,13 @@ for command in $commands; do
     index)
       expect 2 index labels.tsv -o
       expect 2 index labels.tsv -o new.arges --threads 0
+      expect 2 index labels.tsv -o new.arges --clusters 5
+      grep -q "paper (the default --method) has no option --clusters (an option of --method sdf)" \
+        status.txt || fail "index --clusters: $(cat status.txt)"
+      expect 2 index labels.tsv -o new.arges --method sdf --delta 0.3
+      grep -q "the segmentation sdf has no option --delta (an option of --method paper)" \
+        status.txt || fail "index --method sdf --delta: $(cat status.txt)"
+      expect 2 index labels.tsv -o new.arges --method whole --length-weighted
       expect 1 index no-such.tsv -o new.arges ;;
     merge)
       expect 2 merge db.arges -o

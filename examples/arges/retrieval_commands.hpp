@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "arges/cgal/io.hpp"
@@ -34,6 +36,7 @@
 #include "arges/cgal/sdf_segmentation.hpp"
 #include "arges/emd/arg_ground_distance.hpp"
 #include "arges/graph/mpeg7.hpp"
+#include "arges/parameters.hpp"
 #include "arges/retrieval/database.hpp"
 #include "arges/retrieval/database_file.hpp"
 #include "arges/retrieval/labels.hpp"
@@ -130,16 +133,29 @@ inline std::string parameters_named(std::string_view name,
   });
 }
 
-// The "key=value" tokens of `given` that differ from those of `recorded`, both `parameters()`
-// of one policy type (the same keys in the same order): "key=recorded, not value; ...".
+// A parameter value as a user types it: a number in the shortest text that reads back to the
+// same double ("0.4", not the recorded "0.40000000000000002"), any other value as it is. Text
+// without '.' or an exponent is a count, a bool or an enum: as it is, whatever its size.
+inline std::string typed_form(const std::string& value) {
+  if (value.find_first_of(".eE") == std::string::npos) return value;
+  double x = 0;
+  const char* const end = value.data() + value.size();
+  const auto [last, ec] = std::from_chars(value.data(), end, x);
+  if (ec != std::errc{} || last != end) return value;
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
+
+// The options whose values differ between `recorded` and `given`, both `parameters()` of one
+// policy type (the same keys in the same order), read by parameters.hpp's `parameter_pairs`:
+// "key=recorded, not given; ...", the values as typed (`typed_form`).
 inline std::string differences(const std::string& recorded, const std::string& given) {
-  std::istringstream r(recorded), g(given);
+  const auto r = parameter_pairs(recorded), g = parameter_pairs(given);
   std::string out;
-  for (std::string a, b; r >> a && g >> b;)
-    if (a != b) {
-      const auto eq = b.find('=');
-      out += (out.empty() ? "" : "; ") + a + ", not " + b.substr(eq + 1);
-    }
+  for (std::size_t i = 0; i < r.size() && i < g.size(); ++i)
+    if (r[i] != g[i])
+      out += (out.empty() ? "" : "; ") + r[i].first + "=" + typed_form(r[i].second) + ", not " +
+             typed_form(g[i].second);
   return out;
 }
 
@@ -256,7 +272,8 @@ inline int run_index(int argc, char** argv) {
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
       "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
       "                    baseline with --attributes crsp); an existing DB keeps its own\n"
-      "  segmentation options (below) are recorded in DB; resuming needs none of them again\n"
+      "  segmentation options (below) are recorded in DB; resuming needs none of them again;\n"
+      "                    those of another method than DB's (a new DB: --method) are refused\n"
       "                    (--min-part-area 0.01 with sdf: CGAL's slivers otherwise make some\n"
       "                    objects near every other)\n"
       "  --threads N       worker threads (default: all cores)\n"
@@ -319,16 +336,28 @@ inline int run_index(int argc, char** argv) {
                            h.segmentation_name + ", not " + *method);
       // Resuming needs no options again, so the run's are the file's with the typed ones set
       // on them; any that differs is an error, whether or not its value is the default.
+      // An option of another method would be ignored: refused as the other options and
+      // method that disagree with the file are, an error in the input (exit status 1).
+      if (const auto f = cli::foreign_option(h.segmentation_name, typed))
+        throw format_error(db_file.string() + ": built with the segmentation " +
+                           h.segmentation_name + ", which has no option " + f->first +
+                           " (an option of " + f->second + ")");
       const cli::offered_segmentations recorded =
           cli::recorded_segmentations(h.segmentation_name, h.segmentation_parameters);
       cli::arguments again(typed);
       const std::string run =
           detail::parameters_named(h.segmentation_name, cli::segmentations_from(again, recorded));
       const std::string built = detail::parameters_named(h.segmentation_name, recorded);
-      if (run != built)
-        throw format_error(db_file.string() + ": built with the segmentation options " +
-                           detail::differences(built, run) + " (the command line: " +
-                           detail::joined(typed) + "); resuming needs none of them");
+      if (const std::string d = detail::differences(built, run); !d.empty())
+        throw format_error(db_file.string() + ": built with the segmentation options " + d +
+                           " (the command line: " + detail::joined(typed) +
+                           "); resuming needs none of them");
+    } else if (const auto f = cli::foreign_option(h.segmentation_name, typed)) {
+      // The command line alone is wrong: a usage error (exit status 2).
+      throw detail::usage_error("the segmentation " + h.segmentation_name +
+                                (method ? "" : " (the default --method)") +
+                                " has no option " + f->first + " (an option of --method " +
+                                f->second + ")");
     }
     const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;

@@ -10,11 +10,13 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "cli.hpp"
 
@@ -73,16 +75,31 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
 
-/// Every offered policy with the options a command line gives, set on `base` (the defaults,
-/// or the policies a database was built with: `recorded_segmentations`); the options are taken
-/// from `args` whichever method is chosen, so none of them is left over as unknown.
-inline offered_segmentations segmentations_from(arguments& args, offered_segmentations base = {}) {
+namespace detail {
+
+// The segmentation options of `args` taken from it and set on `base`, `typed(option, method)`
+// called for each one present with the name of the method it sets: the one list of the
+// options and their methods.
+template <class Typed>
+offered_segmentations take_segmentation_options(arguments& args, offered_segmentations base,
+                                                Typed&& typed) {
   auto& seg = std::get<segmenter<>>(base);
   auto& sdf = std::get<sdf_segmenter>(base);
+  std::string_view method = segmenter<>::name;
+  const auto option = [&](std::string_view name) {
+    auto v = args.option(name);
+    if (v) typed(name, method);
+    return v;
+  };
+  const auto flag = [&](std::string_view name) {
+    const bool present = args.flag(name);
+    if (present) typed(name, method);
+    return present;
+  };
   const auto set = [&](std::string_view name, auto& field) {
     using T = std::remove_reference_t<decltype(field)>;
     const T min = std::is_integral_v<T> ? T{0} : std::numeric_limits<T>::lowest();  // counts
-    if (const auto v = args.option(name)) field = number<T>(name, *v, min);
+    if (const auto v = option(name)) field = number<T>(name, *v, min);
   };
   set("--base-vertices", seg.protrusion.opt.base_vertices);
   set("--min-relative-pf", seg.salient.opt.min_relative_pf);
@@ -92,16 +109,40 @@ inline offered_segmentations segmentations_from(arguments& args, offered_segment
   set("--rmax", seg.boundary.opt.r_max);
   set("--d1", seg.boundary.opt.d1);
   set("--d2", seg.boundary.opt.d2);
-  if (const auto g = args.option("--grouping"); g && !from_string(*g, seg.salient.opt.linkage))
+  if (const auto g = option("--grouping"); g && !from_string(*g, seg.salient.opt.linkage))
     throw usage_error("--grouping is transitive or representative, not " + *g);
-  if (args.flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
-  if (args.flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
-  if (args.flag("--length-weighted")) seg.refine.opt.length_weighted = true;
+  if (flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
+  if (flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
+  if (flag("--length-weighted")) seg.refine.opt.length_weighted = true;
 
+  method = sdf_segmenter::name;
   set("--clusters", sdf.opt.clusters);
   set("--lambda", sdf.opt.smoothing_lambda);
   set("--min-part-area", sdf.opt.min_area_fraction);
   return base;
+}
+
+}  // namespace detail
+
+/// Every offered policy with the options a command line gives, set on `base` (the defaults,
+/// or the policies a database was built with: `recorded_segmentations`); the options are taken
+/// from `args` whichever method is chosen, so none of them is left over as unknown.
+inline offered_segmentations segmentations_from(arguments& args, offered_segmentations base = {}) {
+  return detail::take_segmentation_options(args, std::move(base),
+                                           [](std::string_view, std::string_view) {});
+}
+
+/// The first of the segmentation options `typed` (the `taken()` of the arguments
+/// `segmentations_from` read) that sets another method than `method`, with the method it
+/// sets: an option a run of `method` would ignore. Empty when there is none.
+inline std::optional<std::pair<std::string, std::string>> foreign_option(
+    std::string_view method, const std::vector<std::string>& typed) {
+  std::optional<std::pair<std::string, std::string>> found;
+  arguments again(typed);
+  detail::take_segmentation_options(again, {}, [&](std::string_view option, std::string_view m) {
+    if (!found && m != method) found.emplace(option, m);
+  });
+  return found;
 }
 
 /// The offered policies, the one named `name` rebuilt from the `parameters` a database

@@ -7,7 +7,10 @@
 // both go through that list, so writing and reading cannot disagree, and a policy rebuilt
 // from its recorded text records the same text (databases compare it when they load).
 // Values: numbers (doubles with 17 significant digits, which read back exactly), bools as 0/1,
-// enums by the names of their `to_string`/`from_string` overloads (found by ADL).
+// enums by the names of their `to_string`/`from_string` overloads (found by ADL). The shortest
+// text that reads back would do as well, but `load_database` compares a file's text with the
+// rebuilt policy's byte for byte: another form would refuse every database written before.
+// The format is parsed in one place, `parameter_pairs`.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +20,8 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "arges/error.hpp"
 
@@ -48,20 +53,34 @@ bool enum_from_string(std::string_view text, E& e, const E (&values)[N]) {
   return false;
 }
 
-/// "key=value" tokens separated by spaces, as `write_parameters` writes them.
+/// The (key, value) pairs of the "key=value" tokens separated by spaces of `text`, as
+/// `write_parameters` writes them, in their order. Throws `invalid_argument` for a token
+/// without '=' or a key given twice.
+inline std::vector<std::pair<std::string, std::string>> parameter_pairs(std::string_view text) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::istringstream in{std::string(text)};
+  for (std::string token; in >> token;) {
+    const auto eq = token.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw invalid_argument("parameters \"" + std::string(text) + "\": \"" + token +
+                             "\" is not key=value");
+    std::string key = token.substr(0, eq);
+    for (const auto& p : pairs)
+      if (p.first == key)
+        throw invalid_argument("parameters \"" + std::string(text) + "\": " + key +
+                               " is given twice");
+    pairs.emplace_back(std::move(key), token.substr(eq + 1));
+  }
+  return pairs;
+}
+
+/// "key=value" tokens separated by spaces (`parameter_pairs`), read into options by key.
 class parameter_text {
  public:
   /// Throws `invalid_argument` for a token without '=' or a key given twice.
   explicit parameter_text(std::string_view text) : text_(text) {
-    std::istringstream in{std::string(text)};
-    for (std::string token; in >> token;) {
-      const auto eq = token.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw invalid_argument("parameters \"" + text_ + "\": \"" + token + "\" is not key=value");
-      if (!values_.emplace(token.substr(0, eq), token.substr(eq + 1)).second)
-        throw invalid_argument("parameters \"" + text_ + "\": " + token.substr(0, eq) +
-                               " is given twice");
-    }
+    for (auto& [key, value] : parameter_pairs(text))
+      values_.emplace(std::move(key), std::move(value));
   }
 
   /// The value of `key`, removed from the text; empty when it is absent.
