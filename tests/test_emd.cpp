@@ -363,9 +363,9 @@ TEST_CASE("hand-made cases: one against one, partial matching, infeasible") {
     CHECK(res.status == emd_status::optimal);
     CHECK(res.distance == doctest::Approx(0.25));
   }
-  // A row with one allowed column, taken by another row after the column reduction: the row
-  // reduction gives it that column without lowering its potential by an infinite second least
-  // (which would leave the flows right and the potentials infinite).
+  // A row with one allowed column, taken by another row after the column reduction: it gets
+  // that column, and every potential stays finite (a row reduction lowering a column by an
+  // infinite second least would leave the flows right and the potentials infinite).
   const double table[3][3] = {{0, 2, 2}, {0, inf, inf}, {3, 1, 1}};
   const auto one_way = [&](std::size_t i, std::size_t j) { return table[i][j]; };
   const signature<int> three{{0, 1, 2}, {1.0 / 3, 1.0 / 3, 1.0 / 3}};

@@ -4,12 +4,13 @@
 // the vertices of the transportation polytope are permutation matrices scaled by the weight
 // (Birkhoff), so the EMD is an assignment problem. Solved as Jonker and Volgenant (1987) do:
 // column reduction gives feasible potentials and a partial matching for free, their augmenting
-// row reduction matches more rows cheaply, then each row left free gets the cheapest augmenting
-// path by a Dijkstra on reduced costs, with the potentials updated once per path from the path
-// lengths (Crouse 2016, IEEE TAES 52(4), as in SciPy's linear_sum_assignment). O(n^3) worst
-// case, no allocation once the workspace is warm. Infinite costs are arcs nothing uses: a
-// column or row with no allowed arc, or a row that reaches no free column, proves the problem
-// infeasible. The potentials are an optimal dual solution.
+// row reduction (where no arc is forbidden) matches more rows cheaply, then each row left free
+// gets the cheapest augmenting path by a Dijkstra on reduced costs, with the potentials updated
+// once per path from the path lengths (Crouse 2016, IEEE TAES 52(4), as in SciPy's
+// linear_sum_assignment). O(n^3) worst case, no allocation once the workspace is warm.
+// Infinite costs are arcs nothing uses: a column or row with no allowed arc, or a row that
+// reaches no free column, proves the problem infeasible. The potentials are an optimal dual
+// solution.
 // `solve_rectangular` solves a rows x cols problem (rows <= cols, each row to its own column, a
 // price for each column left free) the same way: near square, as the square problem with
 // cols - rows implicit rows of those prices; with many free columns, on the rows alone with the
@@ -60,7 +61,10 @@ struct assignment {
                              " with unequal weights or sizes); use transportation_simplex");
     const std::size_t n = p.n;
     r.flows.clear();
-    if (!reduce_and_augment<true>(n, n, p.cost.data(), nullptr, w)) {
+    const bool feasible = p.has_forbidden
+                              ? reduce_and_augment<true>(n, n, p.cost.data(), nullptr, w)
+                              : reduce_and_augment<false>(n, n, p.cost.data(), nullptr, w);
+    if (!feasible) {
       r.status = emd_status::infeasible;
       r.potentials_a.clear();
       r.potentials_b.clear();
@@ -96,9 +100,10 @@ struct assignment {
  private:
   // solve_rectangular past its closed forms, and the square solve (free_cost null, rows =
   // cols). With `forbids`, +infinity forbids an arc: false if no assignment of every row exists
-  // (a column or row with no allowed arc, or a row that reaches no free column). Without, the
-  // costs are finite and the checks compiled out (2% of arg_distance's instructions at 13
-  // nodes).
+  // (a column or row with no allowed arc, or a row that reaches no free column), and no row
+  // reduction: on the padded ARG problems, whose forbidden core arcs come with identical delete
+  // rows, its branches mispredicted the square solve 1.3x slower (bench_emd,
+  // arg_solve_assignment/13), and an infinite second least would need guards in it.
   template <bool forbids>
   static bool reduce_and_augment(std::size_t rows, std::size_t cols, const double* cost,
                                  const double* free_cost, workspace& w) {
@@ -165,21 +170,18 @@ struct assignment {
     for (std::size_t i = 0; i < n; ++i)
       if (col_of[i] < 0) queue[free_rows++] = static_cast<index_t>(i);
     std::size_t current = 0, steps = 0;
-    while (cols >= 2 && current < free_rows) {  // one column: nothing to reduce
+    while (!forbids && cols >= 2 && current < free_rows) {  // one column: nothing to reduce
       const auto i = static_cast<std::size_t>(queue[current++]);
       const least_two l = least_reduced(rows_at(i), v, cols);
       const double u1 = l.first, u2 = l.second;
-      if (forbids && u1 == inf) return false;  // a row with no allowed arc
       std::size_t j1 = l.at;
       index_t evicted = row_of[j1];
-      // A row with one allowed column (u2 infinite) takes it and lowers nothing.
-      const bool second = !forbids || u2 < inf;
       const double lowered = v[j1] - (u2 - u1);
-      const bool lowers = second && lowered < v[j1];
+      const bool lowers = lowered < v[j1];
       if (++steps < 2 * n) {
         if (lowers)
           v[j1] = lowered;
-        else if (evicted >= 0 && second) {
+        else if (evicted >= 0) {
           j1 = l.second_at;
           evicted = row_of[j1];
         }
@@ -189,8 +191,9 @@ struct assignment {
       col_of[i] = static_cast<index_t>(j1);
       row_of[j1] = static_cast<index_t>(i);
     }
-    // u from the reduced costs: assigned rows at their column, free rows at their least.
-    for (std::size_t i = 0; i < n; ++i) {
+    // u from the reduced costs: assigned rows at their column, free rows at their least. With
+    // no row reduction (forbids), u = 0 from prepare is that already: v holds column minima.
+    for (std::size_t i = 0; !forbids && i < n; ++i) {
       const double* row = rows_at(i);
       if (col_of[i] >= 0) {
         const auto j = static_cast<std::size_t>(col_of[i]);
@@ -199,7 +202,6 @@ struct assignment {
       }
       double best = row[0] - v[0];
       for (std::size_t j = 1; j < cols; ++j) best = std::min(best, row[j] - v[j]);
-      if (forbids && best == inf) return false;
       u[i] = best;
     }
     for (std::size_t start = 0; start < n; ++start)
