@@ -34,9 +34,9 @@ std::vector<instance> pool(std::size_t n, bool uniform) {
   return out;
 }
 
+// `problems` in turn, checked and solved by emd_workspace::solve.
 template <class Solver>
-void dense(benchmark::State& state, bool uniform) {
-  const auto problems = pool(static_cast<std::size_t>(state.range(0)), uniform);
+void solve_each(benchmark::State& state, const std::vector<instance>& problems) {
   emd_workspace<Solver> ws;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -44,6 +44,11 @@ void dense(benchmark::State& state, bool uniform) {
     benchmark::DoNotOptimize(ws.solve(p.n, p.n, p.cost, p.a, p.b).distance);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+template <class Solver>
+void dense(benchmark::State& state, bool uniform) {
+  solve_each<Solver>(state, pool(static_cast<std::size_t>(state.range(0)), uniform));
 }
 
 using mpeg7_like = arg<std::array<double, 4>, std::array<double, 3>>;
@@ -187,30 +192,20 @@ void arg_part_solve(benchmark::State& state) {
 }
 
 // The solvers alone on the padded problems of arg_pool's pairs, costs computed beforehand:
-// the same n x n instances, checked and solved by emd_workspace::solve, for any solver.
+// the same n x n instances for any solver.
 template <class Solver>
 void arg_solve(benchmark::State& state) {
-  struct padded {
-    std::size_t n;
-    std::vector<double> cost, weights;
-  };
   const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};
-  std::vector<padded> problems;
+  std::vector<instance> problems;
   for (const auto& [g, h] : arg_pool(static_cast<std::size_t>(state.range(0)))) {
     const std::size_t n = std::max(g.node_count(), h.node_count());
     const auto a = arg_signature(g, n), b = arg_signature(h, n);
-    padded p{n, {}, a.weights};
+    instance p{n, {}, a.weights, b.weights};
     for (const auto& x : a.features)
       for (const auto& y : b.features) p.cost.push_back(d(x, y));
     problems.push_back(std::move(p));
   }
-  emd_workspace<Solver> ws;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const auto& p = problems[k++ % problems.size()];
-    benchmark::DoNotOptimize(ws.solve(p.n, p.n, p.cost, p.weights, p.weights).distance);
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  solve_each<Solver>(state, problems);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
