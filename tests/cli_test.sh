@@ -118,6 +118,29 @@ grep -q "sdf.arges: $no_option --rmax (an option of paper)" sdf.txt || fail "ind
   fail "segment accepted --group-factor half"
 grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
 
+# segment and seg-eval refuse an option that no method of the run has, which it would ignore
+# (a usage error, as index's on a new database), and take the options of their methods.
+"$arges" segment c2_1.off --method whole --delta 0.3 >foreign.txt 2>&1 &&
+  fail "segment accepted --delta (paper) with --method whole"
+grep -q "the segmentation whole has no option --delta (an option of --method paper)" \
+  foreign.txt || fail "segment --method whole --delta: $(cat foreign.txt)"
+"$arges" segment c2_1.off --delta 0.3 --length-weighted >own.txt 2>&1 ||
+  fail "segment refused the paper's own options: $(cat own.txt)"
+# A benchmark folder of one mesh, its human segmentation the paper's own.
+mkdir -p bench/off bench/seg/c2_1
+cp c2_1.off bench/off/
+printf 'path\tclass\noff/c2_1.off\tlimbs2\n' >bench/labels.tsv
+"$arges" segment c2_1.off --seg bench/seg/c2_1/c2_1_0.seg >/dev/null
+# --delta is the paper's, listed second; --clusters is sdf's, which is not listed, whatever
+# comes before it.
+"$arges" seg-eval bench --method whole,paper --delta 0.3 --json >own.txt 2>&1 ||
+  fail "seg-eval refused an option of a listed method: $(cat own.txt)"
+grep -q '"whole": ' own.txt || fail "seg-eval --method whole,paper: $(cat own.txt)"
+"$arges" seg-eval bench --method paper,whole --delta 0.3 --clusters 3 >foreign.txt 2>&1 &&
+  fail "seg-eval accepted --clusters (sdf) with --method paper,whole"
+grep -q "the segmentations paper, whole have no option --clusters (an option of --method sdf)" \
+  foreign.txt || fail "seg-eval --method paper,whole --clusters: $(cat foreign.txt)"
+
 # The exit status of every command arges --help lists: a usage error (an unknown option, a
 # missing value, a bad value) is 2, with the command's usage line; a missing input file (for
 # creature: an output in a missing folder) is 1; --help is 0 and states the convention.
@@ -142,10 +165,18 @@ for command in $commands; do
     segment)
       expect 2 segment c5_1.off --svg
       expect 2 segment c5_1.off --base-vertices 2.5
+      expect 2 segment c5_1.off --clusters 5
+      grep -q "paper (the default --method) has no option --clusters (an option of --method sdf)" \
+        status.txt || fail "segment --clusters: $(cat status.txt)"
+      expect 2 segment c5_1.off --method sdf --length-weighted
       expect 1 segment no-such.off ;;
     seg-eval)
       expect 2 seg-eval . --labels
       expect 2 seg-eval . --limit none
+      expect 2 seg-eval bench --method sdf,whole --delta 0.3
+      grep -q "the segmentations sdf, whole have no option --delta (an option of --method paper)" \
+        status.txt || fail "seg-eval --method sdf,whole --delta: $(cat status.txt)"
+      expect 2 seg-eval bench --rmax 1.2 --method sdf
       expect 1 seg-eval no-such-folder ;;
     index)
       expect 2 index labels.tsv -o

@@ -19,8 +19,11 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli.hpp"
 #include "segmentation_choice.hpp"
@@ -40,6 +43,46 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
     std::fprintf(stderr, "%s: %s\n", path.c_str(), r.report.to_string().c_str());
   return r;
 }
+
+namespace detail {
+
+// The segmentation options of `typed` (an `arguments::taken()`), one option with its value per
+// item. Values are numbers or names by then (`segmentations_from` read them), so none starts
+// with "--".
+inline std::vector<std::vector<std::string>> one_per_option(const std::vector<std::string>& typed) {
+  std::vector<std::vector<std::string>> options;
+  for (const auto& token : typed)
+    if (token.starts_with("--") || options.empty())
+      options.push_back({token});
+    else
+      options.back().push_back(token);
+  return options;
+}
+
+// Refuses (a usage error) the first segmentation option of `typed` that belongs to none of
+// `methods`, which a run would ignore; `chosen`: whether --method was given. `foreign_option`
+// reports only the first option foreign to one method, which for a list may be an option of
+// another listed method hiding one of none: so it is asked of each option alone.
+inline void refuse_foreign_options(const std::vector<std::string>& methods, bool chosen,
+                                   const std::vector<std::string>& typed) {
+  for (const auto& m : methods) with_segmentation_type(m, [](auto) {});  // names checked first
+  for (const auto& option : one_per_option(typed)) {
+    std::optional<std::pair<std::string, std::string>> foreign;
+    for (const auto& m : methods) {
+      foreign = foreign_option(m, option);
+      if (!foreign) break;
+    }
+    if (!foreign) continue;
+    std::string names;
+    for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
+    throw usage_error((methods.size() > 1 ? "the segmentations " : "the segmentation ") + names +
+                      (chosen ? "" : " (the default --method)") +
+                      (methods.size() > 1 ? " have" : " has") + " no option " + foreign->first +
+                      " (an option of --method " + foreign->second + ")");
+  }
+}
+
+}  // namespace detail
 
 inline constexpr const char* segment_usage =
     "arges segment MESH [--ply OUT.ply] [--svg OUT.svg] [--seg OUT.seg] [--strict] [--json] "
@@ -65,6 +108,8 @@ representative salient point) and the time of each stage.
                   {"mesh", "vertices", "faces", "parts": [{"label", "kind", "faces",
                    "area_fraction", "representative"}], "salient_points", "repair",
                    "timings_ms"}
+
+Segmentation options (below) of another method than --method's are refused (exit status 2).
 )";
 
 inline int run_segment(int argc, char** argv) {
@@ -76,7 +121,10 @@ inline int run_segment(int argc, char** argv) {
       return exit_ok;
     }
     const offered_segmentations offered = segmentations_from(args);
-    const auto pipeline = segmentation_named(args.option("--method").value_or("paper"), offered);
+    const std::vector<std::string> typed = args.taken();  // the segmentation options
+    const auto method = args.option("--method");
+    const auto pipeline = segmentation_named(method.value_or("paper"), offered);
+    detail::refuse_foreign_options({method.value_or("paper")}, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
     const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
@@ -160,6 +208,8 @@ the time per mesh of each.
   --limit N      only the first N meshes of each class (a quick look)
   --classes LIST only the meshes of these classes (comma-separated), e.g. the articulated ones
   --strict       skip invalid meshes instead of repairing them (see arges segment --help)
+
+Segmentation options (below) of none of the --method list's methods are refused (exit status 2).
 )";
 
 inline int run_seg_eval(int argc, char** argv) {
@@ -172,8 +222,10 @@ inline int run_seg_eval(int argc, char** argv) {
       return exit_ok;
     }
     const offered_segmentations offered = segmentations_from(args);
-    const std::vector<std::string> methods =
-        comma_list("--method", args.option("--method").value_or("paper"));
+    const std::vector<std::string> typed = args.taken();  // the segmentation options
+    const auto method = args.option("--method");
+    const std::vector<std::string> methods = comma_list("--method", method.value_or("paper"));
+    detail::refuse_foreign_options(methods, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
     const auto labels_dir = args.option("--labels");
