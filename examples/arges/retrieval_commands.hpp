@@ -338,7 +338,7 @@ inline int run_index(int argc, char** argv) {
       // on them; any that differs is an error, whether or not its value is the default.
       // An option of another method would be ignored: refused as the other options and
       // method that disagree with the file are, an error in the input (exit status 1).
-      if (const auto f = cli::foreign_option(h.segmentation_name, typed))
+      if (const auto f = cli::foreign_option({h.segmentation_name}, typed))
         throw format_error(db_file.string() + ": built with the segmentation " +
                            h.segmentation_name + ", which has no option " + f->first +
                            " (an option of " + f->second + ")");
@@ -352,7 +352,7 @@ inline int run_index(int argc, char** argv) {
         throw format_error(db_file.string() + ": built with the segmentation options " + d +
                            " (the command line: " + detail::joined(typed) +
                            "); resuming needs none of them");
-    } else if (const auto f = cli::foreign_option(h.segmentation_name, typed)) {
+    } else if (const auto f = cli::foreign_option({h.segmentation_name}, typed)) {
       // The command line alone is wrong: a usage error (exit status 2).
       throw detail::usage_error("the segmentation " + h.segmentation_name +
                                 (method ? "" : " (the default --method)") +

@@ -46,40 +46,19 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
 
 namespace detail {
 
-// The segmentation options of `typed` (an `arguments::taken()`), one option with its value per
-// item. Values are numbers or names by then (`segmentations_from` read them), so none starts
-// with "--".
-inline std::vector<std::vector<std::string>> one_per_option(const std::vector<std::string>& typed) {
-  std::vector<std::vector<std::string>> options;
-  for (const auto& token : typed)
-    if (token.starts_with("--") || options.empty())
-      options.push_back({token});
-    else
-      options.back().push_back(token);
-  return options;
-}
-
 // Refuses (a usage error) the first segmentation option of `typed` that belongs to none of
-// `methods`, which a run would ignore; `chosen`: whether --method was given. `foreign_option`
-// reports only the first option foreign to one method, which for a list may be an option of
-// another listed method hiding one of none: so it is asked of each option alone.
+// `methods`, which a run would ignore; `chosen`: whether --method was given.
 inline void refuse_foreign_options(const std::vector<std::string>& methods, bool chosen,
                                    const std::vector<std::string>& typed) {
   for (const auto& m : methods) with_segmentation_type(m, [](auto) {});  // names checked first
-  for (const auto& option : one_per_option(typed)) {
-    std::optional<std::pair<std::string, std::string>> foreign;
-    for (const auto& m : methods) {
-      foreign = foreign_option(m, option);
-      if (!foreign) break;
-    }
-    if (!foreign) continue;
-    std::string names;
-    for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
-    throw usage_error((methods.size() > 1 ? "the segmentations " : "the segmentation ") + names +
-                      (chosen ? "" : " (the default --method)") +
-                      (methods.size() > 1 ? " have" : " has") + " no option " + foreign->first +
-                      " (an option of --method " + foreign->second + ")");
-  }
+  const auto foreign = foreign_option(methods, typed);
+  if (!foreign) return;
+  std::string names;
+  for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
+  throw usage_error((methods.size() > 1 ? "the segmentations " : "the segmentation ") + names +
+                    (chosen ? "" : " (the default --method)") +
+                    (methods.size() > 1 ? " have" : " has") + " no option " + foreign->first +
+                    " (an option of --method " + foreign->second + ")");
 }
 
 }  // namespace detail

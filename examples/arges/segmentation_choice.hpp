@@ -6,6 +6,7 @@
 #include <arges/cgal/sdf_segmentation.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <arges/segmentation/whole_object.hpp>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <functional>
@@ -133,14 +134,15 @@ inline offered_segmentations segmentations_from(arguments& args, offered_segment
 }
 
 /// The first of the segmentation options `typed` (the `taken()` of the arguments
-/// `segmentations_from` read) that sets another method than `method`, with the method it
-/// sets: an option a run of `method` would ignore. Empty when there is none.
+/// `segmentations_from` read) that sets none of the methods `methods`, with the method it
+/// sets: an option a run of those methods would ignore. Empty when there is none.
 inline std::optional<std::pair<std::string, std::string>> foreign_option(
-    std::string_view method, const std::vector<std::string>& typed) {
+    const std::vector<std::string>& methods, const std::vector<std::string>& typed) {
   std::optional<std::pair<std::string, std::string>> found;
   arguments again(typed);
   detail::take_segmentation_options(again, {}, [&](std::string_view option, std::string_view m) {
-    if (!found && m != method) found.emplace(option, m);
+    if (!found && std::find(methods.begin(), methods.end(), m) == methods.end())
+      found.emplace(option, m);
   });
   return found;
 }
