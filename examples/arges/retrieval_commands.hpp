@@ -352,12 +352,8 @@ inline int run_index(int argc, char** argv) {
         throw format_error(db_file.string() + ": built with the segmentation options " + d +
                            " (the command line: " + detail::joined(typed) +
                            "); resuming needs none of them");
-    } else if (const auto f = cli::foreign_option({h.segmentation_name}, typed)) {
-      // The command line alone is wrong: a usage error (exit status 2).
-      throw detail::usage_error("the segmentation " + h.segmentation_name +
-                                (method ? "" : " (the default --method)") +
-                                " has no option " + f->first + " (an option of --method " +
-                                f->second + ")");
+    } else {
+      cli::refuse_foreign_options({h.segmentation_name}, method.has_value(), typed);  // exit 2
     }
     const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;

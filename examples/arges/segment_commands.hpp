@@ -44,25 +44,6 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
   return r;
 }
 
-namespace detail {
-
-// Refuses (a usage error) the first segmentation option of `typed` that belongs to none of
-// `methods`, which a run would ignore; `chosen`: whether --method was given.
-inline void refuse_foreign_options(const std::vector<std::string>& methods, bool chosen,
-                                   const std::vector<std::string>& typed) {
-  for (const auto& m : methods) with_segmentation_type(m, [](auto) {});  // names checked first
-  const auto foreign = foreign_option(methods, typed);
-  if (!foreign) return;
-  std::string names;
-  for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
-  throw usage_error((methods.size() > 1 ? "the segmentations " : "the segmentation ") + names +
-                    (chosen ? "" : " (the default --method)") +
-                    (methods.size() > 1 ? " have" : " has") + " no option " + foreign->first +
-                    " (an option of --method " + foreign->second + ")");
-}
-
-}  // namespace detail
-
 inline constexpr const char* segment_usage =
     "arges segment MESH [--ply OUT.ply] [--svg OUT.svg] [--seg OUT.seg] [--strict] [--json] "
     "[--method paper|sdf|whole] [segmentation options]";
@@ -103,7 +84,7 @@ inline int run_segment(int argc, char** argv) {
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
     const auto pipeline = segmentation_named(method.value_or("paper"), offered);
-    detail::refuse_foreign_options({method.value_or("paper")}, method.has_value(), typed);
+    refuse_foreign_options({method.value_or("paper")}, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
     const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
@@ -204,7 +185,7 @@ inline int run_seg_eval(int argc, char** argv) {
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
     const std::vector<std::string> methods = comma_list("--method", method.value_or("paper"));
-    detail::refuse_foreign_options(methods, method.has_value(), typed);
+    refuse_foreign_options(methods, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
     const auto labels_dir = args.option("--labels");

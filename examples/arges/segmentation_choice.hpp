@@ -147,6 +147,22 @@ inline std::optional<std::pair<std::string, std::string>> foreign_option(
   return found;
 }
 
+/// Refuses (a usage error) the first segmentation option of `typed` that belongs to none of
+/// `methods` (`foreign_option`), which a run would ignore; `chosen`: whether --method was given
+/// (if not, the message calls the method the default).
+inline void refuse_foreign_options(const std::vector<std::string>& methods, bool chosen,
+                                   const std::vector<std::string>& typed) {
+  for (const auto& m : methods) with_segmentation_type(m, [](auto) {});  // names checked first
+  const auto foreign = foreign_option(methods, typed);
+  if (!foreign) return;
+  std::string names;
+  for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
+  throw usage_error((methods.size() > 1 ? "the segmentations " : "the segmentation ") + names +
+                    (chosen ? "" : " (the default --method)") +
+                    (methods.size() > 1 ? " have" : " has") + " no option " + foreign->first +
+                    " (an option of --method " + foreign->second + ")");
+}
+
 /// The offered policies, the one named `name` rebuilt from the `parameters` a database
 /// recorded and the others at their defaults: what `segmentations_from` sets a resumed run's
 /// options on.
