@@ -212,7 +212,7 @@ void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {2, 4, 8, 16, 32, 64}) b->Arg(n);
 }
 void arg_sizes(benchmark::internal::Benchmark* b) {
-  for (int n : {3, 5, 7, 9, 11, 13}) b->Arg(n);  // 1 core + 2 .. 12 protrusions
+  for (int n : {3, 5, 7, 9, 11, 13, 16}) b->Arg(n);  // 1 core + 2 .. 15 protrusions
   // With repetitions, the least time too: on a machine shared with other work the median of a
   // few repetitions moves by tens of percent, the minimum much less.
   b->ComputeStatistics("min", [](const std::vector<double>& v) {
