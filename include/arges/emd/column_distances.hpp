@@ -11,7 +11,8 @@
 // that has them, with GCC's default -ffp-contract=fast; the two may then differ in the last
 // bit. The default x86-64 build has none. Keeping the norms unfused too would cost them a
 // quarter of their speed: the compiler then no longer pairs their products.) Rows go four at
-// a time, which reuses each loaded column and hides the latency of the additions.
+// a time, which reuses each loaded column and hides the latency of the additions. Beside it,
+// `map_in_place`: the roots and amplifiers of costs summed pair by pair, a vector at a time.
 //
 // Instruction sets: AVX-512F (8 lanes) or AVX2 (4), picked at run time from the CPU (GCC and
 // Clang on x86-64; the functions carry their own target attribute, so no build flag is
@@ -327,8 +328,8 @@ void column_distances(attribute_rows rows, const attribute_columns& c, double* o
 /// time: the roots and divisions of the costs computed pair by pair (arg_ground_distance.hpp),
 /// which a vector of AVX-512 computes 8 at a time in the time of one. The same bits as in
 /// scalar code, with column_distances' caveat on `map`. Fewer than 8 values go one by one: a
-/// vector load of values just stored one by one waits for the stores to retire, which cost
-/// the 3-node matches of bench_emd a quarter of their time (arg_part_costs/3: 35 ns to 54).
+/// vector load of values just stored one by one waits for the stores to retire, which made
+/// the 3-node costs of bench_emd half again as slow (arg_part_costs/3: 35 ns to 54).
 template <bool root, class Map>
 void map_in_place(double* x, std::size_t n, const Map& map) {
   if (n < 8) {
