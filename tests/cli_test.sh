@@ -140,6 +140,12 @@ grep -q '"whole": ' own.txt || fail "seg-eval --method whole,paper: $(cat own.tx
   fail "seg-eval accepted --clusters (sdf) with --method paper,whole"
 grep -q "the segmentations paper, whole have no option --clusters (an option of --method sdf)" \
   foreign.txt || fail "seg-eval --method paper,whole --clusters: $(cat foreign.txt)"
+# Labels given (the human one itself): a row named labels, at zero error.
+mkdir -p bench/mine
+cp bench/seg/c2_1/c2_1_0.seg bench/mine/c2_1.seg
+"$arges" seg-eval bench --labels bench/mine >mine.txt 2>&1 ||
+  fail "seg-eval --labels: $(cat mine.txt)"
+grep -Eq "^all +labels +1 +0\.000" mine.txt || fail "seg-eval --labels row: $(cat mine.txt)"
 
 # The exit status of every command arges --help lists: a usage error (an unknown option, a
 # missing value, a bad value) is 2, with the command's usage line; a missing input file (for
@@ -177,6 +183,11 @@ for command in $commands; do
       grep -q "the segmentations sdf, whole have no option --delta (an option of --method paper)" \
         status.txt || fail "seg-eval --method sdf,whole --delta: $(cat status.txt)"
       expect 2 seg-eval bench --rmax 1.2 --method sdf
+      # --labels runs no segmentation: its options and --method would be ignored.
+      expect 2 seg-eval bench --labels bench --delta 0.3
+      grep -q "no segmentation runs, so --delta has no effect" status.txt ||
+        fail "seg-eval --labels --delta: $(cat status.txt)"
+      expect 2 seg-eval bench --labels bench --method sdf
       expect 1 seg-eval no-such-folder ;;
     index)
       expect 2 index labels.tsv -o

@@ -161,7 +161,8 @@ radius). Lower is better. Averaged over a mesh's humans, then per class, then ov
 Prints per class one row per method (--method paper,sdf runs both on the same meshes), with
 the time per mesh of each.
 
-  --labels LDIR  score LDIR/N.seg instead of segmenting
+  --labels LDIR  score LDIR/N.seg instead of segmenting (a row named labels; --method and the
+                 segmentation options are refused with it)
   --json         one JSON object: {"all": {...}, "classes": {NAME: {...}}, "meshes": N,
                  "seconds_per_mesh": X}; with several methods {"methods": {NAME: {...}}}
   --threads N    meshes segmented in parallel (default: all cores); results do not depend on it
@@ -185,10 +186,15 @@ inline int run_seg_eval(int argc, char** argv) {
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
     const std::vector<std::string> methods = comma_list("--method", method.value_or("paper"));
+    const auto labels_dir = args.option("--labels");
+    // With --labels no method runs: --method and the segmentation options would be ignored.
+    if (labels_dir && (method || !typed.empty()))
+      throw usage_error("--labels scores the .seg files of " + *labels_dir +
+                        ": no segmentation runs, so " + (method ? "--method" : typed[0]) +
+                        " has no effect");
     refuse_foreign_options(methods, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
-    const auto labels_dir = args.option("--labels");
     const auto threads = args.option("--threads");
     const auto limit = args.option("--limit");
     const auto thread_count = threads ? number<std::size_t>("--threads", *threads, 1) : 0;
@@ -233,7 +239,7 @@ inline int run_seg_eval(int argc, char** argv) {
     const auto evaluate = [&](const std::string& name) {
       const auto pipeline = segmentation_named(name, offered);
       method_scores r;
-      r.name = name;
+      r.name = labels_dir ? "labels" : name;
       std::vector<std::optional<segmentation_scores>> scores(items.size());
       std::vector<std::string> errors(items.size());
       std::vector<double> seconds(items.size());
@@ -350,10 +356,11 @@ inline int run_seg_eval(int argc, char** argv) {
     for (const auto& r : results)
       row(classes.empty() ? "all" : "selected", r.name, r.all, r.meshes, r.seconds);
     for (const auto& r : results)
-      std::printf("%s: %zu meshes scored, %zu skipped; s/mesh is the wall time of reading and %s "
-                  "one mesh, %s at a time\n",
+      std::printf("%s: %zu meshes scored, %zu skipped; s/mesh is the wall time of %s, %s at a "
+                  "time\n",
                   r.name.c_str(), r.meshes, r.failed,
-                  labels_dir ? "reading its labels" : "segmenting",
+                  labels_dir ? "reading one mesh and its labels"
+                             : "reading and segmenting one mesh",
                   threads ? threads->c_str() : "as many as cores");
     return skipped ? exit_skipped : exit_ok;
   });
