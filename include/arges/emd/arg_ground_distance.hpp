@@ -164,13 +164,13 @@ signature<arg_node<U, B>> arg_signature(const arg<U, B>& g, std::size_t n) {
 
 namespace detail {
 
-// arg_costs pair by pair, any norm: the sums pair by pair, then the roots and amplifiers in a
-// pass of vectors (map_in_place): they were the bulk of the time, and a vector of AVX-512
-// computes 8 roots or divisions in the time of one.
+// arg_costs' matched and deleted costs pair by pair, any norm: the sums pair by pair, then the
+// roots and amplifiers in a pass of vectors (map_in_place): they were the bulk of the time,
+// and a vector of AVX-512 computes 8 roots or divisions in the time of one.
 template <class U, class B, class Amplifier, class Norm>
 void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
                         const arg_ground_distance<Amplifier, Norm>& d, double* matched,
-                        double* deleted, double* core) {
+                        double* deleted) {
   const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
   for (std::size_t i = 0; i < p; ++i) {
     double* row = matched + i * q;
@@ -183,8 +183,6 @@ void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
       for (std::size_t j = 0; j < q; ++j)
         row[j] = d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
   }
-  const U& gu = s_is_g ? s.unary[0] : l.unary[0];
-  const U& hu = s_is_g ? l.unary[0] : s.unary[0];
   const auto matched_map = [&](double x) { return d.amplify.matched(x); };
   const auto deleted_map = [&](double x) { return d.amplify.deleted(x); };
   map_in_place<true>(matched, cells, matched_map);
@@ -196,17 +194,16 @@ void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
     deleted[j] = l2 ? d.norm.squared(values, to) : d.norm(values, to);
   }
   map_in_place<l2>(deleted, q, deleted_map);
-  *core = d.amplify.matched(d.fixed(gu, hu));
 }
 
-// arg_costs with the vectorised kernel (column_distances.hpp), for the L2 and L1 norms: l's
-// protrusions are its columns, s's its rows, u_delete one more row; the kernel applies the
-// amplifiers. The core pair is d's own. Out of line: inlined, it made the small matches of a
+// arg_costs' matched and deleted costs with the vectorised kernel (column_distances.hpp), for
+// the L2 and L1 norms: l's protrusions are its columns, s's its rows, u_delete one more row;
+// the kernel applies the amplifiers. Out of line: inlined, it made the small matches of a
 // database scan, which take the pairs' way, 5% slower (bench_retrieval, query/100000/1).
 template <class U, class B, class Amplifier, class Norm>
-[[gnu::noinline]] void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
-                          const arg_ground_distance<Amplifier, Norm>& d, double* matched,
-                          double* deleted, double* core) {
+[[gnu::noinline]] void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l,
+                                            const arg_ground_distance<Amplifier, Norm>& d,
+                                            double* matched, double* deleted) {
   constexpr bool l2 = std::same_as<Norm, norm::l2>;
   constexpr auto sums = l2 ? component_sum::squares : component_sum::magnitudes;
   const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
@@ -237,9 +234,6 @@ template <class U, class B, class Amplifier, class Norm>
   const double* deleting[] = {checked(d.delete_values(unary_size), unary_size).data()};
   column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::unary_sum, 1>(
       {deleting, {}}, columns, deleted, q, [&](double x) { return d.amplify.deleted(x); });
-  const U& gu = s_is_g ? s.unary[0] : l.unary[0];
-  const U& hu = s_is_g ? l.unary[0] : s.unary[0];
-  *core = d.amplify.matched(d.fixed(gu, hu));
 }
 
 // The costs of two ARGs, for both paths of arg_distance: A(D_normal) of protrusion i + 1 of s
@@ -256,14 +250,20 @@ template <class U, class B, class Amplifier, class Norm>
 void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
                const arg_ground_distance<Amplifier, Norm>& d, double* matched, double* deleted,
                double* core) {
+  bool by_columns = false;
   if constexpr (std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>) {
     const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
     const std::size_t values =
         q == 0 ? 0 : attribute_values(l.unary[1]).size() + attribute_values(l.binary[1]).size();
-    if ((q >= 8 && p >= 4) || (q >= 4 && values >= 32))
-      return arg_costs_by_columns(s, l, s_is_g, d, matched, deleted, core);
+    by_columns = (q >= 8 && p >= 4) || (q >= 4 && values >= 32);
   }
-  arg_costs_by_pairs(s, l, s_is_g, d, matched, deleted, core);
+  if (by_columns)
+    arg_costs_by_columns(s, l, d, matched, deleted);  // L1 and L2: either order, the same bits
+  else
+    arg_costs_by_pairs(s, l, s_is_g, d, matched, deleted);
+  const U& gu = s_is_g ? s.unary[0] : l.unary[0];
+  const U& hu = s_is_g ? l.unary[0] : s.unary[0];
+  *core = d.amplify.matched(d.fixed(gu, hu));
 }
 
 // arg_distance on the n x n padded problem, n the larger node count: any solver. The costs are
