@@ -609,25 +609,27 @@ TEST_CASE("arg_distance with assignment: the structured path equals the generic 
 
 namespace {
 
-// arg_costs of g against h (g the smaller) against `d` called pair by pair: equal bits, or the
-// first difference.
+// arg_costs of g against h (g the smaller), g the ground distance's first argument or (not
+// `g_first`) h, against `d` called pair by pair in that order: equal bits, or the first
+// difference.
 template <class G, class D>
-std::string costs_differ(const G& g, const G& h, const D& d) {
+std::string costs_differ(const G& g, const G& h, const D& d, bool g_first = true) {
   const std::size_t p = g.node_count() - 1, q = h.node_count() - 1;
   std::vector<double> c(p * q + q + 1);
-  detail::arg_costs(g, h, true, d, c.data(), c.data() + p * q, c.data() + p * q + q);
+  detail::arg_costs(g, h, g_first, d, c.data(), c.data() + p * q, c.data() + p * q + q);
   using node = arg_node<typename G::unary_type, typename G::binary_type>;
   const auto at = [](const G& x, std::size_t i) {
     return node{x.kind(i), &x.unary[i], &x.binary[i]};
   };
+  const auto ordered = [&](const node& x, const node& y) { return g_first ? d(x, y) : d(y, x); };
   const node deleted{node_kind::deleted, nullptr, nullptr};
   for (std::size_t i = 0; i < p; ++i)
     for (std::size_t j = 0; j < q; ++j)
-      if (c[i * q + j] != d(at(g, i + 1), at(h, j + 1)))
+      if (c[i * q + j] != ordered(at(g, i + 1), at(h, j + 1)))
         return "pair " + std::to_string(i + 1) + ", " + std::to_string(j + 1);
   for (std::size_t j = 0; j < q; ++j)
     if (c[p * q + j] != d(at(h, j + 1), deleted)) return "delete " + std::to_string(j + 1);
-  if (c[p * q + q] != d(at(g, 0), at(h, 0))) return "cores";
+  if (c[p * q + q] != ordered(at(g, 0), at(h, 0))) return "cores";
   return {};
 }
 
@@ -659,11 +661,13 @@ TEST_CASE("arg_costs: every vectorised way gives the ground distance's bits, on 
       kernel += nh >= 9 && ng >= 5;
       CHECK(costs_differ(g, h, arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}}) == "");
       CHECK(costs_differ(g, h, arg_ground_distance<amplify::coefficient, norm::l1>{}) == "");
+      CHECK(costs_differ(g, h, arg_ground_distance<>{}, false) == "");  // h first
       const std::size_t size = 1 + t % 40;
       const auto lg = long_random(ng, size), lh = long_random(nh, size);
       kernel += (nh >= 9 && ng >= 5) || (nh >= 5 && size >= 32);
       CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::power, norm::l1>{}) == "");
       CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::coefficient, norm::l2>{}) == "");
+      CHECK(costs_differ(lg, lh, arg_ground_distance<amplify::power, norm::l1>{}, false) == "");
     }
   }
   CHECK(kernel > 100 * (static_cast<int>(widest) + 1));
