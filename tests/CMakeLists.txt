@@ -27,7 +27,13 @@ foreach(source ${test_sources})
     [[ARGES_PSB_DIR=(std::getenv("ARGES_PSB_DIR") ? std::getenv("ARGES_PSB_DIR") : "")]])
   target_compile_options(${name} PRIVATE -include cstdlib)
   arges_warnings(${name})
-  doctest_discover_tests(${name} PROPERTIES ENVIRONMENT "ARGES_PSB_DIR=${ARGES_PSB_DIR}")
+  # One ctest entry per test case. An entry that runs no test case or no assertion fails: a
+  # name that ctest splits (at a ';') filters nothing, and doctest would report success. A case
+  # whose data is missing says so (tests/skip.hpp) and is reported as skipped.
+  doctest_discover_tests(${name} PROPERTIES
+    ENVIRONMENT "ARGES_PSB_DIR=${ARGES_PSB_DIR}"
+    SKIP_REGULAR_EXPRESSION "ARGES-SKIPPED: "
+    FAIL_REGULAR_EXPRESSION "(test cases|assertions): +0 [|]")
 endforeach()
 
 add_subdirectory(package)

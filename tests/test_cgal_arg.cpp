@@ -397,7 +397,7 @@ TEST_CASE("crsp: a ball has the energy of degree 0 only") {
   CHECK(d[12 * 16] == 0);
 }
 
-TEST_CASE("crsp: invariant under rotation, scale and renumbering; a ball is far from a cube") {
+TEST_CASE("crsp: invariant under rotation, scale and renumbering, and a ball is far from a cube") {
   const arges::attributes::crsp c;
   SUBCASE("an ellipsoid with distinct axes: its frames are well defined, equal to rounding") {
     // Tolerance 1e-9 relative (L1): the aligned rays are the same up to rounding, and no ray of

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "shapes.hpp"
+#include "skip.hpp"
 
 namespace fs = std::filesystem;
 using namespace arges;
@@ -334,8 +335,8 @@ TEST_CASE("round trips through CGAL's writers: OFF, OBJ, PLY, STL") {
 }
 
 TEST_CASE("PSB meshes read and are valid closed manifolds") {
-  const std::string psb = ARGES_PSB_DIR;
-  if (psb.empty()) return;
+  const std::string psb = test::psb_folder().string();
+  if (psb.empty()) ARGES_SKIP(test::psb_missing);
   for (int n : {1, 87, 165, 281, 399}) {
     const fs::path p = fs::path(psb) / "off" / (std::to_string(n) + ".off");
     CAPTURE(p);
@@ -636,8 +637,8 @@ TEST_CASE("repair: from a file, with the path in the error") {
 }
 
 TEST_CASE("repair: PSB mesh 351, zero-area faces CGAL leaves, stays outward") {
-  const std::string psb = ARGES_PSB_DIR;
-  if (psb.empty()) return;
+  const std::string psb = test::psb_folder().string();
+  if (psb.empty()) ARGES_SKIP(test::psb_missing);
   const fs::path p = fs::path(psb) / "off" / "351.off";
   const eigen_mesh m = read_mesh(p);
   CHECK(defect_of(m) == mesh_defect::degenerate_face);

@@ -1,8 +1,8 @@
 // The segmentation scores on the Princeton Segmentation Benchmark itself: each human
 // segmentation scored against the other humans of its mesh must reproduce the human row of
 // ../shared/data/psb/README.md. This checks the evaluator (segmentation/scores.hpp) on real data.
-// Skips when ARGES_PSB_DIR is empty. The full run over all 380 meshes is a separate case,
-// enabled by the environment variable ARGES_PSB_ALL=1 (about a minute on one core).
+// Both cases skip when ARGES_PSB_DIR is empty. The run over all 380 meshes reads and scores
+// (it does not segment): about a minute on one core, so it runs with the others.
 #include <doctest/doctest.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,12 +24,14 @@
 #include <string>
 #include <vector>
 
+#include "skip.hpp"
+
 using namespace arges;
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path psb_dir{ARGES_PSB_DIR};
+const fs::path psb_dir = test::psb_folder();
 
 // The class of mesh N by its number (README, "Classes by mesh number").
 std::string class_of(int n) {
@@ -151,10 +153,7 @@ std::string format_row(const std::string& name, const std::array<double, 7>& r, 
 }  // namespace
 
 TEST_CASE("PSB: human segmentations against each other, first mesh of each class") {
-  if (psb_dir.empty()) {
-    MESSAGE("ARGES_PSB_DIR is empty: the Princeton Segmentation Benchmark check is skipped");
-    return;
-  }
+  if (psb_dir.empty()) ARGES_SKIP(test::psb_missing);
   std::vector<segmentation_scores> meshes;
   for (int n : psb_meshes())
     if ((n - 1) % 20 == 0) meshes.push_back(human_scores(n));
@@ -181,11 +180,7 @@ TEST_CASE("PSB: human segmentations against each other, first mesh of each class
 
 TEST_CASE("PSB: human segmentations against each other, all 380 meshes") {
   // Prints the per-class and overall rows (Markdown) on stdout.
-  const char* all = std::getenv("ARGES_PSB_ALL");
-  if (psb_dir.empty() || all == nullptr || std::string(all) != "1") {
-    MESSAGE("set ARGES_PSB_ALL=1 (and a non-empty ARGES_PSB_DIR) to run all 380 meshes");
-    return;
-  }
+  if (psb_dir.empty()) ARGES_SKIP(test::psb_missing);
   const auto start = std::chrono::steady_clock::now();
   std::map<std::string, std::vector<segmentation_scores>> by_class;
   std::vector<segmentation_scores> every;

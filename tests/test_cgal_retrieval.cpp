@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "skip.hpp"
+
 using namespace arges;
 namespace fs = std::filesystem;
 
@@ -172,10 +174,13 @@ TEST_CASE("TSV and .cla labels files are read, resolved against their folder, ch
   CHECK(format_error_of([&] { read_labels(dir / "f.cla"); }).find("f.cla") != std::string::npos);
   CHECK_THROWS_AS(read_labels(dir / "missing.tsv"), format_error);
   fs::remove_all(dir);
+}
 
-  if (std::string(ARGES_PSB_DIR).empty()) return;
-  const auto psb_tsv = read_labels(fs::path(ARGES_PSB_DIR) / "labels.tsv");
-  const auto psb_cla = read_labels(fs::path(ARGES_PSB_DIR) / "psb.cla");
+TEST_CASE("the PSB's labels.tsv and psb.cla name the same meshes in the same classes") {
+  const fs::path psb = test::psb_folder();
+  if (psb.empty()) ARGES_SKIP(test::psb_missing);
+  const auto psb_tsv = read_labels(psb / "labels.tsv");
+  const auto psb_cla = read_labels(psb / "psb.cla");
   REQUIRE(psb_tsv.size() == 380);
   REQUIRE(psb_cla.size() == 380);
   for (std::size_t i = 0; i < 380; ++i) {
@@ -184,7 +189,7 @@ TEST_CASE("TSV and .cla labels files are read, resolved against their folder, ch
   }
 }
 
-TEST_CASE("a broken mesh is skipped and reported by name with its reason; the others are indexed") {
+TEST_CASE("a broken mesh is skipped and reported by name with its reason, and the others are indexed") {
   const auto& c = shared_collection();
   mpeg7_db db;
   const build_report r = db.add_meshes(c.items, read_topology);
@@ -264,7 +269,7 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
             .find("cannot open") != std::string::npos);
 }
 
-TEST_CASE("indexing again computes nothing new; a stopped run resumes to the same database") {
+TEST_CASE("indexing again computes nothing new, and a stopped run resumes to the same database") {
   const auto& c = shared_collection();
   const auto& full = shared_database();
   const fs::path file = c.folder / "resume.arges";

@@ -139,7 +139,7 @@ mpeg7_like random_arg(std::mt19937_64& rng, std::size_t nodes) {
 
 }  // namespace
 
-TEST_CASE("the three solvers agree on random instances; the simplex passes its certificate") {
+TEST_CASE("the three solvers agree on random instances, and the simplex passes its certificate") {
   std::mt19937_64 rng(20260);
   std::uniform_int_distribution<std::size_t> size(1, 40);
   emd_workspace<transportation_simplex> simplex;
@@ -701,7 +701,7 @@ static_assert(!ground_distance<int, archetype_feature, archetype_feature>);
 static_assert(attribute_norm<norm::l1> && attribute_norm<norm::l2>);
 static_assert(amplifier<amplify::power> && amplifier<amplify::coefficient>);
 
-TEST_CASE("ground distances on features or on indices; workspace reuse gives the same answers") {
+TEST_CASE("ground distances on features or on indices, and workspace reuse gives the same answers") {
   const signature<archetype_feature> a{{{0}, {4}}, {0.5, 0.5}}, b{{{1}, {2}, {3}}, {0.2, 0.3, 0.5}};
   // Not callable on archetype_feature, so called on indices.
   const auto by_position = [](std::size_t i, std::size_t j) {
