@@ -14,6 +14,13 @@ option(ARGES_BUILD_BENCHMARKS "Build the benchmarks" ${ARGES_MAIN_PROJECT})
 option(ARGES_BUILD_EXAMPLES "Build the examples and the arges tool" ${ARGES_MAIN_PROJECT})
 option(ARGES_WITH_CGAL "Provide arges::cgal (CGAL adapters, file input, repair)" ON)
 option(ARGES_INSTALL "Generate the install target" ${ARGES_MAIN_PROJECT})
+include(CMakeDependentOption)
+cmake_dependent_option(ARGES_BUILD_TOOL "Build the arges command-line tool (with the examples)" ON
+                       "ARGES_BUILD_EXAMPLES;ARGES_WITH_CGAL" OFF)
+cmake_dependent_option(ARGES_PACKAGE_TESTS "Test the install and the use from another project" ON
+                       "ARGES_BUILD_TESTS;ARGES_INSTALL" OFF)
+set(ARGES_TESTS "" CACHE STRING
+    "The test files to build, by area (\"emd;mesh\" builds test_emd and test_mesh); empty: all")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(argesDependencies)
@@ -32,7 +39,9 @@ if(ARGES_WITH_CGAL)
   add_library(arges_cgal INTERFACE)
   add_library(arges::cgal ALIAS arges_cgal)
   set_target_properties(arges_cgal PROPERTIES EXPORT_NAME cgal)
-  target_link_libraries(arges_cgal INTERFACE arges CGAL::CGAL)
+  # CGAL::CGAL is an alias of CGAL's target `CGAL`, which an export would name instead: the
+  # installed package links CGAL::CGAL itself, after finding CGAL (argesConfig.cmake.in).
+  target_link_libraries(arges_cgal INTERFACE arges $<BUILD_INTERFACE:CGAL::CGAL>)
 endif()
 
 if(ARGES_BUILD_TESTS)

@@ -5,7 +5,7 @@ include(GNUInstallDirs)
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(TBB)
 
-# LEMON 1.3.1 ships no target, only variables (DESIGN.md): wrap it in an IMPORTED target.
+# LEMON 1.3.1 ships no target, only variables (docs/design.md): wrap it in an IMPORTED target.
 # Preflow on double capacities needs lemon::Tolerance<double>::def_epsilon from the library.
 if(NOT TARGET arges::lemon)
   find_package(LEMON QUIET NAMES LEMON lemon)
@@ -19,6 +19,8 @@ if(NOT TARGET arges::lemon)
   target_link_libraries(arges::lemon INTERFACE ${ARGES_LEMON_LIBRARY})
 endif()
 
-if(ARGES_WITH_CGAL OR NOT DEFINED ARGES_WITH_CGAL)
-  find_dependency(CGAL)
+# CGAL only for arges::cgal: the build tree asks for it with ARGES_WITH_CGAL; the installed
+# package only for its `cgal` component (argesConfig.cmake).
+if(ARGES_WITH_CGAL)
+  find_package(CGAL REQUIRED)
 endif()

@@ -1,12 +1,18 @@
+# Installs the headers, the targets (one export set per component), the package files, the
+# LICENSE and, when it is built, the arges tool.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-set(targets arges)
-if(ARGES_WITH_CGAL)
-  list(APPEND targets arges_cgal)
-endif()
-install(TARGETS ${targets} EXPORT argesTargets)
 set(config_dir ${CMAKE_INSTALL_DATADIR}/cmake/arges)
+install(TARGETS arges EXPORT argesTargets)
 install(EXPORT argesTargets NAMESPACE arges:: DESTINATION ${config_dir})
+if(ARGES_WITH_CGAL)
+  install(TARGETS arges_cgal EXPORT argesCgalTargets)
+  install(EXPORT argesCgalTargets NAMESPACE arges:: DESTINATION ${config_dir})
+endif()
+if(TARGET arges_tool)
+  install(TARGETS arges_tool)
+endif()
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/arges)
 configure_package_config_file(cmake/argesConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/argesConfig.cmake INSTALL_DESTINATION ${config_dir})
 # Header-only: the version file does not depend on the architecture.

@@ -1,10 +1,13 @@
 include(argesWarnings)
 
-# The command-line tool.
-add_executable(arges_tool arges/main.cpp)
-set_target_properties(arges_tool PROPERTIES OUTPUT_NAME arges RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(arges_tool PRIVATE arges::cgal)
-arges_warnings(arges_tool)
+# The command-line tool (it needs the cgal component).
+if(ARGES_BUILD_TOOL)
+  add_executable(arges_tool arges/main.cpp)
+  set_target_properties(arges_tool PROPERTIES OUTPUT_NAME arges
+                        RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  target_link_libraries(arges_tool PRIVATE arges::cgal)
+  arges_warnings(arges_tool)
+endif()
 
 # The library examples, each built and run by the tests so that they cannot rot.
 function(arges_example name library)
@@ -16,12 +19,14 @@ function(arges_example name library)
   endif()
 endfunction()
 
-arges_example(01_compare_two_objects arges::cgal)  # segment, build ARGs, compare, swap a policy
 arges_example(02_custom_ground_distance arges::arges)  # a ground distance of one's own
-arges_example(03_custom_attributes arges::cgal)  # an attribute policy of one's own
+if(ARGES_WITH_CGAL)
+  arges_example(01_compare_two_objects arges::cgal)  # segment, build ARGs, compare, swap a policy
+  arges_example(03_custom_attributes arges::cgal)  # an attribute policy of one's own
+endif()
 
 # The tool as a user runs it (tests/cli_test.sh): segment, index, query, eval, a broken file.
-if(ARGES_BUILD_TESTS)
+if(ARGES_BUILD_TESTS AND ARGES_BUILD_TOOL)
   add_test(NAME cli.end_to_end
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:arges_tool>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_test)

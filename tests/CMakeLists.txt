@@ -13,6 +13,13 @@ set(ARGES_PSB_DIR "" CACHE PATH "Folder holding labels.tsv, off/ and seg/ of the
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
+  string(REGEX REPLACE "^test_" "" area ${name})
+  if(ARGES_TESTS AND NOT area IN_LIST ARGES_TESTS)
+    continue()
+  endif()
+  if(name MATCHES "^test_cgal" AND NOT ARGES_WITH_CGAL)
+    continue()
+  endif()
   add_executable(${name} ${source} $<TARGET_OBJECTS:arges_test_main>)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE doctest::doctest)
@@ -36,4 +43,27 @@ foreach(source ${test_sources})
     FAIL_REGULAR_EXPRESSION "(test cases|assertions): +0 [|]")
 endforeach()
 
-add_subdirectory(package)
+if(ARGES_PACKAGE_TESTS)
+  add_subdirectory(package)
+endif()
+
+# Concepts that check what the library calls: each file of concepts/ compiles as it is (its
+# type models the concept minimally) and fails with ARGES_BREAK (one requirement taken away),
+# the compiler naming the concept where the type was passed.
+file(GLOB concept_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/concepts/*.cpp)
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(TRANSFORM eigen_include PREPEND -I)
+set(concept_flags -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include ${eigen_include})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND concept_flags -fconcepts-diagnostics-depth=2)
+endif()
+foreach(source ${concept_sources})
+  get_filename_component(concept ${source} NAME_WE)
+  add_test(NAME concept.${concept}.models
+           COMMAND ${CMAKE_CXX_COMPILER} ${concept_flags} ${source})
+  add_test(NAME concept.${concept}.rejects
+           COMMAND ${CMAKE_CXX_COMPILER} ${concept_flags} -DARGES_BREAK ${source})
+  # GCC: "required for the satisfaction of 'C<T>'"; Clang: "does not satisfy 'C'".
+  set_tests_properties(concept.${concept}.rejects PROPERTIES
+    PASS_REGULAR_EXPRESSION "(satisfaction of [^a-z]*|does not satisfy [^a-z]*)${concept}[^a-z_]")
+endforeach()

@@ -2,6 +2,12 @@
 //
 // Inner loops trust validated input; these are thrown at the edges: reading a file, building a
 // topology, checking a signature or an options struct. Each message names the defect and where.
+// Every type derives from `arges::error`, itself a std::runtime_error:
+//   error
+//   |- invalid_argument      an argument outside its domain
+//   |  `- invalid_mesh       a mesh arges cannot work on, with its `mesh_defect`
+//   |- format_error          a file that is not what it claims to be
+//   `- numerical_error       a solver that did not converge
 #pragma once
 
 #include <stdexcept>
@@ -9,14 +15,24 @@
 
 namespace arges {
 
+/// The base of every exception arges throws: `catch (const arges::error&)` catches them all.
+struct error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// An argument outside its documented domain (a negative weight, a NaN cost, an empty range).
-struct invalid_argument : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+struct invalid_argument : error {
+  using error::error;
 };
 
 /// A file that is not what it claims to be: truncated, corrupt, an unknown format or version.
-struct format_error : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct format_error : error {
+  using error::error;
+};
+
+/// A computation that failed on valid input through rounding (a solver that did not converge).
+struct numerical_error : error {
+  using error::error;
 };
 
 /// What is wrong with a mesh; one value per check of `validate` (mesh/validate.hpp).
@@ -59,10 +75,9 @@ inline const char* to_string(mesh_defect d) {
 /// A mesh that arges cannot work on: not a single closed, consistently oriented 2-manifold
 /// with finite coordinates and non-degenerate faces. `what()` names the defect and where
 /// ("open boundary: edge (12, 40) has one face (77)"); `defect()` says which check failed.
-class invalid_mesh : public std::invalid_argument {
+class invalid_mesh : public invalid_argument {
  public:
-  invalid_mesh(mesh_defect d, const std::string& message)
-      : std::invalid_argument(message), defect_(d) {}
+  invalid_mesh(mesh_defect d, const std::string& message) : invalid_argument(message), defect_(d) {}
   mesh_defect defect() const noexcept { return defect_; }
 
  private:

@@ -1,20 +1,38 @@
 # Tests of the packaging itself (the nlohmann/json and {fmt} pattern): a tiny program built
-# against arges through add_subdirectory, and one through find_package on an installed copy.
+# against arges through add_subdirectory, and through find_package on an installed copy, once
+# with the core alone (CGAL disabled, so a core user needs none) and once with the cgal
+# component.
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 
-add_test(NAME package.add_subdirectory
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer} ${work}/add_subdirectory
-          --build-generator ${CMAKE_GENERATOR}
-          --build-options -DARGES_CONSUMER_MODE=add_subdirectory -DARGES_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-          --test-command consumer)
-
 add_test(NAME package.install
   COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${work}/prefix)
-add_test(NAME package.find_package
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer} ${work}/find_package
-          --build-generator ${CMAKE_GENERATOR}
-          --build-options -DARGES_CONSUMER_MODE=find_package -DCMAKE_PREFIX_PATH=${work}/prefix
-          --test-command consumer)
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP arges_installed)
-set_tests_properties(package.find_package PROPERTIES FIXTURES_REQUIRED arges_installed)
+add_test(NAME package.installed_files
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${work}/prefix -DWITH_CGAL=${ARGES_WITH_CGAL}
+          -DWITH_TOOL=${ARGES_BUILD_TOOL} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_files.cmake)
+set_tests_properties(package.installed_files PROPERTIES FIXTURES_REQUIRED arges_installed)
+
+set(components core)
+if(ARGES_WITH_CGAL)
+  list(APPEND components cgal)
+endif()
+foreach(component ${components})
+  set(options -DARGES_CONSUMER_COMPONENT=${component})
+  if(component STREQUAL "core")
+    list(APPEND options -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON)
+  endif()
+  add_test(NAME package.add_subdirectory.${component}
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer} ${work}/add_subdirectory_${component}
+            --build-generator ${CMAKE_GENERATOR}
+            --build-options -DARGES_CONSUMER_MODE=add_subdirectory
+                            -DARGES_SOURCE_DIR=${PROJECT_SOURCE_DIR} ${options}
+            --test-command consumer)
+  add_test(NAME package.find_package.${component}
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer} ${work}/find_package_${component}
+            --build-generator ${CMAKE_GENERATOR}
+            --build-options -DARGES_CONSUMER_MODE=find_package -DCMAKE_PREFIX_PATH=${work}/prefix
+                            ${options}
+            --test-command consumer)
+  set_tests_properties(package.find_package.${component} PROPERTIES FIXTURES_REQUIRED arges_installed)
+endforeach()

@@ -11,7 +11,7 @@
 // to delete nodes (MPEG-7: [0, 1, 1, 1]; CRSP: the zero vector, the default).
 //
 // A and B, the amplifiers: the extracted text of eq. 4 is garbled where they are written
-// (paper/NOTES.md, section 7). Two readings, both provided as policies:
+// (docs/method.md, section 7). Two readings, both provided as policies:
 //   amplify::coefficient  A(x) = 3x / (1 + x),     B(x) = 5x / (0.1 + x)
 //   amplify::power        A(x) = (x / (1 + x))^3,  B(x) = (x / (0.1 + x))^5
 // `power` is the default: in the extraction the 5 of the delete row sits between the numerator

@@ -208,82 +208,53 @@ struct scalar_lanes {
   static void store(double* p, vec a, std::size_t) { *p = a; }
 };
 
-// The kernels, written once for every lane set L, so without a target of their own: GCC then
-// warns (-Wpsabi) that vectors passed to them would change the ABI, but each instance is inlined
-// whole into the entry point of its set (with_lane_set, flatten) and never called across the
-// difference.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
+// The kernels, once per instruction set (column_kernels.inl): kernels_of<L> is the struct of
+// those compiled for L's target. Scalar and SSE2 are the baseline of x86-64, without a target.
+#define ARGES_KERNELS baseline_kernels
+#include "arges/emd/column_kernels.inl"
+#undef ARGES_KERNELS
 
-// The first `lanes` lanes of v through `map` to out[0..lanes), in a loop of its own over the
-// lanes, which the compiler vectorises at the set's width when `map` allows (the amplifiers).
-// v by reference: a vector passed or returned by value warns of the ABI even here.
-template <class L, class Map>
-void store_mapped(double* out, const typename L::vec& v, std::size_t lanes, const Map& map) {
-  alignas(64) double mapped[L::width];
-  L::store(mapped, v, L::width);
-  for (std::size_t t = 0; t < L::width; ++t) mapped[t] = map(mapped[t]);
-  L::store(out, L::load(mapped), lanes);
-}
+#ifdef ARGES_X86_LANES
+#if defined(__clang__)
+#define ARGES_PUSH_TARGET(set) \
+  _Pragma(ARGES_STRINGIFY(clang attribute push(__attribute__((target(set))), apply_to = function)))
+#define ARGES_POP_TARGET() _Pragma("clang attribute pop")
+#else
+#define ARGES_PUSH_TARGET(set) _Pragma("GCC push_options") _Pragma(ARGES_STRINGIFY(GCC target(set)))
+#define ARGES_POP_TARGET() _Pragma("GCC pop_options")
+#endif
+#define ARGES_STRINGIFY(...) #__VA_ARGS__
 
-// column_distances at lane set L: `block` rows against every column, `width` columns a time.
-template <class L, component_sum S, lane_result R, std::size_t block, class Map>
-void column_distances_with(attribute_rows rows, const attribute_columns& c, double* out,
-                           std::size_t out_stride, const Map& map) {
-  using vec = typename L::vec;
-  constexpr bool squares = S == component_sum::squares;
-  const std::size_t n = rows.unary.size();
-  const std::size_t binary_size = rows.binary.empty() ? 0 : c.binary_size;
-  for (std::size_t r0 = 0; r0 < n; r0 += block) {
-    const std::size_t live = std::min(block, n - r0);
-    // A short last block repeats its last row; the repeats are not stored.
-    const double* xu[block];
-    const double* xb[block];
-    for (std::size_t r = 0; r < block; ++r) {
-      xu[r] = rows.unary[r0 + std::min(r, live - 1)];
-      xb[r] = binary_size > 0 ? rows.binary[r0 + std::min(r, live - 1)] : nullptr;
-    }
-    for (std::size_t j = 0; j < c.count; j += L::width) {
-      vec su[block], sb[block];
-      for (std::size_t r = 0; r < block; ++r) su[r] = sb[r] = L::zero();
-      for (std::size_t k = 0; k < c.unary_size; ++k) {
-        const vec y = L::load(c.unary.data() + k * c.stride + j);
-        for (std::size_t r = 0; r < block; ++r) {
-          const vec d = L::sub(L::broadcast(xu[r][k]), y);
-          su[r] = L::add(su[r], squares ? L::mul(d, d) : L::abs(d));
-        }
-      }
-      for (std::size_t k = 0; k < binary_size; ++k) {
-        const vec y = L::load(c.binary.data() + k * c.stride + j);
-        for (std::size_t r = 0; r < block; ++r) {
-          const vec d = L::sub(L::broadcast(xb[r][k]), y);
-          sb[r] = L::add(sb[r], squares ? L::mul(d, d) : L::abs(d));
-        }
-      }
-      const std::size_t lanes = std::min(L::width, c.count - j);
-      for (std::size_t r = 0; r < live; ++r) {
-        vec v = su[r];
-        if constexpr (R == lane_result::root_of_sum)
-          v = L::sqrt(L::add(su[r], sb[r]));
-        else if constexpr (R == lane_result::root_of_squares)
-          v = L::sqrt(L::add(L::mul(su[r], su[r]), L::mul(sb[r], sb[r])));
-        store_mapped<L>(out + (r0 + r) * out_stride + j, v, lanes, map);
-      }
-    }
-  }
-}
+ARGES_PUSH_TARGET("avx2")
+#define ARGES_KERNELS avx2_kernels
+#include "arges/emd/column_kernels.inl"
+#undef ARGES_KERNELS
+ARGES_POP_TARGET()
 
-// map_in_place at lane set L.
-template <class L, bool root, class Map>
-void map_in_place_with(double* x, std::size_t n, const Map& map) {
-  for (std::size_t k = 0; k < n; k += L::width) {
-    const std::size_t lanes = std::min(L::width, n - k);
-    typename L::vec v = L::load(x + k, lanes);
-    if constexpr (root) v = L::sqrt(v);
-    store_mapped<L>(x + k, v, lanes, map);
-  }
-}
-#pragma GCC diagnostic pop
+ARGES_PUSH_TARGET("avx512f")
+#define ARGES_KERNELS avx512_kernels
+#include "arges/emd/column_kernels.inl"
+#undef ARGES_KERNELS
+ARGES_POP_TARGET()
+#undef ARGES_PUSH_TARGET
+#undef ARGES_POP_TARGET
+#undef ARGES_STRINGIFY
+#endif
+
+template <class L>
+struct kernels_of {
+  using type = baseline_kernels;
+};
+#ifdef ARGES_X86_LANES
+template <>
+struct kernels_of<avx2_lanes> {
+  using type = avx2_kernels;
+};
+template <>
+struct kernels_of<avx512_lanes> {
+  using type = avx512_kernels;
+};
+#endif
 
 #ifdef ARGES_X86_LANES
 template <class Kernel>
@@ -321,7 +292,10 @@ template <component_sum S, lane_result R, std::size_t block = 4, class Map>
 void column_distances(attribute_rows rows, const attribute_columns& c, double* out,
                       std::size_t out_stride, const Map& map) {
   with_lane_set(
-      [&]<class L>() { column_distances_with<L, S, R, block>(rows, c, out, out_stride, map); });
+      [&]<class L>() {
+        kernels_of<L>::type::template column_distances<L, S, R, block>(rows, c, out, out_stride,
+                                                                        map);
+      });
 }
 
 /// x[k] = map(sqrt(x[k])) (`root`) or map(x[k]) for k < n, a vector of the lane set in use at a
@@ -336,7 +310,8 @@ void map_in_place(double* x, std::size_t n, const Map& map) {
     for (std::size_t k = 0; k < n; ++k) x[k] = map(root ? std::sqrt(x[k]) : x[k]);
     return;
   }
-  with_lane_set([&]<class L>() { map_in_place_with<L, root>(x, n, map); });
+  with_lane_set(
+      [&]<class L>() { kernels_of<L>::type::template map_in_place<L, root>(x, n, map); });
 }
 
 }  // namespace arges::detail

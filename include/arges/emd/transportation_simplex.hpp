@@ -21,10 +21,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <vector>
 
 #include "arges/emd/signature.hpp"
+#include "arges/error.hpp"
 
 namespace arges {
 
@@ -96,7 +96,7 @@ struct transportation_simplex {
     const std::size_t max_pivots = 50 * nodes * nodes + 1000;
     for (std::size_t pivot = 0;; ++pivot) {
       if (pivot > max_pivots)
-        throw std::runtime_error("transportation_simplex: no convergence (numerical trouble)");
+        throw numerical_error("transportation_simplex: no convergence (numerical trouble)");
       build_tree(w, N, M);
       potentials(w, N, M);
       // Entering cell: most negative reduced cost, or Bland's first improving one.

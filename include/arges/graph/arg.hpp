@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <string>
 #include <istream>
@@ -31,10 +32,26 @@ struct no_binary {
   bool operator==(const no_binary&) const = default;
 };
 
+namespace detail {
+template <class T>
+inline constexpr bool is_double_array = false;
+template <std::size_t N>
+inline constexpr bool is_double_array<std::array<double, N>> = true;
+}  // namespace detail
+
+/// A type of attributes an `arg` stores, `write`/`read` serialise and the ground distances
+/// compare value by value: `std::array<double, N>` or `std::vector<double>`.
+template <class T>
+concept unary_attributes = detail::is_double_array<T> || std::same_as<T, std::vector<double>>;
+
+/// A type of binary attributes: `unary_attributes`, or `no_binary` for a policy without.
+template <class T>
+concept binary_attributes = unary_attributes<T> || std::same_as<T, no_binary>;
+
 /// An ARG: `unary[0]` is the core, `unary[i]` (i >= 1) protrusion i, `binary[i]` the
 /// attributes of the edge from the core to protrusion i. Invariant: both have the same size,
 /// at least 1.
-template <class Unary, class Binary>
+template <unary_attributes Unary, binary_attributes Binary>
 struct arg {
   using unary_type = Unary;
   using binary_type = Binary;

@@ -19,8 +19,9 @@
 
 namespace arges {
 
-/// What `build_arg` asks of an attribute policy P (DESIGN.md, "customisation points"):
-///   - `P::unary_type`, `P::binary_type`: attribute types `arg` can store (arg.hpp);
+/// What `build_arg` asks of an attribute policy P (docs/design.md, "customisation points"):
+///   - `P::unary_type`, `P::binary_type`: attribute types `arg` can store (arg.hpp:
+///     `unary_attributes`, and `no_binary` for binary attributes);
 ///   - `P::name`: a `std::string_view` constant naming it in database file headers ("mpeg7");
 ///   - `p.parameters()`: its options as a string ("spheres=24 bandwidth=16"), so that a
 ///     database records how its attributes were computed;
@@ -30,8 +31,8 @@ namespace arges {
 template <class P>
 concept attribute_policy = requires(const P& p, const part_geometry& part,
                                     const object_geometry& object) {
-  typename P::unary_type;
-  typename P::binary_type;
+  requires unary_attributes<typename P::unary_type>;
+  requires binary_attributes<typename P::binary_type>;
   { P::name } -> std::convertible_to<std::string_view>;
   { p.parameters() } -> std::convertible_to<std::string>;
   { p.delete_unary() } -> std::same_as<typename P::unary_type>;
@@ -42,10 +43,10 @@ concept attribute_policy = requires(const P& p, const part_geometry& part,
 /// The ARG of `t` segmented by `labels` (one per face: 0 = core, 1..k = protrusions, every
 /// label of 0..k used): node i is label i, `binary[i]` the edge core - i, `binary[0]`
 /// value-initialised. Throws `invalid_argument` on bad labels.
+/// (The return type is deduced, so that a policy that is not an `attribute_policy` is rejected
+/// by that concept rather than by `arg`'s.)
 template <attribute_policy P>
-arg<typename P::unary_type, typename P::binary_type> build_arg(const topology& t,
-                                                               std::span<const int> labels,
-                                                               const P& policy) {
+auto build_arg(const topology& t, std::span<const int> labels, const P& policy) {
   const segmented_geometry s = make_part_geometry(t, labels);
   arg<typename P::unary_type, typename P::binary_type> g;
   g.unary.reserve(s.parts.size());

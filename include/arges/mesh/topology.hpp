@@ -1,5 +1,5 @@
 // arges/mesh/topology.hpp: the adjacency of a closed triangle mesh, built once and shared
-// read-only by every later stage (DESIGN.md, principle 4).
+// read-only by every later stage (docs/design.md, principle 4).
 //
 // `make_topology(mesh)` reads any `triangle_mesh`, validates it (mesh/validate.hpp: it throws
 // `invalid_mesh` naming the defect and where) and builds compact arrays:

@@ -28,13 +28,31 @@ namespace arges {
 /// elements, half the memory of size_t in the adjacency arrays.
 using index_t = std::int32_t;
 
-/// How arges reads a mesh type M. The primary template forwards to M's members.
+/// How arges reads a mesh type M. The primary template forwards to M's members, each function
+/// only where M has that member with a usable result: so `triangle_mesh` checks the members
+/// themselves, and a type without one is rejected where it is passed, not deep inside.
 template <class M>
 struct mesh_traits {
-  static std::size_t vertex_count(const M& m) { return m.vertex_count(); }
-  static std::size_t face_count(const M& m) { return m.face_count(); }
-  static Eigen::Vector3d position(const M& m, std::size_t v) { return m.position(v); }
-  static std::array<std::size_t, 3> face(const M& m, std::size_t f) { return m.face(f); }
+  static std::size_t vertex_count(const M& m)
+    requires requires { { m.vertex_count() } -> std::convertible_to<std::size_t>; }
+  {
+    return m.vertex_count();
+  }
+  static std::size_t face_count(const M& m)
+    requires requires { { m.face_count() } -> std::convertible_to<std::size_t>; }
+  {
+    return m.face_count();
+  }
+  static Eigen::Vector3d position(const M& m, std::size_t v)
+    requires requires { { m.position(v) } -> std::convertible_to<Eigen::Vector3d>; }
+  {
+    return m.position(v);
+  }
+  static std::array<std::size_t, 3> face(const M& m, std::size_t f)
+    requires requires { { m.face(f) } -> std::convertible_to<std::array<std::size_t, 3>>; }
+  {
+    return m.face(f);
+  }
 };
 
 /// An indexed triangle mesh, read through `mesh_traits<M>`.

@@ -48,7 +48,7 @@ concept salient_policy = requires(const S& s, const topology& t, std::span<const
 namespace salient {
 
 /// How salient points closer than the threshold form groups (3.1.1). `transitive`: single
-/// linkage, a chain of close points is one group (NOTES.md's reading). `representative`: by
+/// linkage, a chain of close points is one group (docs/method.md's reading). `representative`: by
 /// decreasing pf, a point joins the group of the nearest representative closer than the
 /// threshold, or else becomes a new group's representative, so that no chain of intermediate
 /// points (a shoulder between a head and a hand) merges two protrusions.

@@ -1,9 +1,15 @@
-// Builds against arges as a user would, and checks one real result: an octahedron's area.
+// Builds against arges as a user would, and checks one real result: an octahedron's area (and,
+// with the cgal component, the same through CGAL's Surface_mesh).
 #include <arges/arges.hpp>
+#ifdef ARGES_CONSUMER_CGAL
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <arges/cgal/surface_mesh.hpp>
+#endif
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 int main() {
   arges::eigen_mesh m;
@@ -14,5 +20,15 @@ int main() {
   const arges::topology t = arges::make_topology(m);
   const double expected = 8 * std::sqrt(3.0) / 2;  // eight equilateral triangles of side sqrt 2
   std::printf("octahedron area %.6f (expected %.6f)\n", t.area, expected);
-  return std::abs(t.area - expected) < 1e-12 ? 0 : 1;
+  if (!(std::abs(t.area - expected) < 1e-12)) return 1;
+#ifdef ARGES_CONSUMER_CGAL
+  CGAL::Surface_mesh<CGAL::Epick::Point_3> sm;
+  std::vector<CGAL::Surface_mesh<CGAL::Epick::Point_3>::Vertex_index> v;
+  for (int i = 0; i < 6; ++i) v.push_back(sm.add_vertex({m.V(i, 0), m.V(i, 1), m.V(i, 2)}));
+  for (int f = 0; f < 8; ++f) sm.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]);
+  const double cgal_area = arges::make_topology(sm).area;
+  std::printf("the same through CGAL's Surface_mesh %.6f\n", cgal_area);
+  if (!(std::abs(cgal_area - expected) < 1e-12)) return 1;
+#endif
+  return 0;
 }

@@ -1,0 +1,23 @@
+# cmake -DPREFIX=DIR -DWITH_CGAL=ON|OFF -DWITH_TOOL=ON|OFF -P installed_files.cmake: the install
+# holds the headers, the core's package files and the LICENSE; the cgal component's package
+# files and the tool when they were built.
+set(files include/arges/arges.hpp share/cmake/arges/argesConfig.cmake
+          share/cmake/arges/argesTargets.cmake share/doc/arges/LICENSE)
+if(WITH_CGAL)
+  list(APPEND files share/cmake/arges/argesCgalTargets.cmake)
+endif()
+if(WITH_TOOL)
+  list(APPEND files bin/arges)
+endif()
+foreach(file ${files})
+  if(NOT EXISTS "${PREFIX}/${file}")
+    message(FATAL_ERROR "not installed: ${PREFIX}/${file}")
+  endif()
+endforeach()
+if(WITH_CGAL)
+  file(READ "${PREFIX}/share/cmake/arges/argesConfig.cmake" config)
+  if(NOT config MATCHES "INTERFACE_LINK_LIBRARIES CGAL::CGAL")
+    message(FATAL_ERROR "arges::cgal does not link CGAL::CGAL in the installed package")
+  endif()
+endif()
+message(STATUS "installed: ${files}")
