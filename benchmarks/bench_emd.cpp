@@ -77,12 +77,36 @@ std::vector<std::pair<mpeg7_like, mpeg7_like>> arg_pool(std::size_t nodes,
   return out;
 }
 
+// A user's ground distance (an arg_node_distance that is not arg_ground_distance) with the
+// paper's costs: arg_distance computes them pair by pair, without the vectorised kernel.
+struct users_distance {
+  arg_ground_distance<> paper;
+  template <class U>
+  double core_cost(const U& u, const U& v) const {
+    return paper.core_cost(u, v);
+  }
+  template <class U, class B>
+  double protrusion_cost(const U& u, const B& bu, const U& v, const B& bv) const {
+    return paper.protrusion_cost(u, bu, v, bv);
+  }
+  template <class U>
+  double delete_cost(const U& u) const {
+    return paper.delete_cost(u);
+  }
+};
+
 // `padded`: the generic path, the n x n padded problem (what every solver but `assignment` gets
-// from arg_distance); otherwise arg_distance itself (structured for `assignment`).
-template <class Solver, bool padded = false>
+// from arg_distance); otherwise arg_distance itself (structured for `assignment`). D: the
+// paper's ground distance, or the same costs as a user's (users_distance).
+template <class Solver, bool padded = false, class D = arg_ground_distance<>>
 void match_pairs(benchmark::State& state,
                  const std::vector<std::pair<mpeg7_like, mpeg7_like>>& pairs) {
-  const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};  // MPEG-7's delete node
+  const arg_ground_distance<> paper{.delete_unary = {0, 1, 1, 1}};  // MPEG-7's delete node
+  D d;
+  if constexpr (std::same_as<D, arg_ground_distance<>>)
+    d = paper;
+  else
+    d.paper = paper;
   emd_workspace<Solver> ws;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -95,9 +119,9 @@ void match_pairs(benchmark::State& state,
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-template <class Solver, bool padded = false>
+template <class Solver, bool padded = false, class D = arg_ground_distance<>>
 void arg_match(benchmark::State& state) {
-  match_pairs<Solver, padded>(state, arg_pool(static_cast<std::size_t>(state.range(0))));
+  match_pairs<Solver, padded, D>(state, arg_pool(static_cast<std::size_t>(state.range(0))));
 }
 
 // Pairs of unequal sizes, as in a collection: 13 nodes against range(0) nodes. The shapes
@@ -234,6 +258,7 @@ void simplex_random_weights(benchmark::State& s) { dense<transportation_simplex>
 void lemon_random_weights(benchmark::State& s) { dense<lemon_network_simplex>(s, false); }
 void arg_assignment(benchmark::State& s) { arg_match<assignment>(s); }
 void arg_assignment_padded(benchmark::State& s) { arg_match<assignment, true>(s); }
+void arg_assignment_users(benchmark::State& s) { arg_match<assignment, false, users_distance>(s); }
 void arg_simplex(benchmark::State& s) { arg_match<transportation_simplex>(s); }
 void arg_lemon(benchmark::State& s) { arg_match<lemon_network_simplex>(s); }
 void arg_uneven_assignment(benchmark::State& s) { arg_uneven<assignment>(s); }
@@ -248,6 +273,7 @@ BENCHMARK(simplex_random_weights)->Apply(sizes);
 BENCHMARK(lemon_random_weights)->Apply(sizes);
 BENCHMARK(arg_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_assignment_padded)->Apply(arg_sizes);
+BENCHMARK(arg_assignment_users)->Apply(arg_sizes);
 BENCHMARK(arg_simplex)->Apply(arg_sizes);
 BENCHMARK(arg_lemon)->Apply(arg_sizes);
 BENCHMARK(arg_part_costs)->Apply(arg_sizes);

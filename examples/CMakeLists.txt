@@ -20,6 +20,7 @@ function(arges_example name library)
 endfunction()
 
 arges_example(02_custom_ground_distance arges::arges)  # a ground distance of one's own
+arges_example(04_custom_arg_distance arges::arges)  # ARGs under a ground distance of one's own
 if(ARGES_WITH_CGAL)
   arges_example(01_compare_two_objects arges::cgal)  # segment, build ARGs, compare, swap a policy
   arges_example(03_custom_attributes arges::cgal)  # an attribute policy of one's own

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <arges/emd/arg_ground_distance.hpp>
 #include <arges/emd/emd.hpp>
 #include <arges/emd/ground_distance.hpp>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -714,5 +716,87 @@ TEST_CASE("ground distances on features or on indices, and workspace reuse gives
   for (int k = 0; k < 3; ++k) {
     CHECK(ws(a, b, archetype_distance{}).distance == on_features);
     CHECK(ws(b, a, archetype_distance{}).distance == doctest::Approx(on_features));
+  }
+}
+
+namespace {
+
+// A ground distance of a user's own, written from eqs. 4-5 alone (power amplifiers, L2, MPEG-7's
+// u_delete) with none of arg_ground_distance's code, so that it must give the paper's distance.
+struct users_paper_distance {
+  static double l2(std::span<const double> x, std::span<const double> y) {
+    double s = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) s += (x[k] - y[k]) * (x[k] - y[k]);
+    return std::sqrt(s);
+  }
+  static double a(double x) { return std::pow(x / (1 + x), 3); }
+  static double b(double x) { return std::pow(x / (0.1 + x), 5); }
+  double core_cost(const std::array<double, 4>& u, const std::array<double, 4>& v) const {
+    return a(l2(u, v));
+  }
+  double protrusion_cost(const std::array<double, 4>& u, const std::array<double, 2>& bu,
+                         const std::array<double, 4>& v, const std::array<double, 2>& bv) const {
+    return a(std::hypot(l2(u, v), l2(bu, bv)));
+  }
+  double delete_cost(const std::array<double, 4>& u) const {
+    return b(l2(u, std::array<double, 4>{0, 1, 1, 1}));
+  }
+};
+
+// Another one, capped and weighing the binary attributes thrice: no arg_ground_distance gives
+// it. `as_node_functor` makes it a functor of two arg_nodes for emd() on the padded signatures.
+struct capped_distance {
+  double core_cost(const std::array<double, 4>& u, const std::array<double, 4>& v) const {
+    return std::min(0.5, users_paper_distance::l2(u, v));
+  }
+  double protrusion_cost(const std::array<double, 4>& u, const std::array<double, 2>& bu,
+                         const std::array<double, 4>& v, const std::array<double, 2>& bv) const {
+    return std::min(1.0, users_paper_distance::l2(u, v) + 3 * users_paper_distance::l2(bu, bv));
+  }
+  double delete_cost(const std::array<double, 4>& u) const { return 0.2 + u[0]; }
+};
+
+template <class D>
+auto as_node_functor(const D& d) {
+  using node = arg_node<std::array<double, 4>, std::array<double, 2>>;
+  return [&d](const node& x, const node& y) {
+    if (x.kind == node_kind::fixed && y.kind == node_kind::fixed)
+      return d.core_cost(*x.unary, *y.unary);
+    if (x.kind == node_kind::normal && y.kind == node_kind::normal)
+      return d.protrusion_cost(*x.unary, *x.binary, *y.unary, *y.binary);
+    if (x.kind == node_kind::normal && y.kind == node_kind::deleted) return d.delete_cost(*x.unary);
+    if (x.kind == node_kind::deleted && y.kind == node_kind::normal) return d.delete_cost(*y.unary);
+    return std::numeric_limits<double>::infinity();
+  };
+}
+
+}  // namespace
+
+TEST_CASE("arg_distance under a user's ground distance: eqs. 4-5 rewritten, and a capped one") {
+  static_assert(arg_node_distance<users_paper_distance, std::array<double, 4>,
+                                  std::array<double, 2>>);
+  static_assert(!arg_node_distance<unary_distance<>, std::array<double, 4>,
+                                   std::array<double, 2>>);
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<std::size_t> nodes(1, 12);
+  const arg_ground_distance<> paper{.delete_unary = {0, 1, 1, 1}};
+  emd_workspace<assignment> fast;
+  emd_workspace<transportation_simplex> simplex;
+  for (int t = 0; t < 500; ++t) {
+    const auto g = random_arg(rng, nodes(rng)), h = random_arg(rng, nodes(rng));
+    CAPTURE(t);
+    const double built_in = arg_distance(g, h, paper, fast).distance;
+    CHECK(arg_distance(g, h, users_paper_distance{}, fast).distance ==
+          doctest::Approx(built_in).epsilon(1e-12));
+    CHECK(arg_distance(g, h, users_paper_distance{}, simplex).distance ==
+          doctest::Approx(built_in).epsilon(1e-12));
+    // The capped distance: the structured solve against the simplex on the padded signatures.
+    const std::size_t n = std::max(g.node_count(), h.node_count());
+    const capped_distance capped;
+    const double structured = arg_distance(g, h, capped, fast).distance;
+    const double padded =
+        simplex(arg_signature(g, n), arg_signature(h, n), as_node_functor(capped)).distance;
+    CHECK(structured == doctest::Approx(padded).epsilon(1e-12));
+    CHECK(arg_distance(h, g, capped, fast).distance == doctest::Approx(padded).epsilon(1e-12));
   }
 }

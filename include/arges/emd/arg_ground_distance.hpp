@@ -136,6 +136,21 @@ struct arg_ground_distance {
     return amplify.deleted(norm(values, delete_values(values.size())));
   }
 
+  /// The costs `arg_node_distance` asks for: A(D_fixed) of two cores, A(D_normal) of two
+  /// protrusions, B(D_delete) of a protrusion; the bits of operator() on the same nodes.
+  template <attribute_vector U>
+  double core_cost(const U& u, const U& v) const {
+    return amplify.matched(fixed(u, v));
+  }
+  template <attribute_vector U, attribute_vector B>
+  double protrusion_cost(const U& u, const B& bu, const U& v, const B& bv) const {
+    return amplify.matched(std::sqrt(normal_squared(u, bu, v, bv)));
+  }
+  template <attribute_vector U>
+  double delete_cost(const U& u) const {
+    return deleted(u);
+  }
+
   /// u_delete for unary attributes of `size` values: `delete_unary`, or that many zeros.
   std::span<const double> delete_values(std::size_t size) const {
     if (!delete_unary.empty()) return delete_unary;
@@ -144,6 +159,22 @@ struct arg_ground_distance {
     if (size <= small) return {zeros.data(), size};
     return detail::zeros(size);
   }
+};
+
+/// What `arg_distance` asks of a ground distance between the nodes of two ARGs with unary
+/// attributes U and binary attributes B: the cost of matching two cores (`core_cost(u, v)`),
+/// two protrusions (`protrusion_cost(u, b, v, c)`: unary and binary attributes of each, the
+/// first graph's node first) and of deleting a protrusion (`delete_cost(u)`), each finite and
+/// >= 0 for the fastest solve. A core never matches a protrusion or a delete node (eq. 4's
+/// infinite costs): the star shape of the ARG, which `arg_distance`'s solve relies on. Models:
+/// `arg_ground_distance` (the paper's eqs. 4-5, whose costs are vectorised), a user's own
+/// (examples/02_custom_ground_distance.cpp). For a ground distance that lets cores match other
+/// nodes, `emd` on `arg_signature`s takes any functor of two `arg_node`s.
+template <class D, class U, class B>
+concept arg_node_distance = requires(const D& d, const U& u, const B& b) {
+  { d.core_cost(u, u) } -> std::convertible_to<double>;
+  { d.protrusion_cost(u, b, u, b) } -> std::convertible_to<double>;
+  { d.delete_cost(u) } -> std::convertible_to<double>;
 };
 
 /// The signature of `g` padded to `n` >= g.node_count() nodes: node i of g, then n - size delete
@@ -266,11 +297,28 @@ void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
   *core = d.amplify.matched(d.fixed(gu, hu));
 }
 
+// arg_costs for any `arg_node_distance` (a user's own): its three costs pair by pair.
+template <class U, class B, class D>
+  requires arg_node_distance<D, U, B>
+void arg_costs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g, const D& d, double* matched,
+               double* deleted, double* core) {
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
+  for (std::size_t i = 0; i < p; ++i) {
+    double* row = matched + i * q;
+    const U& su = s.unary[i + 1];
+    const B& sb = s.binary[i + 1];
+    for (std::size_t j = 0; j < q; ++j)
+      row[j] = s_is_g ? d.protrusion_cost(su, sb, l.unary[j + 1], l.binary[j + 1])
+                      : d.protrusion_cost(l.unary[j + 1], l.binary[j + 1], su, sb);
+  }
+  for (std::size_t j = 0; j < q; ++j) deleted[j] = d.delete_cost(l.unary[j + 1]);
+  *core = s_is_g ? d.core_cost(s.unary[0], l.unary[0]) : d.core_cost(l.unary[0], s.unary[0]);
+}
+
 // arg_distance on the n x n padded problem, n the larger node count: any solver. The costs are
 // arg_costs', laid out with g's nodes as rows.
-template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
-const emd_result& arg_padded(const arg<U, B>& g, const arg<U, B>& h,
-                             const arg_ground_distance<Amplifier, Norm>& d,
+template <class U, class B, class D, emd_solver Solver>
+const emd_result& arg_padded(const arg<U, B>& g, const arg<U, B>& h, const D& d,
                              emd_workspace<Solver>& ws) {
   constexpr double forbidden = std::numeric_limits<double>::infinity();
   const std::size_t ng = g.node_count(), nh = h.node_count(), n = std::max(ng, nh);
@@ -322,10 +370,9 @@ inline bool finite_non_negative(const double* x, std::size_t n) {
 // solve_rectangular). Its potentials, with 0 for the delete nodes, 0 for g's core and the core
 // cost for h's, are optimal potentials of the padded problem. False, with `w` and `r`
 // untouched, if a cost is negative, NaN or infinite: the generic path then throws or solves it.
-template <class U, class B, class Amplifier, class Norm>
-bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
-                    const arg_ground_distance<Amplifier, Norm>& d, std::vector<double>& buffer,
-                    assignment::workspace& w, emd_result& r) {
+template <class U, class B, class D>
+bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h, const D& d,
+                    std::vector<double>& buffer, assignment::workspace& w, emd_result& r) {
   const bool g_smaller = g.node_count() <= h.node_count();
   const arg<U, B>& s = g_smaller ? g : h;
   const arg<U, B>& l = g_smaller ? h : g;
@@ -391,20 +438,22 @@ bool arg_assignment(const arg<U, B>& g, const arg<U, B>& h,
 
 }  // namespace detail
 
-/// The EMD of two ARGs (eq. 3) under ground distance `d`, with workspace `ws` (no allocation
-/// once warm). Flows go from the nodes of `g` (rows; padding indices >= g.node_count()) to those
-/// of `h`. Same result as `emd(arg_signature(g, n), arg_signature(h, n), d)`, n the larger node
-/// count (the same distance, an optimal flow among the optimal ones).
+/// The EMD of two ARGs (eq. 3) under ground distance `d` (an `arg_node_distance`: the paper's
+/// `arg_ground_distance` or a user's own), with workspace `ws` (no allocation once warm). Flows
+/// go from the nodes of `g` (rows; padding indices >= g.node_count()) to those of `h`. Same
+/// result as `emd(arg_signature(g, n), arg_signature(h, n), d)`, n the larger node count (the
+/// same distance, an optimal flow among the optimal ones).
 /// With `assignment` the solve uses the structure of the padded problem (detail::
 /// arg_assignment: the cores' pair forced, the smaller graph's protrusions assigned into the
 /// larger one's, O(p q) costs instead of n^2); it returns optimal potentials of the padded
 /// problem: 0 for g's core, the core cost for h's, 0 for every delete node. Other solvers get
 /// the n x n padded problem, laid out from the same O(p q) costs. Those come from a kernel
-/// vectorised at run time for the L2 and L1 norms (column_distances.hpp; the bits of `d`
-/// called pair by pair), when the graphs are large enough for it to pay.
-template <class U, class B, class Amplifier, class Norm, emd_solver Solver>
-const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h,
-                               const arg_ground_distance<Amplifier, Norm>& d,
+/// vectorised at run time for `arg_ground_distance` with the L2 and L1 norms
+/// (column_distances.hpp; the bits of `d` called pair by pair), when the graphs are large
+/// enough for it to pay; a user's distance gives them pair by pair.
+template <class U, class B, class D, emd_solver Solver>
+  requires arg_node_distance<D, U, B>
+const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h, const D& d,
                                emd_workspace<Solver>& ws) {
   const std::size_t ng = g.node_count(), nh = h.node_count();
   if (ng == 0 || nh == 0 || g.binary.size() != ng || h.binary.size() != nh)
@@ -422,10 +471,10 @@ const emd_result& arg_distance(const arg<U, B>& g, const arg<U, B>& h,
 }
 
 /// One-shot EMD of two ARGs (see the workspace overload).
-template <class U, class B, class Amplifier = amplify::power, class Norm = norm::l2,
-          emd_solver Solver = assignment>
-emd_result arg_distance(const arg<U, B>& g, const arg<U, B>& h,
-                        const arg_ground_distance<Amplifier, Norm>& d = {}, Solver solver = {}) {
+template <class U, class B, class D = arg_ground_distance<>, emd_solver Solver = assignment>
+  requires arg_node_distance<D, U, B>
+emd_result arg_distance(const arg<U, B>& g, const arg<U, B>& h, const D& d = {},
+                        Solver solver = {}) {
   emd_workspace<Solver> ws(std::move(solver));
   return arg_distance(g, h, d, ws);
 }

@@ -256,10 +256,11 @@ class database {
   }
 
   /// The `k` objects nearest to `g` (all when k >= size()), best first, ties by index, under the
-  /// ground distance `d` (default: `policy_ground_distance(policy())`). Parallel scan.
-  template <class Amplifier = amplify::power, class Norm = policy_norm_t<Policy>>
-  std::vector<match> query(const arg_type& g, std::size_t k,
-                           const arg_ground_distance<Amplifier, Norm>& d) const {
+  /// ground distance `d` (an `arg_node_distance`; default: `policy_ground_distance(policy())`).
+  /// Parallel scan.
+  template <class D>
+    requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
+  std::vector<match> query(const arg_type& g, std::size_t k, const D& d) const {
     std::vector<double> dist(entries_.size());
     tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, entries_.size(), 256),
@@ -285,9 +286,11 @@ class database {
   }
 
   /// The n x n matrix of EMDs between all objects (n = size()), symmetric with a zero diagonal:
-  /// each pair i < j is solved once, in parallel over rows.
-  template <class Amplifier = amplify::power, class Norm = policy_norm_t<Policy>>
-  Eigen::MatrixXd distance_matrix(const arg_ground_distance<Amplifier, Norm>& d) const {
+  /// each pair i < j is solved once, in parallel over rows; under the ground distance `d` (an
+  /// `arg_node_distance`; default: `policy_ground_distance(policy())`).
+  template <class D>
+    requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
+  Eigen::MatrixXd distance_matrix(const D& d) const {
     const auto n = static_cast<Eigen::Index>(entries_.size());
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
     tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
