@@ -166,7 +166,9 @@ TEST_CASE("repaired defects segment as the clean mesh does") {
       {"one face flipped", flip(c.mesh, 3, 4)},
       {"a third of the faces flipped", flip(c.mesh, 0, c.mesh.F.rows() / 3)},
       {"a duplicated face", duplicated}};
-  for (const auto& [defect, m] : broken) {
+  for (const auto& entry : broken) {
+    const char* const defect = entry.first;  // not a structured binding: Clang 14 cannot
+    const eigen_mesh& m = entry.second;      // capture one (CAPTURE makes a lambda)
     CAPTURE(defect);
     REQUIRE_THROWS_AS((void)make_topology(m), invalid_mesh);
     const repaired_mesh r = repair(m);
