@@ -5,10 +5,18 @@
 #include <arges/arges.hpp>
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/repair.hpp>
+#include <arges/geodesic/dijkstra.hpp>
+#include <arges/geodesic/iso_contour.hpp>
+#include <arges/segmentation/refine.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
+#include <numbers>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "shapes.hpp"
 
@@ -39,7 +47,132 @@ creature_options pose(int limbs, double bend, unsigned seed) {
   return o;
 }
 
+// A capsule of radius 1 along z, tip pole (vertex 0) at z = 1, with a circumferential groove
+// (a Gaussian dip of the radius, `depth` deep and `width` wide) centred at z = groove_z. Rings of
+// `around` vertices every `step` along the profile, quads split the same way in every ring, so
+// the mesh maps onto itself under a turn of 2 pi / around: Dijkstra distances from the tip are
+// constant on each ring and every iso-contour of them is one ring of crossed edges.
+eigen_mesh grooved_capsule(double groove_z, double depth, double width, double length = 12,
+                           double step = 0.05, int around = 48) {
+  std::vector<std::pair<double, double>> rings;  // (radius, z)
+  const int cap = static_cast<int>(std::lround(std::numbers::pi / 2 / step));
+  for (int i = 1; i <= cap; ++i) {
+    const double a = i * std::numbers::pi / 2 / cap;
+    rings.emplace_back(std::sin(a), std::cos(a));
+  }
+  for (double z = -step; z > -length + step / 2; z -= step)
+    rings.emplace_back(1 - depth * std::exp(-std::pow((z - groove_z) / width, 2)), z);
+  for (int i = 0; i < cap; ++i) {
+    const double a = i * std::numbers::pi / 2 / cap;
+    rings.emplace_back(std::cos(a), -length - std::sin(a));
+  }
+  const auto n = static_cast<int>(rings.size());
+  eigen_mesh m;
+  m.V.resize(n * around + 2, 3);
+  m.V.row(0) << 0, 0, 1;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < around; ++j) {
+      const double phi = 2 * std::numbers::pi * j / around;
+      m.V.row(1 + i * around + j) << rings[static_cast<std::size_t>(i)].first * std::cos(phi),
+          rings[static_cast<std::size_t>(i)].first * std::sin(phi),
+          rings[static_cast<std::size_t>(i)].second;
+    }
+  const int bottom = n * around + 1;
+  m.V.row(bottom) << 0, 0, -length - 1;
+  const auto at = [&](int i, int j) { return 1 + i * around + (j % around); };
+  std::vector<std::array<int, 3>> f;
+  for (int j = 0; j < around; ++j) {
+    f.push_back({0, at(0, j), at(0, j + 1)});
+    for (int i = 0; i + 1 < n; ++i) {
+      f.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      f.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+    f.push_back({at(n - 1, j), bottom, at(n - 1, j + 1)});
+  }
+  m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    m.F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+  return m;
+}
+
 }  // namespace
+
+TEST_CASE("Katz-Tal refinement moves the cut from the iso-contour onto a concave groove") {
+  // The contour is an iso-contour of D = 2 g (g: edge-length geodesic distance from the tip) at
+  // the level where AvgGeodDist = L; the groove lies inside the fuzzy band [0.9, 1.1] L but
+  // 4% of L (about 0.37) from the contour, once beyond it and once before it. The minimum cut
+  // must leave the contour for the groove's bottom: every cut edge concave, and on the groove.
+  const double groove_z = -8, depth = 0.12, width = 0.3;
+  const topology t = make_topology(grooved_capsule(groove_z, depth, width));
+  const index_t tip = 0;
+  REQUIRE(t.positions[tip].z() == 1);
+  dijkstra_search<> search(t);
+  search.run(tip);
+  const std::vector<double> g = search.distances();
+  // The vertex of the groove's bottom ring (the least radius away from the caps).
+  index_t groove = -1;
+  for (index_t v = 0; v < static_cast<index_t>(t.vertex_count()); ++v)
+    if (std::abs(t.positions[v].z() - groove_z) < 0.5 &&
+        (groove < 0 || t.positions[v].head<2>().norm() < t.positions[groove].head<2>().norm()))
+      groove = v;
+  REQUIRE(std::abs(t.positions[groove].z() - groove_z) < 0.05);
+  const double groove_dist = g[groove];
+  for (double where : {1.04, 0.96}) {  // groove beyond the contour, then before it
+    CAPTURE(where);
+    const double L = groove_dist / where;
+    partition_boundary b;
+    b.valid = true;
+    b.source = tip;
+    b.level = 2 * L;
+    b.distance.resize(g.size());
+    for (std::size_t v = 0; v < g.size(); ++v) b.distance[v] = 2 * g[v];
+    auto loops = iso_contours(t, b.distance, b.level);
+    REQUIRE(loops.size() == 1);
+    b.contour = std::move(loops[0]);
+    double contour_off = 0;  // the unrefined contour's mean distance (along z) to the groove
+    for (const auto& p : b.contour.points) contour_off += std::abs(p.z() - groove_z);
+    contour_off /= static_cast<double>(b.contour.points.size());
+    REQUIRE(contour_off > 0.3);
+
+    const refined_part r = refine::katz_tal{}(t, b);
+    REQUIRE(r.valid);
+    // AvgGeodDist is read from g, not from D: L, not 2 L.
+    CHECK(r.avg_geod_dist == doctest::Approx(L).epsilon(1e-9));
+    CHECK(r.fuzzy_faces > 0);
+    // The cut: the edges between a refined face and one that is not.
+    std::vector<char> in(t.face_count(), 0);
+    for (index_t f : r.faces) in[static_cast<std::size_t>(f)] = 1;
+    std::vector<index_t> cut;
+    for (std::size_t e = 0; e < t.edge_count(); ++e)
+      if (in[static_cast<std::size_t>(t.edge_faces[e][0])] !=
+          in[static_cast<std::size_t>(t.edge_faces[e][1])])
+        cut.push_back(static_cast<index_t>(e));
+    REQUIRE(!cut.empty());
+    double dihedral = 0, cut_off = 0;
+    std::size_t convex = 0;
+    for (index_t e : cut) {
+      dihedral += t.edge_dihedral[e];
+      convex += t.edge_dihedral[e] >= 0;
+      const auto [u, v] = t.edge_vertices[e];
+      cut_off += std::abs((t.positions[u].z() + t.positions[v].z()) / 2 - groove_z);
+    }
+    dihedral /= static_cast<double>(cut.size());
+    cut_off /= static_cast<double>(cut.size());
+    MESSAGE("groove at ", where, " L: contour ", contour_off, " from the groove, cut ", cut_off,
+            " (", cut.size(), " edges, mean dihedral ", dihedral, ")");
+    CHECK(dihedral < 0);  // concave on average ...
+    CHECK(convex == 0);   // ... and every one of them
+    CHECK(cut_off < 0.25 * contour_off);
+    CHECK(cut_off < 0.051);  // within one ring of the groove's bottom
+    // One closed ring around the limb: as many cut edges as vertices on a ring, and the part
+    // holds the tip's side of it.
+    CHECK(cut.size() == 48);
+    std::size_t beyond = 0;  // refined faces with a vertex past the groove's bottom ring
+    for (index_t f : r.faces)
+      for (index_t v : t.faces[static_cast<std::size_t>(f)]) beyond += t.positions[v].z() < groove_z - 0.06;
+    CHECK(beyond == 0);
+  }
+}
 
 TEST_CASE("creatures: every limb found, and 95% of the faces right") {
   for (int limbs = 2; limbs <= 8; ++limbs)

@@ -6,7 +6,9 @@
 #include <arges/retrieval/measures.hpp>
 #include <arges/segmentation/scores.hpp>
 #include <arges/segmentation/seg_file.hpp>
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -51,6 +53,40 @@ double rand_error_by_pairs(std::span<const int> a, std::span<const int> b) {
   return disagree / pairs;
 }
 
+// Brute-force area-weighted directional Hamming distance: for each segment of `to`, the largest
+// area it shares with one segment of `from`, summed; the rest of the area, over the area. With
+// from = test and to = reference it is Rm, the other way round Rf.
+double hamming_by_faces(const topology& t, std::span<const int> from, std::span<const int> to) {
+  std::map<int, std::map<int, double>> shared;  // to label -> from label -> area
+  for (std::size_t f = 0; f < from.size(); ++f) shared[to[f]][from[f]] += t.face_areas[f];
+  double matched = 0;
+  for (const auto& [label, row] : shared) {
+    double best = 0;
+    for (const auto& [other, area] : row) best = std::max(best, area);
+    matched += best;
+  }
+  return (t.area - matched) / t.area;
+}
+
+// Brute-force consistency errors by face counts: E(f) = |R1 \ R2| / |R1| for the segments R1,
+// R2 holding f; GCE = min(sum E12, sum E21) / N, LCE = sum min(E12, E21) / N.
+std::pair<double, double> consistency_by_faces(std::span<const int> a, std::span<const int> b) {
+  const std::size_t n = a.size();
+  double e12 = 0, e21 = 0, local = 0;
+  for (std::size_t f = 0; f < n; ++f) {
+    double in_a = 0, in_b = 0, both = 0;
+    for (std::size_t g = 0; g < n; ++g) {
+      in_a += a[g] == a[f];
+      in_b += b[g] == b[f];
+      both += a[g] == a[f] && b[g] == b[f];
+    }
+    e12 += 1 - both / in_a;
+    e21 += 1 - both / in_b;
+    local += std::min(1 - both / in_a, 1 - both / in_b);
+  }
+  return {std::min(e12, e21) / static_cast<double>(n), local / static_cast<double>(n)};
+}
+
 }  // namespace
 
 TEST_CASE("octahedron: the mesh the hand computations assume") {
@@ -88,7 +124,15 @@ TEST_CASE("segmentation scores: one segment against anything") {
     const auto s = swap ? score_segmentation(t, other, one) : score_segmentation(t, one, other);
     CHECK(s.gce == doctest::Approx(0));
     CHECK(s.lce == doctest::Approx(0));
-    CHECK(s.rand_index > 0.5);  // four random segments: most pairs are split
+    // Four random segments: the pairs the other splits, 1 - sum_j C(b_j, 2) / C(N, 2).
+    CHECK(s.rand_index == doctest::Approx(rand_error_by_pairs(one, other)));
+    CHECK(s.rand_index > 0.7);  // about 3/4 of the pairs
+    // Each quarter lies inside the single segment (nothing missed from the quarters' side);
+    // the single segment matches its largest quarter only, about 3/4 of the area left.
+    const double rest = hamming_by_faces(t, other, one);
+    CHECK(rest > 0.7);
+    CHECK((swap ? s.hamming_rm : s.hamming_rf) == doctest::Approx(rest).epsilon(1e-12));
+    CHECK((swap ? s.hamming_rf : s.hamming_rm) == doctest::Approx(0));
     CHECK(!s.cut_discrepancy);  // the single segment has no cut
   }
   // One segment per face: GCE = LCE = 0 as well (every E12 is 0).
@@ -228,8 +272,14 @@ TEST_CASE("segmentation scores: Rand Index equals the pair count on random label
     const auto s = score_segmentation(t, a, b);
     CHECK(s.rand_index == doctest::Approx(rand_error_by_pairs(a, b)));
     CHECK(s.lce <= s.gce + 1e-12);  // LCE <= GCE always
-    CHECK(s.hamming_rm >= 0);
-    CHECK(s.hamming_rf <= 1);
+    // Rm, Rf and GCE, LCE against their definitions, face by face. The icosphere's faces differ
+    // in area by up to ~20%, so Rm and Rf differ from their face-count versions.
+    CHECK(s.hamming_rm == doctest::Approx(hamming_by_faces(t, a, b)).epsilon(1e-12));
+    CHECK(s.hamming_rf == doctest::Approx(hamming_by_faces(t, b, a)).epsilon(1e-12));
+    CHECK(s.hamming == doctest::Approx((s.hamming_rm + s.hamming_rf) / 2).epsilon(1e-12));
+    const auto [gce, lce] = consistency_by_faces(a, b);
+    CHECK(s.gce == doctest::Approx(gce).epsilon(1e-12));
+    CHECK(s.lce == doctest::Approx(lce).epsilon(1e-12));
   }
 }
 
