@@ -1,6 +1,9 @@
 // tests/test_cgal_arg.cpp: the ARG of a segmented mesh, its part geometry and attribute policies.
 #include <doctest/doctest.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/squared_distance_3.h>
+
 #include <arges/cgal/creature.hpp>
 #include <arges/graph/build_arg.hpp>
 #include <arges/graph/crsp.hpp>
@@ -8,6 +11,7 @@
 #include <arges/mesh/topology.hpp>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <vector>
@@ -215,7 +219,7 @@ TEST_CASE("capping: planar convex cuts are exact, star segmentations sum to the 
     // touch the core only.
     MESSAGE(
         "capping error, three parts meeting on a unit icosphere (level 4): " << geo.capping_error);
-    CHECK(geo.capping_error > 0);
+    CHECK(geo.capping_error > 0.05);  // of the order of the volume, not of the discretisation
     CHECK(geo.capping_error < 0.5);
   }
 }
@@ -278,7 +282,15 @@ TEST_CASE("mpeg7: binary attributes of an ellipsoid with two end protrusions") {
   CHECK(g.binary[1][2] == doctest::Approx(1.0).epsilon(1e-6));
   // The farther cut leaves the smaller cap.
   CHECK(g.unary[2][0] < g.unary[1][0]);
-  CHECK(g.unary[0][0] > 0.5);
+  // rs of the caps against the solid ellipsoid's: beyond x = h a, the share (1 - h)^2 (2 + h) / 4
+  // of the volume (h = 0.6: 0.104; h = 2.2 / 3: 0.0486). The cut follows the faces whose
+  // centroid lies beyond the plane, within half an edge (about 0.12 along x) of it: measured
+  // 0.1045 and 0.0474.
+  const auto cap = [](double h) { return (1 - h) * (1 - h) * (2 + h) / 4; };
+  MESSAGE("rs of the caps " << g.unary[1][0] << ", " << g.unary[2][0] << "; of the solid's caps "
+                            << cap(0.6) << ", " << cap(2.2 / 3));
+  CHECK(g.unary[1][0] == doctest::Approx(cap(0.6)).epsilon(0.05));
+  CHECK(g.unary[2][0] == doctest::Approx(cap(2.2 / 3)).epsilon(0.05));
   CHECK(g.binary[0] == std::array<double, 3>{});
 }
 
@@ -330,6 +342,67 @@ double l1(const std::vector<double>& a) { return l1(a, std::vector<double>(a.siz
 std::vector<double> crsp_of(const eigen_mesh& m, const arges::attributes::crsp& c = {}) {
   const std::vector<int> labels(static_cast<std::size_t>(m.F.rows()), 0);
   return arges::build_arg(arges::make_topology(m), labels, c).unary[0];
+}
+
+// Checks the CRSP descriptor `d` (default options: 24 shells, 16 degrees, two frames) of the
+// closed part `p` against what its definition implies, computed here without the descriptor:
+// from the part's area centroid c and the mean distance r of its surface from c (area-weighted
+// over triangle centroids), the shells are [k, k + 1) 2.5 r / 24. A shell inside the largest
+// ball about c in the solid (its radius: the distance from c to the nearest triangle) is all
+// inside along every ray: its function is 1, whose expansion is sqrt(4 pi) Y_00, so degree 0
+// is sqrt(4 pi) and every other degree 0 in both frames. A shell beyond the farthest vertex is
+// all outside: every value 0. Returns the number of full shells (> 0 for a useful check).
+int check_crsp_shells(const std::vector<double>& d, const arges::part_geometry& p) {
+  using kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  constexpr int spheres = 24, degrees = 16;
+  REQUIRE(d.size() == std::size_t{2 * spheres * degrees});
+  const auto& x = p.positions;
+  double area = 0, mean = 0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& t : p.triangles) {
+    const double a = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+    area += a;
+    c += a * (x[t[0]] + x[t[1]] + x[t[2]]) / 3.0;
+  }
+  c /= area;
+  double inner = std::numeric_limits<double>::infinity(), outer = 0;
+  const kernel::Point_3 centre(c.x(), c.y(), c.z());
+  for (const auto& t : p.triangles) {
+    const double a = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+    mean += a * ((x[t[0]] + x[t[1]] + x[t[2]]) / 3.0 - c).norm();
+    const auto point = [&](arges::index_t v) {
+      return kernel::Point_3(x[v].x(), x[v].y(), x[v].z());
+    };
+    inner = std::min(inner, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                centre, kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2]))))));
+    for (arges::index_t v : t) outer = std::max(outer, (x[v] - c).norm());
+  }
+  mean /= area;
+  const double shell = 2.5 * mean / spheres;
+  int full = 0;
+  for (int k = 0; k < spheres; ++k) {
+    const bool inside = (k + 1) * shell < inner, outside = k * shell > outer;
+    full += inside;
+    if (!inside && !outside) continue;
+    CAPTURE(k);
+    for (int frame = 0; frame < 2; ++frame)
+      for (int l = 0; l < degrees; ++l) {
+        const double value = d[static_cast<std::size_t>((frame * spheres + k) * degrees + l)];
+        if (inside && l == 0)
+          CHECK(value == doctest::Approx(std::sqrt(4 * std::numbers::pi)).epsilon(1e-9));
+        else
+          CHECK(std::abs(value) < 1e-9);
+      }
+  }
+  return full;
+}
+
+// The share of a CRSP descriptor's L1 norm in the degrees above 0: small for a round solid,
+// large for an elongated one.
+double anisotropy(const std::vector<double>& d) {
+  double round = 0, rest = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) (i % 16 == 0 ? round : rest) += std::abs(d[i]);
+  return rest / (round + rest);
 }
 
 }  // namespace
@@ -389,7 +462,6 @@ TEST_CASE("crsp: a ball has the energy of degree 0 only") {
   const auto d = crsp_of(arges::test::icosphere(4), c);
   double degree0 = 0, rest = 0;
   for (std::size_t i = 0; i < d.size(); ++i) (i % 16 == 0 ? degree0 : rest) += d[i];
-  CHECK(degree0 > 0);
   CHECK(rest < 1e-2 * degree0);
   // The ball of radius 1 has mean distance ~1: shells of width 2.5 / 24, the first 9 full.
   for (std::size_t k = 0; k < 9; ++k)
@@ -432,14 +504,35 @@ TEST_CASE("crsp: invariant under rotation, scale and renumbering, and a ball is 
 TEST_CASE("crsp: an ARG of a segmented ellipsoid, and its serialisation") {
   const auto s = segmented_ellipsoid();
   const arges::attributes::crsp c;
-  const auto g = arges::build_arg(arges::make_topology(s.mesh), s.labels, c);
+  const auto t = arges::make_topology(s.mesh);
+  const auto g = arges::build_arg(t, s.labels, c);
   REQUIRE(g.node_count() == 3);
-  for (const auto& u : g.unary) {
-    CHECK(u.size() == c.descriptor_size());
-    CHECK(l1(u) > 0);
+  const auto geo = arges::make_part_geometry(t, s.labels);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CAPTURE(i);
+    CHECK(g.unary[i].size() == c.descriptor_size());
+    CHECK(check_crsp_shells(g.unary[i], geo.parts[i]) >= 1);
   }
   // The two end caps differ in size but, normalised for scale, less than either from the core.
   CHECK(l1(g.unary[1], g.unary[2]) < l1(g.unary[0], g.unary[1]));
+  // Cut symmetrically (|x| > 2), the caps are mirror images (the icosphere is symmetric under
+  // x -> -x to the last bit): the descriptor is invariant under reflections, equal to rounding.
+  const auto mirror = label_faces(s.mesh, [](Eigen::Vector3d p) {
+    return p.x() > 2 ? 1 : p.x() < -2 ? 2 : 0;
+  });
+  const auto m = arges::build_arg(t, mirror, c);
+  REQUIRE(m.node_count() == 3);
+  MESSAGE("crsp of mirrored caps: L1 apart " << l1(m.unary[1], m.unary[2]) << " of "
+                                             << l1(m.unary[1]));
+  CHECK(l1(m.unary[1], m.unary[2]) < 1e-9 * l1(m.unary[1]));
+  // The ARG of the moved mesh: every part's descriptor equal to rounding (caps included).
+  for (double scale : {1.0, 0.02, 30.0}) {
+    CAPTURE(scale);
+    const auto h =
+        arges::build_arg(arges::make_topology(arges::test::transformed(s.mesh, scale, 4)),
+                         s.labels, c);
+    for (std::size_t i = 0; i < 3; ++i) CHECK(l1(g.unary[i], h.unary[i]) < 1e-9 * l1(g.unary[i]));
+  }
   std::stringstream io;
   arges::write(io, g);
   std::remove_const_t<decltype(g)> h;
@@ -463,6 +556,28 @@ TEST_CASE("the ARG of a generated creature has one node per limb plus the core")
     }
     CHECK(sum == doctest::Approx(1.0).epsilon(1e-12));
     const auto h = arges::build_arg(t, c.labels, arges::attributes::crsp{});
-    CHECK(h.node_count() == g.node_count());
+    REQUIRE(h.node_count() == g.node_count());
+    // Each part's CRSP against its definition (full shells, empty shells).
+    for (std::size_t i = 0; i < h.node_count(); ++i) {
+      CAPTURE(i);
+      CHECK(check_crsp_shells(h.unary[i], geo.parts[i]) >= 2);
+    }
+    // The limbs are congruent (the same capsule on a round body, no jitter): their descriptors
+    // are close, and far from the round body's, which is nearly a ball (little energy above
+    // degree 0) where a limb is elongated.
+    const double body = anisotropy(h.unary[0]);
+    double limbs_apart = 0, body_apart = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < h.node_count(); ++i) {
+      CAPTURE(i);
+      CHECK(anisotropy(h.unary[i]) > 10 * body);
+      body_apart = std::min(body_apart, l1(h.unary[0], h.unary[i]));
+      for (std::size_t j = 1; j < i; ++j)
+        limbs_apart = std::max(limbs_apart, l1(h.unary[i], h.unary[j]));
+    }
+    MESSAGE(limbs, " limbs: anisotropy of the body ", body, ", of limb 1 ",
+            h.node_count() > 1 ? anisotropy(h.unary[1]) : 0.0, "; limbs at most ", limbs_apart,
+            " apart, the body at least ", body_apart, " from a limb");
+    if (limbs >= 2) CHECK(limbs_apart < 0.2 * body_apart);
+    CHECK(body < 0.05);
   }
 }

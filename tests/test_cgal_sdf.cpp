@@ -6,6 +6,7 @@
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/sdf_segmentation.hpp>
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <set>
 #include <string>
@@ -52,7 +53,10 @@ int patches(const topology& t, const std::vector<int>& labels, int label) {
 TEST_CASE("sdf: every face labelled, connected segments, numbered by decreasing area") {
   const topology& t = creature_topology();
   const sdf_segmenter sdf;
+  const auto before = std::chrono::steady_clock::now();
   const segmentation s = sdf(t);
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
   REQUIRE(s.labels.size() == t.face_count());
   const int k = static_cast<int>(s.parts.size());
   REQUIRE(k >= 1);
@@ -75,12 +79,20 @@ TEST_CASE("sdf: every face labelled, connected segments, numbered by decreasing 
     if (l > 0) CHECK(p.area_fraction <= s.parts[static_cast<std::size_t>(l - 1)].area_fraction);
   }
   CHECK(sum == doctest::Approx(1.0).epsilon(1e-9));
+  // The two stages, each timed from the end of the one before: both take time (CGAL casts
+  // rays, then a graph cut), and together no more than the call's wall time. A lap that did
+  // not restart its clock would count the SDF twice and exceed it.
   std::vector<std::string> stages;
+  double staged_ms = 0;
   for (const auto& [stage, ms] : s.timings_ms) {
     stages.push_back(stage);
-    CHECK(ms >= 0);
+    CHECK(ms > 0);
+    staged_ms += ms;
   }
   CHECK(stages == std::vector<std::string>{"sdf", "segmentation"});
+  MESSAGE("stages ", staged_ms, " ms of a call of ", wall_ms, " ms");
+  CHECK(staged_ms <= wall_ms);
+  CHECK(staged_ms > 0.5 * wall_ms);  // the stages are what the call spends its time on
   CHECK(s.pf.empty());
   CHECK(s.refined.empty());
 }

@@ -263,8 +263,24 @@ TEST_CASE("a sphere and an ellipsoid give a core only") {
 TEST_CASE("every face is labelled and parts add up") {
   const creature c = make_creature(pose(4, 0.5, 2));
   const topology t = make_topology(c.mesh);
+  const auto before = std::chrono::steady_clock::now();
   const segmentation s = segment(t);
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
   REQUIRE(s.labels.size() == t.face_count());
+  // The stages in order, each timed from the end of the one before: together no more than the
+  // call's wall time (a lap that kept its start would count the earlier stages again), and
+  // most of it.
+  std::vector<std::string> stages;
+  double staged_ms = 0;
+  for (const auto& [stage, ms] : s.timings_ms) {
+    stages.push_back(stage);
+    staged_ms += ms;
+  }
+  CHECK(stages == std::vector<std::string>{"protrusion", "salient", "core", "boundary", "refine",
+                                           "labels"});
+  CHECK(staged_ms <= wall_ms);
+  CHECK(staged_ms > 0.5 * wall_ms);
   double area = 0;
   std::size_t faces = 0;
   for (const auto& p : s.parts) {
