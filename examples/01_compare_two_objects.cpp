@@ -31,14 +31,13 @@ int main(int argc, char** argv) {
   // MPEG-7 attributes, L2 norm (the paper's EMD-MPEG7).
   const arges::attributes::mpeg7 mpeg7;
   const auto ga = arges::build_arg(a, sa.labels, mpeg7), gb = arges::build_arg(b, sb.labels, mpeg7);
-  const auto del = mpeg7.delete_unary();
-  const arges::arg_ground_distance<> d_mpeg7{.delete_unary = {del.begin(), del.end()}};
+  const auto d_mpeg7 = arges::policy_ground_distance(mpeg7);  // u_delete and L2 from the policy
   std::printf("EMD-MPEG7: %.4f\n", arges::arg_distance(ga, gb, d_mpeg7).distance);
 
   // Swap one policy: CRSP spherical-harmonic attributes, L1 norm (the paper's EMD-PPPT).
   const arges::attributes::crsp crsp;
   const auto ca = arges::build_arg(a, sa.labels, crsp), cb = arges::build_arg(b, sb.labels, crsp);
-  const arges::arg_ground_distance<arges::amplify::power, arges::norm::l1> d_crsp{};
+  const auto d_crsp = arges::policy_ground_distance(crsp);  // power amplifiers, L1
   std::printf("EMD-CRSP:  %.4f\n", arges::arg_distance(ca, cb, d_crsp).distance);
   return arges::arg_distance(ga, ga, d_mpeg7).distance == 0 ? 0 : 1;  // an object matches itself
 }

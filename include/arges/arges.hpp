@@ -5,6 +5,7 @@
 
 #include "arges/emd/arg_ground_distance.hpp"
 #include "arges/emd/emd.hpp"
+#include "arges/emd/policy_ground_distance.hpp"
 #include "arges/error.hpp"
 #include "arges/geodesic/dijkstra.hpp"
 #include "arges/geodesic/iso_contour.hpp"

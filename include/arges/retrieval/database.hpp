@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "arges/emd/arg_ground_distance.hpp"
+#include "arges/emd/policy_ground_distance.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/build_arg.hpp"
 #include "arges/mesh/topology.hpp"
@@ -60,35 +61,6 @@
 #include "arges/segmentation/segmenter.hpp"
 
 namespace arges {
-
-namespace detail {
-
-template <class P>
-struct policy_norm {
-  // Section 3.2: L1 for the spherical-harmonic (CRSP) attributes, L2 for MPEG-7.
-  using type = std::conditional_t<P::name == std::string_view("crsp"), norm::l1, norm::l2>;
-};
-template <class P>
-  requires requires { typename P::norm_type; }
-struct policy_norm<P> {
-  using type = typename P::norm_type;
-};
-
-}  // namespace detail
-
-/// The norm the ground distance uses on the attributes of policy P.
-template <class P>
-using policy_norm_t = typename detail::policy_norm<P>::type;
-
-/// The ground distance of eqs. 4-5 for the attributes of `policy`, amplified by `Amplifier`.
-template <class Amplifier = amplify::power, attribute_policy P>
-arg_ground_distance<Amplifier, policy_norm_t<P>> policy_ground_distance(const P& policy) {
-  arg_ground_distance<Amplifier, policy_norm_t<P>> d;
-  const auto u = policy.delete_unary();
-  const auto values = detail::attribute_values(u);
-  d.delete_unary.assign(values.begin(), values.end());
-  return d;
-}
 
 /// The ARG of a mesh as the database builds it: segmented by `segmenter`, then `build_arg`.
 template <segmentation_policy S, attribute_policy P>
