@@ -7,7 +7,7 @@
 struct ARGES_KERNELS {
   // The first `lanes` lanes of v through `map` to out[0..lanes), in a loop of its own over the
   // lanes, which the compiler vectorises at the set's width when `map` allows (the amplifiers).
-  // v by reference: a vector passed or returned by value warns of the ABI even here.
+  // v by reference, which costs nothing once inlined.
   template <class L, class Map>
   static void store_mapped(double* out, const typename L::vec& v, std::size_t lanes,
                            const Map& map) {
