@@ -1,10 +1,12 @@
-// Tests of the segmentation (paper, section 3.1) on generated creatures with known parts.
+// Tests of the segmentation (paper, section 3.1, and the merge tree of merge_tree.hpp) on
+// generated creatures with known parts.
 #include <doctest/doctest.h>
 #include <tbb/global_control.h>
 
 #include <arges/arges.hpp>
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/repair.hpp>
+#include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <algorithm>
 #include <cmath>
@@ -177,4 +179,121 @@ TEST_CASE("repaired defects segment as the clean mesh does") {
     if (a.size() == b.size())
       for (std::size_t i = 0; i < a.size(); ++i) CHECK(std::abs(a[i] - b[i]) < 0.01);
   }
+}
+
+// The merge-tree segmentation (segmentation/merge_tree.hpp): one part per limb, cut at the body.
+
+namespace {
+
+// A quadruped: a long body, four legs below it, a thick head in front and a thin tail behind.
+creature_options quadruped(unsigned seed) {
+  creature_options o;
+  o.body_axes = {1.8, 0.8, 0.8};
+  o.vertices = 4000;
+  o.jitter = 0.05;
+  o.seed = seed;
+  for (double x : {1.0, -1.0})
+    for (double y : {0.5, -0.5})
+      o.placed.push_back({.direction = {0.45 * x, y, -1.0}, .length = 1.4, .radius = 0.22});
+  o.placed.push_back({.direction = {1.0, 0.0, 0.45}, .length = 0.8, .radius = 0.4});  // head
+  o.placed.push_back({.direction = {-1.0, 0.0, 0.3}, .length = 1.3, .radius = 0.1});  // tail
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("merge tree: a quadruped's legs, head and tail, each one part cut at the body") {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const creature c = make_creature(quadruped(seed));
+    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
+    CAPTURE(seed);
+    CHECK(s.protrusion_count() == 6);
+    CHECK(agreement(s.labels, c.labels) >= 0.9);
+  }
+}
+
+TEST_CASE("merge tree: short thick limbs are found") {
+  for (int limbs : {4, 5, 6}) {
+    creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));
+    o.limb_length = 0.55;
+    o.limb_radius = 0.42;
+    o.blend = 0.15;
+    const creature c = make_creature(o);
+    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
+    CAPTURE(limbs);
+    CHECK(s.protrusion_count() == static_cast<std::size_t>(limbs));
+    CHECK(agreement(s.labels, c.labels) >= 0.9);
+  }
+}
+
+TEST_CASE("merge tree: a limb with a knee is one part, not two") {
+  for (double bend : {0.8, 1.2}) {
+    creature_options o = pose(3, bend, 4);
+    o.limb_length = 2.2;
+    const creature c = make_creature(o);
+    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
+    CAPTURE(bend);
+    CHECK(s.protrusion_count() == 3);
+    CHECK(agreement(s.labels, c.labels) >= 0.95);
+  }
+}
+
+TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
+  for (int limbs = 2; limbs <= 8; ++limbs)
+    for (double bend : {0.0, 0.6}) {
+      const creature c = make_creature(pose(limbs, bend, static_cast<unsigned>(limbs)));
+      const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
+      CAPTURE(limbs);
+      CAPTURE(bend);
+      CHECK(s.protrusion_count() == static_cast<std::size_t>(limbs));
+      CHECK(agreement(s.labels, c.labels) >= 0.95);
+    }
+}
+
+TEST_CASE("merge tree: a sphere and an ellipsoid give a core only") {
+  eigen_mesh ellipsoid = test::icosphere(4);
+  ellipsoid.V.col(0) *= 2.0;
+  ellipsoid.V.col(2) *= 0.7;
+  for (const eigen_mesh& m : {test::icosphere(4), ellipsoid}) {
+    const segmentation s = merge_tree_segmenter{}(make_topology(m));
+    CHECK(s.protrusion_count() == 0);
+    for (int l : s.labels) CHECK(l == 0);
+  }
+}
+
+TEST_CASE("merge tree: branches of a function with known maxima") {
+  // Height on a creature with limbs up and down: the global maximum's branch never dies, the
+  // others die at saddles lower than their maxima, and persistence sorts nothing away.
+  const creature c = make_creature(pose(4, 0.0, 1));
+  const topology t = make_topology(c.mesh);
+  std::vector<double> f(t.vertex_count());
+  for (std::size_t v = 0; v < f.size(); ++v) f[v] = -t.positions[v].norm();  // max at the centre
+  const auto b = superlevel_branches(t, f);
+  REQUIRE(!b.empty());
+  CHECK(b[0].into == -1);
+  CHECK(b[0].saddle == -1);
+  for (std::size_t i = 1; i < b.size(); ++i) {
+    CHECK(b[i].into >= 0);
+    CHECK(f[b[i].saddle] <= f[b[i].maximum]);
+    CHECK(b[i].persistence >= 0);
+  }
+}
+
+TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
+  merge_tree_segmenter a;
+  a.opt.persistence = 0.07;
+  a.opt.cut = limb_cut::saddle;
+  a.opt.refine = false;
+  a.opt.katz_tal.band_high = 1.2;
+  const std::string text = a.parameters();
+  const merge_tree_segmenter b = merge_tree_segmenter::from_parameters(text);
+  CHECK(b.parameters() == text);
+  CHECK(b.opt.cut == limb_cut::saddle);
+  CHECK(!b.opt.refine);
+  CHECK(b.opt.katz_tal.band_high == 1.2);
+  CHECK(merge_tree_segmenter::from_parameters("").parameters() ==
+        merge_tree_segmenter{}.parameters());
+  CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
+  CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
+                  arges::invalid_argument);
 }

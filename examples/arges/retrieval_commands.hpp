@@ -105,6 +105,7 @@ inline std::string method_name(const database_header& h) {
   std::string a = h.policy_name;
   for (char& c : a) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (h.segmentation_name == whole_object::name) return a + " global";
+  if (h.segmentation_name == merge_tree_segmenter::name) return "EMD-" + a + "/MT";
   if (h.segmentation_name == sdf_segmenter::name)
     return "EMD-" + a + "/SDF" +
            (sdf_segmenter::from_parameters(h.segmentation_parameters).opt.min_area_fraction > 0
@@ -251,13 +252,13 @@ inline topology read_input(const std::filesystem::path& path, bool strict) {
 }  // namespace detail
 
 inline constexpr const char* index_usage =
-    "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole] "
+    "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|merge_tree|sdf|whole] "
     "[segmentation options] [--threads N] [--shard I/N] [--save-every N] [--strict]";
 
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole]\n"
+      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|merge_tree|sdf|whole]\n"
       "                   [segmentation options] [--threads N] [--shard I/N]\n"
       "                   [--save-every N] [--strict]\n"
       "\n"
@@ -269,6 +270,7 @@ inline int run_index(int argc, char** argv) {
       "                    computed (a stopped run started again continues)\n"
       "  --attributes A    mpeg7 (default) or crsp; an existing DB keeps its own\n"
       "  --method M        the parts: paper (default: core and protrusions, section 3.1),\n"
+      "                    merge_tree (one part per persistent maximum of pf),\n"
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
       "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
       "                    baseline with --attributes crsp); an existing DB keeps its own\n"
@@ -323,7 +325,7 @@ inline int run_index(int argc, char** argv) {
     h.policy_name = attributes.value_or("mpeg7");
     h.policy_parameters = detail::with_policy_type(
         h.policy_name, []<class P>(std::type_identity<P>) { return P{}.parameters(); });
-    h.segmentation_name = method.value_or("paper");
+    h.segmentation_name = method.value_or(std::string(cli::default_method));
     h.segmentation_parameters = detail::parameters_named(h.segmentation_name, offered);
     if (exists) {
       h = read_database_header(db_file);

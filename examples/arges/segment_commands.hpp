@@ -46,7 +46,7 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
 
 inline constexpr const char* segment_usage =
     "arges segment MESH [--ply OUT.ply] [--svg OUT.svg] [--seg OUT.seg] [--strict] [--json] "
-    "[--method paper|sdf|whole] [segmentation options]";
+    "[--method paper|merge_tree|sdf|whole] [segmentation options]";
 
 inline constexpr const char* segment_help = R"(
 
@@ -83,8 +83,8 @@ inline int run_segment(int argc, char** argv) {
     const offered_segmentations offered = segmentations_from(args);
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
-    const auto pipeline = segmentation_named(method.value_or("paper"), offered);
-    refuse_foreign_options({method.value_or("paper")}, method.has_value(), typed);
+    const auto pipeline = segmentation_named(method.value_or(std::string(default_method)), offered);
+    refuse_foreign_options({method.value_or(std::string(default_method))}, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
     const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
@@ -146,7 +146,7 @@ inline int run_segment(int argc, char** argv) {
 
 inline constexpr const char* seg_eval_usage =
     "arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json] "
-    "[--threads N] [--limit N] [--strict] [segmentation options]";
+    "[--threads N] [--limit N] [--half odd|even] [--strict] [segmentation options]";
 
 inline constexpr const char* seg_eval_help = R"(
 
@@ -159,7 +159,8 @@ Hamming distance (HD) with its missing (Rm) and false-alarm (Rf) rates, global a
 consistency errors (GCE, LCE), and Cut Discrepancy (CD, in units of the mesh's average
 radius). Lower is better. Averaged over a mesh's humans, then per class, then over all meshes.
 Prints per class one row per method (--method paper,sdf runs both on the same meshes), with
-the time per mesh of each.
+the time per mesh of each, then per class and method the distribution of protrusion counts
+("count: meshes"; in --json, "protrusions": {"count": meshes}).
 
   --labels LDIR  score LDIR/N.seg instead of segmenting (a row named labels; --method and the
                  segmentation options are refused with it)
@@ -168,6 +169,8 @@ the time per mesh of each.
   --threads N    meshes segmented in parallel (default: all cores); results do not depend on it
   --limit N      only the first N meshes of each class (a quick look)
   --classes LIST only the meshes of these classes (comma-separated), e.g. the articulated ones
+  --half H       only the meshes whose file number is odd or even (H): one half of every PSB
+                 class, for two-fold cross-validation of the segmentation options
   --strict       skip invalid meshes instead of repairing them (see arges segment --help)
 
 Segmentation options (below) of none of the --method list's methods are refused (exit status 2).
@@ -185,7 +188,7 @@ inline int run_seg_eval(int argc, char** argv) {
     const offered_segmentations offered = segmentations_from(args);
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
-    const std::vector<std::string> methods = comma_list("--method", method.value_or("paper"));
+    const std::vector<std::string> methods = comma_list("--method", method.value_or(std::string(default_method)));
     const auto labels_dir = args.option("--labels");
     // With --labels no method runs: --method and the segmentation options would be ignored.
     if (labels_dir && (method || !typed.empty()))
@@ -197,6 +200,9 @@ inline int run_seg_eval(int argc, char** argv) {
     const bool strict = args.flag("--strict");
     const auto threads = args.option("--threads");
     const auto limit = args.option("--limit");
+    const auto half = args.option("--half");
+    if (half && *half != "odd" && *half != "even")
+      throw usage_error("--half is odd or even, not " + *half);
     const auto thread_count = threads ? number<std::size_t>("--threads", *threads, 1) : 0;
     const auto per_class_limit = limit ? number<int>("--limit", *limit, 1) : 0;
     std::vector<std::string> classes;
@@ -216,6 +222,13 @@ inline int run_seg_eval(int argc, char** argv) {
       if (!classes.empty() && std::find(classes.begin(), classes.end(), m.label) == classes.end())
         continue;
       if (limit && per_class[m.label] >= per_class_limit) continue;
+      if (half) {
+        // The number in the file's name (PSB: off/N.off); a name without one is in neither.
+        const std::string stem = m.path.stem().string();
+        const auto digit = stem.find_last_of("0123456789");
+        if (digit == std::string::npos) continue;
+        if (((stem[digit] - '0') % 2 == 1) != (*half == "odd")) continue;
+      }
       ++per_class[m.label];
       items.push_back({m.path, m.path.stem().string(), m.label});
     }
@@ -231,6 +244,7 @@ inline int run_seg_eval(int argc, char** argv) {
       std::string name;
       std::map<std::string, segmentation_scores> classes;
       std::map<std::string, std::pair<std::size_t, double>> class_time;  // meshes, seconds
+      std::map<std::string, std::map<std::size_t, std::size_t>> counts;   // protrusions: meshes
       segmentation_scores all;
       std::size_t meshes = 0, failed = 0;
       double seconds = 0;
@@ -243,6 +257,7 @@ inline int run_seg_eval(int argc, char** argv) {
       std::vector<std::optional<segmentation_scores>> scores(items.size());
       std::vector<std::string> errors(items.size());
       std::vector<double> seconds(items.size());
+      std::vector<std::size_t> protrusions(items.size(), 0);
       progress_bar bar("seg-eval " + name);
       std::atomic<std::size_t> done = 0;
       tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
@@ -255,6 +270,8 @@ inline int run_seg_eval(int argc, char** argv) {
             labels = read_seg(fs::path(*labels_dir) / (items[i].name + ".seg"), t.face_count());
           else
             labels = pipeline(t).labels;
+          protrusions[i] = labels.empty() ? 0 : static_cast<std::size_t>(
+                                                    *std::max_element(labels.begin(), labels.end()));
           seconds[i] =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           std::vector<std::vector<int>> humans;
@@ -281,6 +298,7 @@ inline int run_seg_eval(int argc, char** argv) {
           continue;
         }
         by_class[items[i].cls].push_back(*scores[i]);
+        ++r.counts[items[i].cls][protrusions[i]];
         meshes.push_back(*scores[i]);
         auto& [n, sec] = r.class_time[items[i].cls];
         ++n;
@@ -304,7 +322,8 @@ inline int run_seg_eval(int argc, char** argv) {
     std::size_t skipped = 0;
     for (const auto& r : results) skipped += r.failed;
     if (json) {
-      const auto obj = [&](const segmentation_scores& s, std::size_t n, double seconds) {
+      const auto obj = [&](const segmentation_scores& s, std::size_t n, double seconds,
+                           const std::map<std::size_t, std::size_t>* counts = nullptr) {
         std::ostringstream o;
         o << "{\"RI\": " << s.rand_index << ", \"HD\": " << s.hamming
           << ", \"Rm\": " << s.hamming_rm << ", \"Rf\": " << s.hamming_rf
@@ -313,7 +332,17 @@ inline int run_seg_eval(int argc, char** argv) {
           o << *s.cut_discrepancy;
         else
           o << "null";
-        o << ", \"meshes\": " << n << ", \"seconds_per_mesh\": " << per_mesh(n, seconds) << "}";
+        o << ", \"meshes\": " << n << ", \"seconds_per_mesh\": " << per_mesh(n, seconds);
+        if (counts) {
+          o << ", \"protrusions\": {";
+          bool first = true;
+          for (const auto& [k, meshes] : *counts) {
+            o << (first ? "" : ", ") << '"' << k << "\": " << meshes;
+            first = false;
+          }
+          o << "}";
+        }
+        o << "}";
         return o.str();
       };
       if (results.size() > 1) std::cout << "{\"methods\": {";
@@ -324,7 +353,8 @@ inline int run_seg_eval(int argc, char** argv) {
         bool first = true;
         for (const auto& [cls, s] : r.classes) {
           const auto& [n, sec] = r.class_time.at(cls);
-          std::cout << (first ? "" : ", ") << json_string(cls) << ": " << obj(s, n, sec);
+          std::cout << (first ? "" : ", ") << json_string(cls) << ": "
+                    << obj(s, n, sec, &r.counts.at(cls));
           first = false;
         }
         std::cout << "}, \"meshes\": " << r.meshes << ", \"skipped\": " << r.failed
@@ -354,7 +384,16 @@ inline int run_seg_eval(int argc, char** argv) {
       if (results.size() > 1) std::printf("\n");
     }
     for (const auto& r : results)
-      row(classes.empty() ? "all" : "selected", r.name, r.all, r.meshes, r.seconds);
+      row(classes.empty() && !half ? "all" : "selected", r.name, r.all, r.meshes, r.seconds);
+    std::printf("\n%-12s %-8s  protrusions: meshes\n", "class", "method");
+    for (const auto& cls : names)
+      for (const auto& r : results)
+        if (r.counts.contains(cls)) {
+          std::string dist;
+          for (const auto& [k, meshes] : r.counts.at(cls))
+            dist += (dist.empty() ? "" : ", ") + std::to_string(k) + ": " + std::to_string(meshes);
+          std::printf("%-12s %-8s  %s\n", cls.c_str(), r.name.c_str(), dist.c_str());
+        }
     for (const auto& r : results)
       std::printf("%s: %zu meshes scored, %zu skipped; s/mesh is the wall time of %s, %s at a "
                   "time\n",

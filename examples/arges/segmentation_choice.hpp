@@ -4,6 +4,7 @@
 #pragma once
 
 #include <arges/cgal/sdf_segmentation.hpp>
+#include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <arges/segmentation/whole_object.hpp>
 #include <algorithm>
@@ -24,15 +25,21 @@
 namespace arges::cli {
 
 /// Every segmentation policy the tool offers, one of each.
-using offered_segmentations = std::tuple<segmenter<>, sdf_segmenter, whole_object>;
+using offered_segmentations =
+    std::tuple<segmenter<>, merge_tree_segmenter, sdf_segmenter, whole_object>;
 
-/// Calls f(std::type_identity<S>{}) for the offered policy S named `name` (paper, sdf, whole).
+/// The method the commands run without --method.
+inline constexpr std::string_view default_method = segmenter<>::name;
+
+/// Calls f(std::type_identity<S>{}) for the offered policy S named `name` (paper, merge_tree,
+/// sdf, whole).
 template <class F>
 decltype(auto) with_segmentation_type(std::string_view name, F&& f) {
   if (name == segmenter<>::name) return f(std::type_identity<segmenter<>>{});
+  if (name == merge_tree_segmenter::name) return f(std::type_identity<merge_tree_segmenter>{});
   if (name == sdf_segmenter::name) return f(std::type_identity<sdf_segmenter>{});
   if (name == whole_object::name) return f(std::type_identity<whole_object>{});
-  throw usage_error("the segmentation is paper, sdf or whole, not \"" + std::string(name) + "\"");
+  throw usage_error("the segmentation is paper, merge_tree, sdf or whole, not \"" + std::string(name) + "\"");
 }
 
 /// Calls f with the policy named `name`, rebuilt from the `parameters` a database recorded.
@@ -68,10 +75,18 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --no-extend-below      a jump at the sweep's first step is taken as it is (the paper's
                          literal procedure) instead of looking below the interval
   --length-weighted      min-cut capacities weighted by edge length
-  --method paper|sdf|whole   the paper's segmentation (default), CGAL's shape diameter
-                         function segmentation (sdf_values, segmentation_from_sdf_values), or
-                         one part, the whole object; seg-eval takes a list (--method paper,sdf)
-                         and scores each in the same run
+  --method paper|merge_tree|sdf|whole   the paper's segmentation (default), one part per
+                         persistent maximum of pf (segmentation/merge_tree.hpp), CGAL's shape
+                         diameter function segmentation (sdf_values,
+                         segmentation_from_sdf_values), or one part, the whole object; seg-eval
+                         takes a list (--method paper,sdf) and scores each in the same run
+  --persistence X        merge_tree: a limb's least persistence, share of pf's range (0.1)
+  --cut saddle|jump      merge_tree: cut a limb at its saddle, or where its section shrinks
+                         most along the sweep from the saddle to the tip (default jump)
+  --cut-steps N, --cut-window W, --cut-search X, --cut-ratio R   merge_tree: the jump's sweep
+                         levels (16), steps compared (2), lower share searched (0.6) and least
+                         perimeter ratio (1.5)
+  --no-refine            merge_tree: no Katz-Tal minimum cut, the part ends at the contour
   --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
@@ -115,6 +130,17 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   if (flag("--no-extend-below")) seg.boundary.opt.extend_below = false;
   if (flag("--keep-without-jump")) seg.boundary.opt.keep_without_jump = true;
   if (flag("--length-weighted")) seg.refine.opt.length_weighted = true;
+
+  method = merge_tree_segmenter::name;
+  auto& mt = std::get<merge_tree_segmenter>(base);
+  set("--persistence", mt.opt.persistence);
+  if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
+    throw usage_error("--cut is saddle or jump, not " + *c);
+  set("--cut-steps", mt.opt.steps);
+  set("--cut-window", mt.opt.window);
+  set("--cut-search", mt.opt.search_fraction);
+  set("--cut-ratio", mt.opt.min_ratio);
+  if (flag("--no-refine")) mt.opt.refine = false;
 
   method = sdf_segmenter::name;
   set("--clusters", sdf.opt.clusters);

@@ -34,6 +34,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -43,6 +44,16 @@
 #include "arges/mesh/eigen_mesh.hpp"
 
 namespace arges {
+
+/// One limb placed by hand (`creature_options::placed`): its direction from the centre of the
+/// body, its length from the body surface to the tip and its radius; a radius or length of 0
+/// takes the creature's `limb_radius` or `limb_length`, a bend of NaN its `bend`.
+struct creature_limb {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  double length = 0;
+  double radius = 0;
+  double bend = std::numeric_limits<double>::quiet_NaN();
+};
 
 /// Parameters of a creature. Lengths are in the units of `body_radius`.
 struct creature_options {
@@ -57,6 +68,9 @@ struct creature_options {
                                                       // length and direction (0.2 = 20%)
   int vertices = 4000;                                // approximate vertex count wanted
   unsigned seed = 1;                                  // drives `jitter` only
+  /// Limbs placed by hand (a quadruped's legs, head and tail): when not empty, these replace
+  /// the `limbs` evenly spread ones (`limbs` is then ignored); `jitter` applies to them too.
+  std::vector<creature_limb> placed;
 };
 
 /// A generated creature: a closed, oriented (outward), connected 2-manifold `mesh`; `labels[f]`
@@ -74,7 +88,7 @@ namespace detail {
 struct creature_field {
   Eigen::Vector3d axes;                          // body semi-axes
   std::vector<std::array<Eigen::Vector3d, 3>> limbs;  // start, knee, tip (capsule axes)
-  double radius = 0;
+  std::vector<double> radii;                     // capsule radius of each limb
   double blend = 0;
 
   // Approximate distance to the ellipsoid (exact for a sphere), Quilez's bound k0 (k0-1) / k1.
@@ -94,7 +108,7 @@ struct creature_field {
   // straight limb is exactly a capsule.
   double limb(const Eigen::Vector3d& p, std::size_t i) const {
     const auto& l = limbs[i];
-    return std::min(segment(p, l[0], l[1]), segment(p, l[1], l[2])) - radius;
+    return std::min(segment(p, l[0], l[1]), segment(p, l[1], l[2])) - radii[i];
   }
   // Polynomial smooth minimum (Quilez): equal to min(a, b) when |a - b| >= blend.
   double smooth_min(double a, double b) const {
@@ -182,21 +196,23 @@ inline double symmetric_unit(std::mt19937& g) {
 /// which still gives a valid closed mesh, but of higher genus and with limb patches that meet.
 /// Cost: about 1 s per 7k vertices on one core (CGAL's Delaunay refinement).
 inline creature make_creature(const creature_options& opt) {
-  if (opt.limbs < 0 || opt.limbs > 8)
+  if (opt.placed.empty() && (opt.limbs < 0 || opt.limbs > 8))
     throw invalid_argument("make_creature: limbs = " + std::to_string(opt.limbs) +
                            ", expected 0..8");
   if (!(opt.body_radius > 0) || !(opt.limb_length > 0) || !(opt.limb_radius > 0) ||
       !(opt.body_axes.minCoeff() > 0) || !(opt.blend >= 0) || !(opt.jitter >= 0) ||
-      opt.vertices < 100)
+      opt.vertices < 100 ||
+      std::any_of(opt.placed.begin(), opt.placed.end(), [](const creature_limb& l) {
+        return !(l.length >= 0) || !(l.radius >= 0) || !(l.direction.norm() > 0);
+      }))
     throw invalid_argument(
         "make_creature: sizes must be positive, blend and jitter non-negative, vertices >= 100");
 
   detail::creature_field field;
   field.axes = opt.body_radius * opt.body_axes;
-  field.radius = opt.limb_radius;
   field.blend = opt.blend;
   const double pi = std::numbers::pi;
-  const int k = opt.limbs;
+  const int k = opt.placed.empty() ? opt.limbs : static_cast<int>(opt.placed.size());
   std::mt19937 rng(opt.seed);
   double reach = field.axes.maxCoeff();
   double limb_area = 0;
@@ -206,7 +222,15 @@ inline creature make_creature(const creature_options& opt) {
     const double phi = i * pi * (3.0 - std::sqrt(5.0));
     Eigen::Vector3d d(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi),
                       z);
-    const double length = opt.limb_length * (1 + opt.jitter * detail::symmetric_unit(rng));
+    double base_length = opt.limb_length, radius = opt.limb_radius, bend = opt.bend;
+    if (!opt.placed.empty()) {
+      const creature_limb& l = opt.placed[static_cast<std::size_t>(i)];
+      d = l.direction.normalized();
+      if (l.length > 0) base_length = l.length;
+      if (l.radius > 0) radius = l.radius;
+      if (!std::isnan(l.bend)) bend = l.bend;
+    }
+    const double length = base_length * (1 + opt.jitter * detail::symmetric_unit(rng));
     const double tilt = opt.jitter * detail::symmetric_unit(rng);
     d = (d + tilt * detail::orthogonal(d)).normalized();
     // Where the ray along d leaves the ellipsoid.
@@ -214,11 +238,12 @@ inline creature make_creature(const creature_options& opt) {
     const Eigen::Vector3d start = 0.5 * exit * d;
     const Eigen::Vector3d knee = (exit + 0.5 * length) * d;
     const Eigen::Vector3d shin =
-        Eigen::AngleAxisd(opt.bend, detail::orthogonal(d)) * d;
+        Eigen::AngleAxisd(bend, detail::orthogonal(d)) * d;
     const Eigen::Vector3d tip = knee + 0.5 * length * shin;
     field.limbs.push_back({start, knee, tip});
-    reach = std::max(reach, tip.norm() + opt.limb_radius);
-    limb_area += 2 * pi * opt.limb_radius * length + 2 * pi * opt.limb_radius * opt.limb_radius;
+    field.radii.push_back(radius);
+    reach = std::max(reach, tip.norm() + radius);
+    limb_area += 2 * pi * radius * length + 2 * pi * radius * radius;
   }
   reach += opt.blend;
 
@@ -301,8 +326,10 @@ inline creature make_creature(const creature_options& opt) {
                                       c.mesh.V.row(c.mesh.F(f, 2))) / 3.0;
     c.labels[static_cast<std::size_t>(f)] = field.part(centroid);
   }
-  for (const auto& l : field.limbs)
-    c.tips.push_back(l[2] + opt.limb_radius * (l[2] - l[1]).normalized());
+  for (std::size_t i = 0; i < field.limbs.size(); ++i) {
+    const auto& l = field.limbs[i];
+    c.tips.push_back(l[2] + field.radii[i] * (l[2] - l[1]).normalized());
+  }
   return c;
 }
 

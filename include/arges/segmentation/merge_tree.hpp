@@ -1,0 +1,353 @@
+// arges/segmentation/merge_tree.hpp: a segmentation into a core and one part per limb from
+// the merge tree (persistence) of the protrusion function's superlevel sets.
+//
+//   arges::merge_tree_segmenter seg;          // "merge_tree" in database files
+//   arges::segmentation s = seg(topo);
+//
+// pf (protrusion.hpp, eq. 1) is high at the tips of the limbs and low in the body. Sweep a
+// level c down from max pf: the superlevel set {pf > c} is born at the tips, one component
+// per maximum, and its components grow down the limbs until two of them meet at a saddle on
+// the body. By the elder rule the component of the lower maximum dies there; its persistence
+// is pf(maximum) - pf(saddle), the length of its limb in pf. A maximum whose persistence is at
+// least `persistence` times the range of pf is a limb: bumps, fingers of a human hand and a
+// mesh's noise have little persistence, heads, tails, legs and short thick limbs have much,
+// and a knee or an ankle, where pf has no maximum, never splits a limb.
+//
+// A limb's region is its component just above its first meeting with another limb (its
+// death, or the first death of a limb into it): there it is still apart from every other
+// limb, so the regions of different limbs are disjoint. That level lies on the body (the
+// saddle between two limbs), so the region may hold a piece of the body. The cut (`cut`):
+//   - `saddle`: the region as it is, the contour at the saddle level.
+//   - `jump`: the level in the region's sweep where the cross-section shrinks most: the
+//     perimeter of {pf = c} in the region at `steps` levels from the saddle up to the tip;
+//     over the lower `search_fraction` of them, the level k whose perimeter is the most times
+//     smaller than that `window` steps below (the body side). The contour at k is the first
+//     one on the limb (the paper's "boundary before the jump", 3.1.3). Without a ratio of at
+//     least `min_ratio` (a short thick limb, whose section never shrinks) the saddle is kept.
+// The contour at the chosen level is then refined by the Katz-Tal minimum cut of the paper
+// (refine.hpp, 3.1.4) when `refine` is set, else the part is the faces with two vertices in
+// the region above the level. Labels follow the paper's pipeline (segmenter.hpp,
+// `assign_labels`); limbs are numbered by decreasing pf of their maximum.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <numeric>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arges/geodesic/iso_contour.hpp"
+#include "arges/mesh/topology.hpp"
+#include "arges/parameters.hpp"
+#include "arges/segmentation/boundary.hpp"
+#include "arges/segmentation/protrusion.hpp"
+#include "arges/segmentation/refine.hpp"
+#include "arges/segmentation/segmenter.hpp"
+
+namespace arges {
+
+/// One maximum of a vertex function in the merge tree of its superlevel sets.
+struct merge_tree_branch {
+  index_t maximum = -1;    // the vertex where the component is born
+  index_t saddle = -1;     // the vertex where it meets an older component (-1: never)
+  int into = -1;           // the branch it merges into (-1: the global maximum)
+  double persistence = 0;  // f(maximum) - f(saddle); the global maximum: f(max) - f(min)
+};
+
+/// The branches of the superlevel merge tree of `f` over the vertex graph, ordered by
+/// decreasing f of their maximum (ties to the smaller vertex, as everywhere in the pipeline).
+/// `rank`, if given, receives each vertex's position in that descending order.
+inline std::vector<merge_tree_branch> superlevel_branches(const topology& t,
+                                                          std::span<const double> f,
+                                                          std::vector<index_t>* rank = nullptr) {
+  const auto n = static_cast<index_t>(t.vertex_count());
+  std::vector<index_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](index_t a, index_t b) { return f[a] > f[b] || (f[a] == f[b] && a < b); });
+  std::vector<index_t> parent(n, -1);  // union-find over processed vertices; -1: not yet
+  std::vector<int> branch_of(n, -1);   // the branch owning each root
+  const auto root = [&](index_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<merge_tree_branch> out;
+  std::vector<index_t> roots;
+  for (index_t v : order) {
+    roots.clear();
+    for (index_t s = t.vertex_offsets[v]; s < t.vertex_offsets[v + 1]; ++s) {
+      const index_t w = t.neighbors[s];
+      if (parent[w] < 0) continue;
+      const index_t r = root(w);
+      if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+    }
+    parent[v] = v;
+    if (roots.empty()) {
+      branch_of[v] = static_cast<int>(out.size());
+      out.push_back({.maximum = v});
+      continue;
+    }
+    // The oldest component (highest maximum: the smallest branch number) survives.
+    index_t keep = roots[0];
+    for (index_t r : roots)
+      if (branch_of[r] < branch_of[keep]) keep = r;
+    for (index_t r : roots)
+      if (r != keep) {
+        auto& b = out[branch_of[r]];
+        b.saddle = v;
+        b.into = branch_of[keep];
+        b.persistence = f[b.maximum] - f[v];
+        parent[r] = keep;
+      }
+    parent[v] = keep;
+  }
+  if (!out.empty()) out[0].persistence = f[out[0].maximum] - f[order.back()];
+  if (rank) {
+    rank->assign(n, 0);
+    for (index_t i = 0; i < n; ++i) (*rank)[order[i]] = i;
+  }
+  return out;
+}
+
+/// Where a limb is cut (see the header comment).
+enum class limb_cut { saddle, jump };
+
+inline const char* to_string(limb_cut c) { return c == limb_cut::saddle ? "saddle" : "jump"; }
+/// Sets `c` from its name; false when `text` names none.
+inline bool from_string(std::string_view text, limb_cut& c) {
+  return enum_from_string(text, c, {limb_cut::saddle, limb_cut::jump});
+}
+
+/// The merge-tree segmentation (see the header comment).
+struct merge_tree_segmenter {
+  struct options {
+    int base_vertices = 64;     // pf samples (protrusion::sampled)
+    double persistence = 0.1;   // a limb's persistence, as a fraction of the range of pf
+    limb_cut cut = limb_cut::jump;
+    int steps = 16;             // levels of the sweep from the saddle to the tip
+    int window = 2;             // the jump compares a level with the one this many steps below
+    double search_fraction = 0.6;  // the jump is looked for over this lower share of the sweep
+    double min_ratio = 1.5;     // the least perimeter ratio that counts as a jump
+    bool refine = false;        // Katz-Tal minimum cut around the chosen contour
+    refine::katz_tal::options katz_tal{};
+    /// The fields by name (parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("B", o.base_vertices);
+      visit("persistence", o.persistence);
+      visit("cut", o.cut);
+      visit("steps", o.steps);
+      visit("window", o.window);
+      visit("search_fraction", o.search_fraction);
+      visit("min_ratio", o.min_ratio);
+      visit("refine", o.refine);
+      refine::katz_tal::options::fields(o.katz_tal, visit);
+    }
+  };
+  options opt{};
+
+  /// Its name in database files (segmenter.hpp, `segmentation_policy`).
+  static constexpr std::string_view name = "merge_tree";
+  std::string parameters() const { return parameters_of(opt); }
+  /// The segmenter whose `parameters()` are `text` (absent keys keep their defaults).
+  static merge_tree_segmenter from_parameters(std::string_view text) {
+    return {options_from<options>(text, "merge_tree_segmenter")};
+  }
+
+  segmentation operator()(const topology& t) const {
+    segmentation s;
+    using clock = std::chrono::steady_clock;
+    auto start = clock::now();
+    const auto lap = [&](const char* stage) {
+      const auto now = clock::now();
+      s.timings_ms.emplace_back(stage,
+                                std::chrono::duration<double, std::milli>(now - start).count());
+      start = now;
+    };
+    const auto n = static_cast<index_t>(t.vertex_count());
+    protrusion::sampled pf_stage;
+    pf_stage.opt.base_vertices = opt.base_vertices;
+    s.pf = pf_stage(t);
+    const auto& pf = s.pf;
+    lap("protrusion");
+
+    std::vector<index_t> rank;
+    const auto branches = superlevel_branches(t, pf, &rank);
+    const double range = branches.empty() ? 0 : branches[0].persistence;
+    std::vector<int> limbs;  // persistent branches, by decreasing pf of their maximum
+    for (std::size_t i = 0; i < branches.size(); ++i)
+      if (range > 0 && branches[i].persistence >= opt.persistence * range)
+        limbs.push_back(static_cast<int>(i));
+    // A limb's first meeting with another limb: the highest of its own saddle and the
+    // saddles of the limbs that die into it (the vertex of least rank).
+    std::vector<index_t> meet(branches.size(), -1);
+    const auto earlier = [&](index_t a, index_t b) { return b < 0 || (a >= 0 && rank[a] < rank[b]); };
+    for (int i : limbs) {
+      const auto& b = branches[i];
+      if (earlier(b.saddle, meet[i])) meet[i] = b.saddle;
+      if (b.into >= 0 && earlier(b.saddle, meet[b.into])) meet[b.into] = b.saddle;
+    }
+    s.salient.points.clear();
+    for (int i : limbs)
+      if (meet[i] >= 0) {
+        s.salient.group.push_back(static_cast<int>(s.salient.points.size()));
+        s.salient.points.push_back(branches[i].maximum);
+        s.salient.representatives.push_back(branches[i].maximum);
+      }
+    s.salient.group_distance = opt.persistence * range;  // the threshold, for inspection
+    lap("merge tree");
+
+    // Each limb's region: its component above its meeting vertex (a search that stays on
+    // vertices of smaller rank).
+    s.core.in_core.assign(n, 1);
+    std::vector<int> region_of(n, -1);
+    std::vector<std::vector<index_t>> regions;
+    std::vector<int> region_branch;  // the branch of each region
+    for (int i : limbs) {
+      if (meet[i] < 0) continue;
+      region_branch.push_back(i);
+      const index_t top = branches[i].maximum, limit = rank[meet[i]];
+      const int id = static_cast<int>(regions.size());
+      std::vector<index_t> r{top};
+      region_of[top] = id;
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        const index_t u = r[k];
+        for (index_t e = t.vertex_offsets[u]; e < t.vertex_offsets[u + 1]; ++e) {
+          const index_t w = t.neighbors[e];
+          if (region_of[w] < 0 && rank[w] < limit) {
+            region_of[w] = id;
+            r.push_back(w);
+          }
+        }
+      }
+      for (index_t v : r) s.core.in_core[v] = 0;
+      regions.push_back(std::move(r));
+    }
+
+    std::vector<double> perimeter(static_cast<std::size_t>(std::max(opt.steps, 1)) + 1);
+    for (std::size_t g = 0; g < regions.size(); ++g) {
+      const index_t top = s.salient.representatives[g];
+      const double high = pf[top];
+      const double low = pf[meet[region_branch[g]]];
+      double level = low;
+      if (opt.cut == limb_cut::jump && opt.steps > 1 && high > low)
+        level = jump_level(t, pf, region_of, static_cast<int>(g), low, high, perimeter);
+      partition_boundary b;
+      b.group = static_cast<int>(g);
+      b.representative = b.source = top;
+      b.level = high - level;
+      b.distance.resize(n);
+      for (index_t v = 0; v < n; ++v) b.distance[v] = high - pf[v];
+      // The loop that separates the limb from the rest: the rest of the mesh is the "core"
+      // whose side the loop's outside must hold.
+      core_approximation rest;
+      rest.in_core.resize(n);
+      for (index_t v = 0; v < n; ++v) rest.in_core[v] = region_of[v] != static_cast<int>(g);
+      if (level > low) {
+        if (auto loop = boundary::paper::separating_loop(t, rest, b.distance, b.level)) {
+          b.contour = std::move(*loop);
+          b.valid = b.jump_found = true;
+        }
+      }
+      if (!b.valid) {
+        // At the saddle: the region's own border (the loop just above the meeting level).
+        const double eps = 1e-9 * std::max(1.0, std::abs(high));
+        b.level = high - low - eps;
+        if (auto loop = boundary::paper::separating_loop(t, rest, b.distance, b.level)) {
+          b.contour = std::move(*loop);
+          b.valid = true;
+        }
+      }
+      s.boundaries.push_back(std::move(b));
+    }
+    lap("cut");
+
+    const refine::katz_tal katz{opt.katz_tal};
+    for (std::size_t g = 0; g < s.boundaries.size(); ++g) {
+      const auto& b = s.boundaries[g];
+      refined_part part;
+      if (opt.refine && b.valid) part = katz(t, b);
+      if (!part.valid) {
+        // The faces with two vertices in the region above the level.
+        part = {};
+        for (std::size_t f = 0; f < t.face_count(); ++f) {
+          int inside = 0;
+          for (index_t v : t.faces[f])
+            inside += region_of[v] == static_cast<int>(g) && b.distance[v] < b.level;
+          if (inside >= 2) part.faces.push_back(static_cast<index_t>(f));
+        }
+        part.valid = !part.faces.empty();
+      }
+      s.refined.push_back(std::move(part));
+    }
+    lap("refine");
+    segmenter<>::assign_labels(t, s);
+    lap("labels");
+    return s;
+  }
+
+ private:
+  // The level of the cut of region g by the jump rule (see the header comment); `low` when
+  // no step shrinks by min_ratio.
+  double jump_level(const topology& t, std::span<const double> pf, const std::vector<int>& region_of,
+                    int g, double low, double high, std::vector<double>& perimeter) const {
+    const int k_count = opt.steps;
+    const double step = (high - low) / k_count;
+    std::fill(perimeter.begin(), perimeter.end(), 0.0);
+    // Level k = low + k step, k = 0..k_count - 1; the isoline's piece in each face of the region.
+    for (std::size_t f = 0; f < t.face_count(); ++f) {
+      const auto& q = t.faces[f];
+      if (region_of[q[0]] != g || region_of[q[1]] != g || region_of[q[2]] != g) continue;
+      const double lo = std::min({pf[q[0]], pf[q[1]], pf[q[2]]});
+      const double hi = std::max({pf[q[0]], pf[q[1]], pf[q[2]]});
+      const int k0 = std::max(0, static_cast<int>(std::ceil((lo - low) / step)));
+      const int k1 = std::min(k_count - 1, static_cast<int>(std::floor((hi - low) / step)));
+      for (int k = k0; k <= k1; ++k) {
+        const double c = low + k * step;
+        Eigen::Vector3d p[2];
+        int m = 0;
+        for (int e = 0; e < 3 && m < 2; ++e) {
+          const index_t a = q[e], b = q[(e + 1) % 3];
+          if ((pf[a] < c) != (pf[b] < c)) {
+            const double u = (c - pf[a]) / (pf[b] - pf[a]);
+            p[m++] = t.positions[a] + u * (t.positions[b] - t.positions[a]);
+          }
+        }
+        if (m == 2) perimeter[k] += (p[1] - p[0]).norm();
+      }
+    }
+    // Level 0 is the region's own border, where the isoline leaves the region's faces.
+    const int w = std::max(1, opt.window);
+    const int last =
+        std::min(k_count - 1, static_cast<int>(std::floor(opt.search_fraction * k_count)));
+    int best = -1;
+    double best_ratio = opt.min_ratio;
+    for (int k = 1 + w; k <= last; ++k) {
+      if (!(perimeter[k] > 0)) continue;
+      const double ratio = perimeter[k - w] / perimeter[k];
+      if (ratio >= best_ratio) {
+        best_ratio = ratio;
+        best = k;
+      }
+    }
+    // Up to the narrowest section just above the jump (a neck, a wrist of the limb's base).
+    if (best >= 0)
+      while (best + 1 < k_count && perimeter[best + 1] > 0 && perimeter[best + 1] < perimeter[best])
+        ++best;
+    if (std::getenv("ARGES_MT_DEBUG")) {
+      std::fprintf(stderr, "limb %d:", g);
+      for (int k = 0; k < k_count; ++k) std::fprintf(stderr, " %.3g", perimeter[k]);
+      std::fprintf(stderr, " -> %d\n", best);
+    }
+    return best < 0 ? low : low + best * step;
+  }
+};
+
+static_assert(segmentation_policy<merge_tree_segmenter>);
+
+}  // namespace arges
