@@ -1,5 +1,5 @@
 // Benchmarks of the segmentation (paper, section 3.1): each stage alone and the whole
-// pipeline, on PSB meshes of about 2k, 8k and 28k vertices (hand 185, ant 85, bust 305), or
+// pipeline, and beside it the whole merge-tree segmentation (segmentation/merge_tree.hpp), on PSB meshes of about 2k, 8k and 28k vertices (hand 185, ant 85, bust 305), or
 // on generated creatures of those sizes when the benchmark is not unpacked (ARGES_PSB_DIR).
 // Run on one core: `taskset -c 0 bench_cgal_segmentation` (the stages are sequential; only
 // protrusion::exact is parallel, and it is not timed here).
@@ -7,6 +7,7 @@
 
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/io.hpp>
+#include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -83,6 +84,13 @@ void bm_segment(benchmark::State& state) {
   label(state, t);
 }
 
+void bm_segment_merge_tree(benchmark::State& state) {
+  const topology& t = mesh(static_cast<int>(state.range(0)));
+  const merge_tree_segmenter seg;
+  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
+  label(state, t);
+}
+
 }  // namespace
 
 BENCHMARK(bm_protrusion)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
@@ -91,3 +99,4 @@ BENCHMARK(bm_core)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_boundary)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_refine)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

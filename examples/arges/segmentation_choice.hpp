@@ -81,6 +81,8 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          segmentation_from_sdf_values), or one part, the whole object; seg-eval
                          takes a list (--method paper,sdf) and scores each in the same run
   --persistence X        merge_tree: a limb's least persistence, share of pf's range (0.1)
+  --absorb X             merge_tree: a limb lower than X times its elder's height above its
+                         next meeting is part of the elder (an ear of a head; default 0.5)
   --cut saddle|jump      merge_tree: cut a limb at its saddle, or where its section shrinks
                          most along the sweep from the saddle to the tip (default jump)
   --cut-steps N, --cut-window W, --cut-search X, --cut-ratio R   merge_tree: the jump's sweep
@@ -134,6 +136,7 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   method = merge_tree_segmenter::name;
   auto& mt = std::get<merge_tree_segmenter>(base);
   set("--persistence", mt.opt.persistence);
+  set("--absorb", mt.opt.absorb);
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle or jump, not " + *c);
   set("--cut-steps", mt.opt.steps);

@@ -128,6 +128,7 @@ struct merge_tree_segmenter {
   struct options {
     int base_vertices = 64;     // pf samples (protrusion::sampled)
     double persistence = 0.1;   // a limb's persistence, as a fraction of the range of pf
+    double absorb = 0.5;        // a limb shorter than this share of its elder's part joins it
     limb_cut cut = limb_cut::jump;
     int steps = 16;             // levels of the sweep from the saddle to the tip
     int window = 2;             // the jump compares a level with the one this many steps below
@@ -140,6 +141,7 @@ struct merge_tree_segmenter {
     static void fields(Self& o, Visit&& visit) {
       visit("B", o.base_vertices);
       visit("persistence", o.persistence);
+      visit("absorb", o.absorb);
       visit("cut", o.cut);
       visit("steps", o.steps);
       visit("window", o.window);
@@ -183,14 +185,39 @@ struct merge_tree_segmenter {
     for (std::size_t i = 0; i < branches.size(); ++i)
       if (range > 0 && branches[i].persistence >= opt.persistence * range)
         limbs.push_back(static_cast<int>(i));
-    // A limb's first meeting with another limb: the highest of its own saddle and the
-    // saddles of the limbs that die into it (the vertex of least rank).
-    std::vector<index_t> meet(branches.size(), -1);
-    const auto earlier = [&](index_t a, index_t b) { return b < 0 || (a >= 0 && rank[a] < rank[b]); };
+    // A limb's events: the persistent limbs that die into it and its own death, from the
+    // highest level down. Its part ends at its first event whose dying limb is not absorbed:
+    // a limb B is absorbed (an ear into its head) when its height pf(max B) - pf(saddle) is
+    // below `absorb` times the height of the limb above its next event.
+    std::vector<std::vector<std::pair<index_t, int>>> events(branches.size());
     for (int i : limbs) {
       const auto& b = branches[i];
-      if (earlier(b.saddle, meet[i])) meet[i] = b.saddle;
-      if (b.into >= 0 && earlier(b.saddle, meet[b.into])) meet[b.into] = b.saddle;
+      if (b.saddle >= 0) {
+        events[i].emplace_back(b.saddle, -1);
+        events[b.into].emplace_back(b.saddle, i);
+      }
+    }
+    const double pf_min = range > 0 ? pf[branches[0].maximum] - range : 0;
+    std::vector<index_t> meet(branches.size(), -1);
+    for (int i : limbs) {
+      auto& e = events[i];
+      std::sort(e.begin(), e.end(), [&](const auto& x, const auto& y) {
+        return rank[x.first] < rank[y.first] || (x.first == y.first && x.second < y.second);
+      });
+      const double top = pf[branches[i].maximum];
+      std::size_t m = 0;
+      for (; m < e.size() && e[m].second >= 0; ++m) {
+        const double next = m + 1 < e.size() ? pf[e[m + 1].first] : pf_min;
+        const double height = pf[branches[e[m].second].maximum] - pf[e[m].first];
+        if (!(height < opt.absorb * (top - next))) break;
+      }
+      if (m < e.size()) meet[i] = e[m].first;
+    }
+    // An absorbed limb has no part of its own: its region is inside its elder's.
+    for (int i : limbs) {
+      const auto& b = branches[i];
+      if (b.into < 0 || meet[b.into] < 0 || meet[i] < 0) continue;
+      if (rank[b.saddle] < rank[meet[b.into]]) meet[i] = -1;
     }
     s.salient.points.clear();
     for (int i : limbs)
@@ -203,17 +230,25 @@ struct merge_tree_segmenter {
     lap("merge tree");
 
     // Each limb's region: its component above its meeting vertex (a search that stays on
-    // vertices of smaller rank).
+    // vertices of smaller rank), the limbs that meet first searched first, so that a part
+    // inside another's region (a finger kept apart inside an absorbing hand) keeps its own.
     s.core.in_core.assign(n, 1);
+    std::vector<int> region_branch;  // the branch of each region, by decreasing pf of its max
+    for (int i : limbs)
+      if (meet[i] >= 0) region_branch.push_back(i);
+    std::vector<std::size_t> search_order(region_branch.size());
+    std::iota(search_order.begin(), search_order.end(), 0);
+    std::sort(search_order.begin(), search_order.end(), [&](std::size_t a, std::size_t b) {
+      return rank[meet[region_branch[a]]] < rank[meet[region_branch[b]]];
+    });
     std::vector<int> region_of(n, -1);
-    std::vector<std::vector<index_t>> regions;
-    std::vector<int> region_branch;  // the branch of each region
-    for (int i : limbs) {
-      if (meet[i] < 0) continue;
-      region_branch.push_back(i);
+    std::vector<index_t> r;
+    for (std::size_t g : search_order) {
+      const int i = region_branch[g];
       const index_t top = branches[i].maximum, limit = rank[meet[i]];
-      const int id = static_cast<int>(regions.size());
-      std::vector<index_t> r{top};
+      const int id = static_cast<int>(g);
+      if (region_of[top] >= 0) continue;  // cannot happen: maxima lie in their own regions
+      r.assign(1, top);
       region_of[top] = id;
       for (std::size_t k = 0; k < r.size(); ++k) {
         const index_t u = r[k];
@@ -226,11 +261,10 @@ struct merge_tree_segmenter {
         }
       }
       for (index_t v : r) s.core.in_core[v] = 0;
-      regions.push_back(std::move(r));
     }
 
     std::vector<double> perimeter(static_cast<std::size_t>(std::max(opt.steps, 1)) + 1);
-    for (std::size_t g = 0; g < regions.size(); ++g) {
+    for (std::size_t g = 0; g < region_branch.size(); ++g) {
       const index_t top = s.salient.representatives[g];
       const double high = pf[top];
       const double low = pf[meet[region_branch[g]]];
@@ -335,9 +369,10 @@ struct merge_tree_segmenter {
         best = k;
       }
     }
-    // Up to the narrowest section just above the jump (a neck, a wrist of the limb's base).
+    // Up to the narrowest section just above the jump (a neck, the wrist of a limb's base),
+    // within the searched share: a head or a tail narrows all the way to its tip.
     if (best >= 0)
-      while (best + 1 < k_count && perimeter[best + 1] > 0 && perimeter[best + 1] < perimeter[best])
+      while (best + 1 <= last && perimeter[best + 1] > 0 && perimeter[best + 1] < perimeter[best])
         ++best;
     if (std::getenv("ARGES_MT_DEBUG")) {
       std::fprintf(stderr, "limb %d:", g);
