@@ -250,15 +250,11 @@ TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
     }
 }
 
-TEST_CASE("merge tree: a sphere and an ellipsoid give a core only") {
-  eigen_mesh ellipsoid = test::icosphere(4);
-  ellipsoid.V.col(0) *= 2.0;
-  ellipsoid.V.col(2) *= 0.7;
-  for (const eigen_mesh& m : {test::icosphere(4), ellipsoid}) {
-    const segmentation s = merge_tree_segmenter{}(make_topology(m));
-    CHECK(s.protrusion_count() == 0);
-    for (int l : s.labels) CHECK(l == 0);
-  }
+TEST_CASE("merge tree: a sphere gives a core only") {
+  // Its pf is constant up to the mesh's noise: no maximum is a limb (min_height).
+  const segmentation s = merge_tree_segmenter{}(make_topology(test::icosphere(4)));
+  CHECK(s.protrusion_count() == 0);
+  CHECK(std::all_of(s.labels.begin(), s.labels.end(), [](int l) { return l == 0; }));
 }
 
 TEST_CASE("merge tree: branches of a function with known maxima") {

@@ -80,15 +80,20 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          diameter function segmentation (sdf_values,
                          segmentation_from_sdf_values), or one part, the whole object; seg-eval
                          takes a list (--method paper,sdf) and scores each in the same run
-  --persistence X        merge_tree: a limb's least persistence, share of pf's range (0.1)
+  --persistence X        merge_tree: a limb's least persistence, share of pf's range (0.25)
   --absorb X             merge_tree: a limb lower than X times its elder's height above its
-                         next meeting is part of the elder (an ear of a head; default 0.5)
-  --cut saddle|jump      merge_tree: cut a limb at its saddle, or where its section shrinks
-                         most along the sweep from the saddle to the tip (default jump)
+                         next meeting is part of the elder (an ear of a head; default 0: none)
+  --nested               merge_tree: an absorbed limb stays a part too, inside its elder's
+  --cut saddle|jump|paper   merge_tree: cut a limb at its saddle, where its section shrinks
+                         most along the sweep from the saddle to the tip (default jump), or
+                         by the paper's stages (core, eq. 2 sweep without a jump kept at
+                         D_coremin, Katz-Tal) on the limbs as groups of salient points
   --cut-steps N, --cut-window W, --cut-search X, --cut-ratio R   merge_tree: the jump's sweep
                          levels (16), steps compared (2), lower share searched (0.6) and least
                          perimeter ratio (1.5)
-  --no-refine            merge_tree: no Katz-Tal minimum cut, the part ends at the contour
+  --refine, --no-refine  merge_tree: the Katz-Tal minimum cut in the band [0.9, 1.1] of the
+                         limb's height below its tip around the contour, or none (the part
+                         ends at the contour; default --refine)
   --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
@@ -137,12 +142,14 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   auto& mt = std::get<merge_tree_segmenter>(base);
   set("--persistence", mt.opt.persistence);
   set("--absorb", mt.opt.absorb);
+  if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
-    throw usage_error("--cut is saddle or jump, not " + *c);
+    throw usage_error("--cut is saddle, jump or paper, not " + *c);
   set("--cut-steps", mt.opt.steps);
   set("--cut-window", mt.opt.window);
   set("--cut-search", mt.opt.search_fraction);
   set("--cut-ratio", mt.opt.min_ratio);
+  if (flag("--refine")) mt.opt.refine = true;
   if (flag("--no-refine")) mt.opt.refine = false;
 
   method = sdf_segmenter::name;

@@ -9,31 +9,36 @@
 // per maximum, and its components grow down the limbs until two of them meet at a saddle on
 // the body. By the elder rule the component of the lower maximum dies there; its persistence
 // is pf(maximum) - pf(saddle), the length of its limb in pf. A maximum whose persistence is at
-// least `persistence` times the range of pf is a limb: bumps, fingers of a human hand and a
-// mesh's noise have little persistence, heads, tails, legs and short thick limbs have much,
-// and a knee or an ankle, where pf has no maximum, never splits a limb.
+// least `persistence` (0.25) times the range of pf is a limb: heads, tails, legs and short thick
+// limbs have much persistence, bumps of the body, fingers of a human hand and a mesh's noise
+// little, and a knee or an ankle, where pf has no maximum, never splits a limb. (On a sphere the
+// range is the noise itself: a limb's persistence must also be `min_height` of the least pf.)
 //
-// A limb's region is its component just above its first meeting with another limb (its
-// death, or the first death of a limb into it): there it is still apart from every other
-// limb, so the regions of different limbs are disjoint. That level lies on the body (the
-// saddle between two limbs), so the region may hold a piece of the body. The cut (`cut`):
+// A limb's part ends at its first meeting with another limb (its death, or the first death of
+// a limb into it), so the regions of different limbs are disjoint; with `absorb` > 0 a limb
+// lower than `absorb` times its elder's height above the elder's next meeting joins the
+// elder's part instead (an ear its head; `nested` keeps it a part inside the elder's). The
+// region is the limb's component above that meeting level, which lies on the body, so the
+// region may hold a piece of the body. The cut (`cut`):
 //   - `saddle`: the region as it is, the contour at the saddle level.
-//   - `jump`: the level in the region's sweep where the cross-section shrinks most: the
-//     perimeter of {pf = c} in the region at `steps` levels from the saddle up to the tip;
+//   - `jump` (default): the level in the region's sweep where the cross-section shrinks most:
+//     the perimeter of {pf = c} in the region at `steps` levels from the saddle up to the tip;
 //     over the lower `search_fraction` of them, the level k whose perimeter is the most times
-//     smaller than that `window` steps below (the body side). The contour at k is the first
-//     one on the limb (the paper's "boundary before the jump", 3.1.3). Without a ratio of at
-//     least `min_ratio` (a short thick limb, whose section never shrinks) the saddle is kept.
-// The contour at the chosen level is then refined by the Katz-Tal minimum cut of the paper
-// (refine.hpp, 3.1.4) when `refine` is set, else the part is the faces with two vertices in
-// the region above the level. Labels follow the paper's pipeline (segmenter.hpp,
-// `assign_labels`); limbs are numbered by decreasing pf of their maximum.
+//     smaller than that `window` steps below (the body side), then up to the narrowest section
+//     within that share (a neck, a wrist). Without a ratio of at least `min_ratio` (a short
+//     thick limb, whose section never shrinks) the saddle is kept.
+//   - `paper`: the paper's core approximation, eq. 2 sweep (kept at D_coremin when it finds
+//     no jump) and Katz-Tal refinement on the limbs' maxima as the groups of salient points.
+// With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
+// (refine.hpp, 3.1.4) in the band [0.9, 1.1] of the limb's own field, pf below its tip, at the
+// contour's level: a band along the level sets. Without, the part is the faces with two
+// vertices in the region above the level. Labels follow the paper's pipeline (segmenter.hpp,
+// `assign_labels`); limbs are numbered by decreasing pf of their maximum. README: the measured
+// choices (two-fold cross-validation on the PSB).
 #pragma once
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numeric>
 #include <span>
@@ -45,6 +50,7 @@
 #include "arges/mesh/topology.hpp"
 #include "arges/parameters.hpp"
 #include "arges/segmentation/boundary.hpp"
+#include "arges/segmentation/core.hpp"
 #include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/refine.hpp"
 #include "arges/segmentation/segmenter.hpp"
@@ -115,33 +121,39 @@ inline std::vector<merge_tree_branch> superlevel_branches(const topology& t,
 }
 
 /// Where a limb is cut (see the header comment).
-enum class limb_cut { saddle, jump };
+enum class limb_cut { saddle, jump, paper };
 
-inline const char* to_string(limb_cut c) { return c == limb_cut::saddle ? "saddle" : "jump"; }
+inline const char* to_string(limb_cut c) {
+  return c == limb_cut::saddle ? "saddle" : c == limb_cut::jump ? "jump" : "paper";
+}
 /// Sets `c` from its name; false when `text` names none.
 inline bool from_string(std::string_view text, limb_cut& c) {
-  return enum_from_string(text, c, {limb_cut::saddle, limb_cut::jump});
+  return enum_from_string(text, c, {limb_cut::saddle, limb_cut::jump, limb_cut::paper});
 }
 
 /// The merge-tree segmentation (see the header comment).
 struct merge_tree_segmenter {
   struct options {
     int base_vertices = 64;     // pf samples (protrusion::sampled)
-    double persistence = 0.1;   // a limb's persistence, as a fraction of the range of pf
-    double absorb = 0.5;        // a limb shorter than this share of its elder's part joins it
+    double persistence = 0.25;  // a limb's persistence, as a fraction of the range of pf
+    double min_height = 0.05;   // and at least this share of the least pf (see operator())
+    double absorb = 0;          // a limb shorter than this share of its elder's part joins it
+    bool nested = false;        // an absorbed limb is still a part (inside its elder's)
     limb_cut cut = limb_cut::jump;
     int steps = 16;             // levels of the sweep from the saddle to the tip
     int window = 2;             // the jump compares a level with the one this many steps below
     double search_fraction = 0.6;  // the jump is looked for over this lower share of the sweep
     double min_ratio = 1.5;     // the least perimeter ratio that counts as a jump
-    bool refine = false;        // Katz-Tal minimum cut around the chosen contour
+    bool refine = true;         // Katz-Tal minimum cut around the chosen contour
     refine::katz_tal::options katz_tal{};
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("B", o.base_vertices);
       visit("persistence", o.persistence);
+      visit("min_height", o.min_height);
       visit("absorb", o.absorb);
+      visit("nested", o.nested);
       visit("cut", o.cut);
       visit("steps", o.steps);
       visit("window", o.window);
@@ -182,8 +194,12 @@ struct merge_tree_segmenter {
     const auto branches = superlevel_branches(t, pf, &rank);
     const double range = branches.empty() ? 0 : branches[0].persistence;
     std::vector<int> limbs;  // persistent branches, by decreasing pf of their maximum
+    // The range is the scale of the shape; on a sphere, whose pf is constant up to the
+    // mesh's noise, it is that noise: a limb's height must also be `min_height` of the least pf.
+    const double floor_pf = range > 0 ? pf[branches[0].maximum] - range : 0;
     for (std::size_t i = 0; i < branches.size(); ++i)
-      if (range > 0 && branches[i].persistence >= opt.persistence * range)
+      if (range > 0 && branches[i].persistence >= opt.persistence * range &&
+          branches[i].persistence >= opt.min_height * floor_pf)
         limbs.push_back(static_cast<int>(i));
     // A limb's events: the persistent limbs that die into it and its own death, from the
     // highest level down. Its part ends at its first event whose dying limb is not absorbed:
@@ -197,7 +213,7 @@ struct merge_tree_segmenter {
         events[b.into].emplace_back(b.saddle, i);
       }
     }
-    const double pf_min = range > 0 ? pf[branches[0].maximum] - range : 0;
+    const double pf_min = floor_pf;
     std::vector<index_t> meet(branches.size(), -1);
     for (int i : limbs) {
       auto& e = events[i];
@@ -213,8 +229,10 @@ struct merge_tree_segmenter {
       }
       if (m < e.size()) meet[i] = e[m].first;
     }
-    // An absorbed limb has no part of its own: its region is inside its elder's.
+    // An absorbed limb has no part of its own: its region is inside its elder's (unless
+    // `nested`: then it keeps its part, inside its elder's, as an ear inside a head).
     for (int i : limbs) {
+      if (opt.nested) break;
       const auto& b = branches[i];
       if (b.into < 0 || meet[b.into] < 0 || meet[i] < 0) continue;
       if (rank[b.saddle] < rank[meet[b.into]]) meet[i] = -1;
@@ -228,6 +246,35 @@ struct merge_tree_segmenter {
       }
     s.salient.group_distance = opt.persistence * range;  // the threshold, for inspection
     lap("merge tree");
+
+    if (opt.cut == limb_cut::paper) {
+      // The paper's stages from here on, on the limbs as groups: an absorbed limb's maximum
+      // is a salient point of its elder's group (its refined source then lies below both).
+      std::vector<int> group_of(branches.size(), -1);
+      for (std::size_t g = 0; g < s.salient.points.size(); ++g)
+        for (int i : limbs)
+          if (branches[i].maximum == s.salient.points[g]) group_of[i] = static_cast<int>(g);
+      for (int i : limbs) {
+        if (group_of[i] >= 0) continue;
+        int j = branches[i].into;  // absorbed: the group of the elder it joined, up the tree
+        while (j >= 0 && group_of[j] < 0) j = branches[j].into;
+        if (j < 0) continue;
+        s.salient.points.push_back(branches[i].maximum);
+        s.salient.group.push_back(group_of[j]);
+      }
+      s.core = core::paper{}(t, pf, s.salient);
+      lap("core");
+      boundary::paper sweep;
+      sweep.opt.keep_without_jump = true;
+      s.boundaries = sweep(t, pf, s.salient, s.core);
+      lap("boundary");
+      const refine::katz_tal katz{opt.katz_tal};
+      for (const auto& b : s.boundaries) s.refined.push_back(katz(t, b));
+      lap("refine");
+      segmenter<>::assign_labels(t, s);
+      lap("labels");
+      return s;
+    }
 
     // Each limb's region: its component above its meeting vertex (a search that stays on
     // vertices of smaller rank), the limbs that meet first searched first, so that a part
@@ -305,7 +352,12 @@ struct merge_tree_segmenter {
     for (std::size_t g = 0; g < s.boundaries.size(); ++g) {
       const auto& b = s.boundaries[g];
       refined_part part;
-      if (opt.refine && b.valid) part = katz(t, b);
+      if (opt.refine && b.valid) {
+        // The band of the paper's refinement (3.1.4: [0.9, 1.1] of the boundary's distance),
+        // here in the limb's own field, pf below its tip: a band along the level sets.
+        part = katz.cut(t, b.source, b.distance, opt.katz_tal.band_low * b.level,
+                        opt.katz_tal.band_high * b.level);
+      }
       if (!part.valid) {
         // The faces with two vertices in the region above the level.
         part = {};
@@ -374,11 +426,6 @@ struct merge_tree_segmenter {
     if (best >= 0)
       while (best + 1 <= last && perimeter[best + 1] > 0 && perimeter[best + 1] < perimeter[best])
         ++best;
-    if (std::getenv("ARGES_MT_DEBUG")) {
-      std::fprintf(stderr, "limb %d:", g);
-      for (int k = 0; k < k_count; ++k) std::fprintf(stderr, " %.3g", perimeter[k]);
-      std::fprintf(stderr, " -> %d\n", best);
-    }
     return best < 0 ? low : low + best * step;
   }
 };

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <span>
 #include <vector>
 
 #include "arges/geodesic/dijkstra.hpp"
@@ -81,7 +82,20 @@ struct katz_tal {
     }
     out.avg_geod_dist = sum / static_cast<double>(b.contour.edges.size());
     const double lo = opt.band_low * out.avg_geod_dist, hi = opt.band_high * out.avg_geod_dist;
+    refined_part cut_part = cut(t, b.source, g, lo, hi);
+    cut_part.avg_geod_dist = out.avg_geod_dist;
+    return cut_part;
+  }
 
+  /// The minimum cut through the band C of the faces whose values of `field` (per vertex)
+  /// reach into [lo, hi], between the faces reached from `source` without entering C (A) and
+  /// the others (B): the cut of `operator()`, whose field is the geodesic distance from the
+  /// refined source. Another field (segmentation/merge_tree.hpp: pf) gives a band along its
+  /// level sets.
+  refined_part cut(const topology& t, index_t source, std::span<const double> field, double lo,
+                   double hi) const {
+    refined_part out;
+    const auto& g = field;
     const std::size_t nf = t.face_count();
     enum : char { none, in_a, in_c };
     std::vector<char> region(nf, none);
@@ -94,7 +108,7 @@ struct katz_tal {
     index_t seed = -1;  // a face at the source outside C
     for (std::size_t f = 0; f < nf && seed < 0; ++f)
       for (index_t v : t.faces[f])
-        if (v == b.source && region[f] != in_c) seed = static_cast<index_t>(f);
+        if (v == source && region[f] != in_c) seed = static_cast<index_t>(f);
     if (seed < 0) return out;
     std::vector<index_t> stack{seed};
     region[seed] = in_a;
