@@ -113,7 +113,10 @@ grep -q "sdf.arges: built with the segmentation options clusters=3, not 4 (" sdf
   fail "index accepted --rmax (paper)"
 no_option="built with the segmentation sdf, which has no option"
 grep -q "sdf.arges: $no_option --rmax (an option of paper)" sdf.txt || fail "index: $(cat sdf.txt)"
-"$arges" seg-eval --help | grep -q -- "--method paper|sdf" || fail "seg-eval --help"
+# (Into a file: grep -q stops reading at the match, and a help longer than one write would
+# then die of SIGPIPE, which pipefail reports as a failure.)
+"$arges" seg-eval --help >help.txt
+grep -q -- "--method paper|merge_tree|sdf" help.txt || fail "seg-eval --help"
 "$arges" segment c5_1.off --group-factor half >bad.txt 2>&1 &&
   fail "segment accepted --group-factor half"
 grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
