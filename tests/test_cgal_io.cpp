@@ -7,9 +7,11 @@
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
 #include <arges/cgal/surface_mesh.hpp>
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <random>
 #include <string>
 
@@ -195,6 +197,29 @@ TEST_CASE("file defects: missing, empty, unknown format, truncated, malformed") 
                                  mesh_defect::unreadable),
                    "line 1: expected the keyword OFF"));
   }
+  SUBCASE("binary bytes are quoted as a short, escaped excerpt") {
+    // A binary file named .off: one token of 600 raw bytes (no whitespace, no '#').
+    std::string bytes;
+    std::mt19937 rng(3);
+    while (bytes.size() < 600) {
+      const auto c = static_cast<char>(rng() & 0xff);
+      if (!std::isspace(static_cast<unsigned char>(c)) && c != '#' && c != 0) bytes += c;
+    }
+    bytes[0] = '\xb9';
+    bytes[1] = '\xf6';
+    bytes[2] = '*';
+    bytes[3] = 's';
+    const std::string what =
+        expect_defect(write_file("binary.off", bytes), mesh_defect::unreadable);
+    CHECK(contains(what, "line 1: expected the keyword OFF, found '\\xb9\\xf6*s"));
+    CHECK(contains(what, "...'"));
+    CHECK(what.size() < 200);
+    CHECK(std::all_of(what.begin(), what.end(), [](char c) { return c >= 0x20 && c < 0x7f; }));
+    // A printable token stays as it is, a short one uncut.
+    CHECK(contains(expect_defect(write_file("nokey2.off", "OFX\n" + tetra_points),
+                                 mesh_defect::unreadable),
+                   "expected the keyword OFF, found 'OFX'"));
+  }
   SUBCASE("malformed PLY and STL") {
     CHECK(contains(expect_defect(write_file("bad.ply", "garbage\n"), mesh_defect::unreadable),
                    "ply reader failed"));
@@ -331,6 +356,51 @@ TEST_CASE("round trips through CGAL's writers: OFF, OBJ, PLY, STL") {
       CHECK(r.V == m.V);
       CHECK(t.area == reference.area);
     }
+  }
+}
+
+TEST_CASE("the one-pass OFF parser gives CGAL's reader's mesh, or leaves the file to it") {
+  // Files the parser takes, and files it leaves to CGAL (comment, colour, COFF, a quad,
+  // a blank-separated layout): read_mesh is the same either way.
+  const std::string quad = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"p1.off", off(4, 4, tetra_points + tetra_faces)},
+           {"p2.off", "OFF\r\n4 4 0\r\n" + tetra_points + tetra_faces},
+           {"p3.off", "# a comment\n" + off(4, 4, tetra_points + tetra_faces)},
+           {"p4.off", off(4, 4, tetra_points + "3 0 2 1 255 0 0\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")},
+           {"p6.off", off(4, 1, quad + "4 0 1 2 3\n")}}) {
+    CAPTURE(name);
+    const fs::path p = write_file(name, text);
+    const eigen_mesh a = read_mesh(p), b = triangulate(read_polygon_soup(p), p);
+    CHECK(a.V == b.V);
+    CHECK(a.F == b.F);
+  }
+  CHECK(detail::parse_triangle_off(off(4, 4, tetra_points + tetra_faces)).has_value());
+  for (const std::string& text :
+       {"# c\n" + off(4, 4, tetra_points + tetra_faces), off(4, 1, quad + "4 0 1 2 3\n"),
+        off(4, 4, tetra_points + "3 0 2 9\n"), off(4, 4, tetra_points),
+        off(4, 4, "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + tetra_faces),
+        "COFF\n4 4 0\n" + tetra_points + tetra_faces}) {
+    CAPTURE(text);
+    CHECK_FALSE(detail::parse_triangle_off(text).has_value());
+  }
+  // Its errors are the CGAL path's: a bad file is diagnosed as before.
+  CHECK(contains(expect_defect(write_file("p8.off", off(4, 4, tetra_points + "3 0 2 9\n")),
+                               mesh_defect::index_out_of_range),
+                 "names vertex 9 of 4"));
+}
+
+TEST_CASE("the one-pass OFF parser reads the PSB as CGAL's reader does, bit for bit") {
+  const std::string psb = test::psb_folder().string();
+  if (psb.empty()) ARGES_SKIP(test::psb_missing);
+  for (int i = 1; i <= 400; i += 7) {
+    const fs::path p = fs::path(psb) / "off" / (std::to_string(i) + ".off");
+    if (!fs::exists(p)) continue;
+    CAPTURE(p.string());
+    REQUIRE(detail::read_common_off(p).has_value());
+    const eigen_mesh a = read_mesh(p), b = triangulate(read_polygon_soup(p), p);
+    CHECK(std::memcmp(a.V.data(), b.V.data(), sizeof(double) * std::size_t(a.V.size())) == 0);
+    CHECK(a.F == b.F);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "creature_command.hpp"
+#include "holes_command.hpp"
 #include "retrieval_commands.hpp"
 #include "segment_commands.hpp"
 
@@ -26,6 +27,7 @@ commands:
   eval DB          every object queries the others: NN, FT, ST, E, DCG per class and overall
                    (the paper's Table 1), precision-recall plot (--pr OUT.svg)
   creature OUT     write a generated creature (a body with limbs) as a mesh file
+  holes LABELS OUT a labelled collection with seeded holes cut into its meshes (repair tests)
 
 Meshes are OFF, OBJ, PLY or STL files of single closed, oriented 2-manifolds. A file that is
 not gets a message naming the file, the defect and where.
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
   if (command == "segment") return cli::run_segment(argc - 2, argv + 2);
   if (command == "seg-eval") return cli::run_seg_eval(argc - 2, argv + 2);
   if (command == "creature") return cli::run_creature(argc - 2, argv + 2);
+  if (command == "holes") return cli::run_holes(argc - 2, argv + 2);
   if (command == "index") return tool::run_index(argc - 1, argv + 1);
   if (command == "merge") return tool::run_merge(argc - 1, argv + 1);
   if (command == "query") return tool::run_query(argc - 1, argv + 1);

@@ -44,6 +44,7 @@
 #include "arges/graph/crsp.hpp"
 #include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
+#include "repair_choice.hpp"
 #include "segmentation_choice.hpp"
 
 namespace arges::tool {
@@ -240,9 +241,10 @@ inline void write_pr_svg(const std::filesystem::path& file,
 
 // A mesh file as a topology: repaired (cgal/repair.hpp, what changed said on stderr), or with
 // `strict` validated as it is.
-inline topology read_input(const std::filesystem::path& path, bool strict) {
+inline topology read_input(const std::filesystem::path& path, bool strict,
+                           const repair_options& options = {}) {
   if (strict) return read_topology(path);
-  repaired_mesh r = read_repaired(path);
+  repaired_mesh r = read_repaired(path, options);
   if (r.report.changed)
     std::fprintf(stderr, "%s: %s\n", path.c_str(), r.report.to_string().c_str());
   return std::move(r.topo);
@@ -252,7 +254,8 @@ inline topology read_input(const std::filesystem::path& path, bool strict) {
 
 inline constexpr const char* index_usage =
     "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|sdf|whole] "
-    "[segmentation options] [--threads N] [--shard I/N] [--save-every N] [--strict]";
+    "[segmentation options] [repair options] [--threads N] [--shard I/N] [--save-every N] "
+    "[--strict]";
 
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
@@ -282,16 +285,23 @@ inline int run_index(int argc, char** argv) {
       "  --save-every N    save DB after every N meshes (default 32)\n"
       "  --strict          skip meshes that are not valid closed manifolds instead of repairing\n"
       "                    them (repairs are reported on stderr)\n"
+      "  repair options (below) or --strict are recorded in DB, as the segmentation options\n"
+      "                    are; resuming needs none of them, others are refused; arges query\n"
+      "                    repairs its mesh with DB's\n"
       "A mesh that cannot be read, validated or segmented is reported with the reason and\n"
       "skipped; the others are indexed. A progress bar is drawn on stderr when it is a terminal,\n"
       "a one-line summary is printed otherwise.\n";
-  if (detail::wants_help(argc, argv, std::string(help) + cli::segmenter_options_help + '\n',
+  if (detail::wants_help(argc, argv,
+                         std::string(help) + cli::segmenter_options_help + '\n' +
+                             cli::repair_options_help + '\n',
                          ",\n3 done, but some meshes skipped (listed on stderr)"))
     return cli::exit_ok;
   return cli::run_command("index", index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
     const cli::offered_segmentations offered = cli::segmentations_from(args);
     const std::vector<std::string> typed = args.taken();  // the segmentation options
+    bool repair_typed = false;
+    const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
     std::optional<std::string> labels, output, attributes, method;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
@@ -317,6 +327,8 @@ inline int run_index(int argc, char** argv) {
     }
     if (!labels) throw detail::usage_error("no labels file");
     if (!output) throw detail::usage_error("no output database (-o DB)");
+    if (strict && repair_typed)
+      throw detail::usage_error("--strict runs no repair: no repair option");
     const std::filesystem::path db_file = *output;
     const bool exists = std::filesystem::exists(db_file);
     database_header h;
@@ -355,6 +367,21 @@ inline int run_index(int argc, char** argv) {
     } else {
       cli::refuse_foreign_options({h.segmentation_name}, method.has_value(), typed);  // exit 2
     }
+    // The repair options are recorded like the segmentation's: a new DB takes the command
+    // line's, resuming keeps the file's and refuses others.
+    std::string repair_run = strict ? "strict" : repair_opts.parameters();
+    if (exists) {
+      if ((strict || repair_typed) && repair_run != h.repair_parameters)
+        throw format_error(db_file.string() + ": built with the repair options " +
+                           (h.repair_parameters.empty() ? "(none recorded)"
+                                                        : h.repair_parameters) +
+                           ", not " + repair_run + " (the command line); resuming needs none");
+      repair_run = h.repair_parameters;
+    }
+    h.repair_parameters = repair_run;
+    const bool run_strict = repair_run == "strict";
+    const repair_options run_repair =
+        run_strict ? repair_options{} : repair_options::from_parameters(repair_run);
     const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;
     std::vector<std::uint64_t> ordinals;
@@ -366,10 +393,14 @@ inline int run_index(int argc, char** argv) {
     return detail::with_policies(db_file, h, [&]<class P, class S>(P policy, S segmentation) {
       database<P, S> db = exists ? load_database<P, S>(db_file, policy, segmentation)
                                  : database<P, S>(policy, segmentation);
+      if (!exists) db.set_repair_parameters(h.repair_parameters);
       detail::progress_bar bar("indexing");
       const auto start = std::chrono::steady_clock::now();
       const build_report r = db.add_meshes(
-          items, [&](const std::filesystem::path& p) { return detail::read_input(p, strict); },
+          items,
+          [&](const std::filesystem::path& p) {
+            return detail::read_input(p, run_strict, run_repair);
+          },
           {.save_every = save_every,
            .on_progress = [&](std::size_t d, std::size_t t) { bar.update(d, t); },
            .on_batch = [&] { save_database(db, db_file); }});
@@ -470,8 +501,13 @@ inline int run_query(int argc, char** argv) {
     return detail::with_policies(positional[0], h, [&]<class P, class S>(P policy, S segmentation) {
       const database<P, S> db = load_database<P, S>(positional[0], policy, segmentation);
       const auto t0 = std::chrono::steady_clock::now();
-      const auto g = object_arg(detail::read_input(positional[1], strict), db.segmentation(),
-                                db.policy());
+      // The query is repaired as DB's meshes were (its recorded repair options).
+      const bool recorded_strict = db.repair_parameters() == "strict";
+      const repair_options repair_opts =
+          recorded_strict ? repair_options{}
+                          : repair_options::from_parameters(db.repair_parameters());
+      const auto g = object_arg(detail::read_input(positional[1], strict, repair_opts),
+                                db.segmentation(), db.policy());
       const double build_ms = 1000 * detail::seconds_since(t0);
       return detail::with_amplifier(amplifier, [&]<class A>(A) {
         const auto t1 = std::chrono::steady_clock::now();

@@ -26,19 +26,21 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "repair_choice.hpp"
 #include "segmentation_choice.hpp"
 
 namespace arges::cli {
 
 /// Reads `path` and, unless `strict`, repairs it (cgal/repair.hpp); a repair is reported on
 /// stderr. Throws `invalid_mesh` naming the file when the mesh is invalid and not repairable.
-inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bool strict) {
+inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bool strict,
+                                           const repair_options& options = {}) {
   if (strict) {
     repaired_mesh r;
     r.topo = read_topology(path);
     return r;
   }
-  repaired_mesh r = read_repaired(path);
+  repaired_mesh r = read_repaired(path, options);
   if (r.report.changed)
     std::fprintf(stderr, "%s: %s\n", path.c_str(), r.report.to_string().c_str());
   return r;
@@ -46,7 +48,7 @@ inline repaired_mesh read_for_segmentation(const std::filesystem::path& path, bo
 
 inline constexpr const char* segment_usage =
     "arges segment MESH [--ply OUT.ply] [--svg OUT.svg] [--seg OUT.seg] [--strict] [--json] "
-    "[--method paper|sdf|whole] [segmentation options]";
+    "[--method paper|sdf|whole] [segmentation options] [repair options]";
 
 inline constexpr const char* segment_help = R"(
 
@@ -62,8 +64,8 @@ representative salient point) and the time of each stage.
                   face, in face order, 0 = core, 1..k = protrusions
   --strict        reject a mesh that is not a valid closed manifold instead of repairing it
                   (repair: flipped or duplicated faces, non-manifold edges and vertices,
-                  zero-area faces, small holes, extra components; what changed is reported
-                  on stderr and in --json)
+                  zero-area faces, holes small against the object (repair options below),
+                  extra components; what changed is reported on stderr and in --json)
   --json          one JSON object on stdout instead of the table:
                   {"mesh", "vertices", "faces", "parts": [{"label", "kind", "faces",
                    "area_fraction", "representative"}], "salient_points", "repair",
@@ -77,7 +79,7 @@ inline int run_segment(int argc, char** argv) {
     arguments args(argc, argv);
     if (args.flag("--help") || args.flag("-h")) {
       std::cout << wrapped_usage(segment_usage) << segment_help << segmenter_options_help << '\n'
-                << exit_status_help();
+                << repair_options_help << '\n' << exit_status_help();
       return exit_ok;
     }
     const offered_segmentations offered = segmentations_from(args);
@@ -87,11 +89,14 @@ inline int run_segment(int argc, char** argv) {
     refuse_foreign_options({method.value_or("paper")}, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
+    bool repair_typed = false;
+    const repair_options repair_opts = repair_options_from(args, repair_typed);
+    if (strict && repair_typed) throw usage_error("--strict runs no repair: no repair option");
     const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
     const auto pos = args.positional();
     if (pos.size() != 1) throw usage_error("segment takes one mesh");
     const auto start = std::chrono::steady_clock::now();
-    const repaired_mesh input = read_for_segmentation(pos[0], strict);
+    const repaired_mesh input = read_for_segmentation(pos[0], strict, repair_opts);
     const topology& t = input.topo;
     const double read_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -146,7 +151,7 @@ inline int run_segment(int argc, char** argv) {
 
 inline constexpr const char* seg_eval_usage =
     "arges seg-eval DIR [--method paper,sdf] [--labels LDIR] [--classes LIST] [--json] "
-    "[--threads N] [--limit N] [--strict] [segmentation options]";
+    "[--threads N] [--limit N] [--strict] [segmentation options] [repair options]";
 
 inline constexpr const char* seg_eval_help = R"(
 
@@ -179,6 +184,7 @@ inline int run_seg_eval(int argc, char** argv) {
     arguments args(argc, argv);
     if (args.flag("--help") || args.flag("-h")) {
       std::cout << wrapped_usage(seg_eval_usage) << seg_eval_help << segmenter_options_help << '\n'
+                << repair_options_help << '\n'
                 << exit_status_help(",\n3 done, but some meshes skipped (listed on stderr)");
       return exit_ok;
     }
@@ -195,6 +201,9 @@ inline int run_seg_eval(int argc, char** argv) {
     refuse_foreign_options(methods, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
+    bool repair_typed = false;
+    const repair_options repair_opts = repair_options_from(args, repair_typed);
+    if (strict && repair_typed) throw usage_error("--strict runs no repair: no repair option");
     const auto threads = args.option("--threads");
     const auto limit = args.option("--limit");
     const auto thread_count = threads ? number<std::size_t>("--threads", *threads, 1) : 0;
@@ -248,7 +257,7 @@ inline int run_seg_eval(int argc, char** argv) {
       tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
         try {
           const auto start = std::chrono::steady_clock::now();
-          const repaired_mesh input = read_for_segmentation(items[i].mesh, strict);
+          const repaired_mesh input = read_for_segmentation(items[i].mesh, strict, repair_opts);
           const topology& t = input.topo;
           std::vector<int> labels;
           if (labels_dir)

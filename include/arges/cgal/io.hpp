@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -45,6 +46,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -107,6 +109,26 @@ class line_scanner {
   std::size_t pos_ = 0, line_ = 0;
 };
 
+// A token of the input as an error message quotes it: at most 16 bytes, printable ASCII as
+// it is, any other byte as \xNN, "..." when cut, in single quotes. A binary file read as text
+// yields one token of hundreds of raw bytes; the message stays one short, printable line.
+inline std::string excerpt(std::string_view t, std::size_t max_bytes = 16) {
+  std::string out = "'";
+  for (std::size_t i = 0; i < t.size() && i < max_bytes; ++i) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\\' && c != '\'') {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if (t.size() > max_bytes) out += "...";
+  return out + "'";
+}
+
 inline std::optional<double> parse_number(std::string_view t) {
   const std::string s(t);
   char* end = nullptr;
@@ -137,10 +159,10 @@ inline void check_vertex_line(const std::filesystem::path& path, const line_scan
     const auto x = parse_number(tk[k]);
     if (!x)
       read_error(path, mesh_defect::unreadable,
-                 where + ": '" + std::string(tk[k]) + "' is not a number");
+                 where + ": " + excerpt(tk[k]) + " is not a number");
     if (!std::isfinite(*x))
       read_error(path, mesh_defect::non_finite_coordinate,
-                 where + " has the coordinate '" + std::string(tk[k]) + "'");
+                 where + " has the coordinate " + excerpt(tk[k]));
   }
 }
 
@@ -152,8 +174,7 @@ inline void diagnose_off(const std::filesystem::path& path, std::string text) {
   if (tk[0] != "OFF") {
     if (tk[0].size() > 3 && tk[0].substr(tk[0].size() - 3) == "OFF") return;  // COFF, NOFF...
     read_error(path, mesh_defect::unreadable,
-               at_line(s.line()) + "expected the keyword OFF, found '" + std::string(tk[0]) +
-                   "'");
+               at_line(s.line()) + "expected the keyword OFF, found " + excerpt(tk[0]));
   }
   std::size_t first = 1;
   if (tk.size() == 1) {
@@ -190,7 +211,7 @@ inline void diagnose_off(const std::filesystem::path& path, std::string text) {
       const auto i = parse_integer(tk[k]);
       if (!i)
         read_error(path, mesh_defect::unreadable,
-                   where + ": '" + std::string(tk[k]) + "' is not an index");
+                   where + ": " + excerpt(tk[k]) + " is not an index");
       if (*i < 0 || static_cast<std::size_t>(*i) >= vertices)
         read_error(path, mesh_defect::index_out_of_range,
                    where + " names vertex " + std::to_string(*i) + " of " +
@@ -217,8 +238,8 @@ inline void diagnose_obj(const std::filesystem::path& path, std::string text) {
         const auto i = parse_integer(tk[k].substr(0, tk[k].find('/')));
         if (!i || *i == 0)
           read_error(path, mesh_defect::unreadable,
-                     at_line(s.line()) + "face " + std::to_string(faces) + ": '" +
-                         std::string(tk[k]) + "' is not an index");
+                     at_line(s.line()) + "face " + std::to_string(faces) + ": " +
+                         excerpt(tk[k]) + " is not an index");
         // Negative indices count back from the last vertex read so far.
         refs.push_back({s.line(), faces,
                         *i > 0 ? *i - 1 : static_cast<long long>(vertices) + *i});
@@ -258,8 +279,7 @@ inline void check_stl_coordinates(const std::filesystem::path& path, const std::
       for (std::size_t k = 1; k < 4; ++k)
         if (const auto x = parse_number(tk[k]); x && !std::isfinite(*x))
           read_error(path, mesh_defect::non_finite_coordinate,
-                     at_line(s.line()) + "vertex has the coordinate '" + std::string(tk[k]) +
-                         "'");
+                     at_line(s.line()) + "vertex has the coordinate " + excerpt(tk[k]));
 }
 
 inline std::string extension_of(const std::filesystem::path& path) {
@@ -301,7 +321,8 @@ inline polygon_soup read_polygon_soup(const std::filesystem::path& path) {
   const std::string ext = detail::extension_of(path);
   if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
     detail::read_error(path, mesh_defect::unreadable,
-                       "unknown format '" + ext + "' (arges reads .off, .obj, .ply, .stl)");
+                       "unknown format " + detail::excerpt(ext) +
+                           " (arges reads .off, .obj, .ply, .stl)");
   if (fs::file_size(path, ec) == 0) detail::read_error(path, mesh_defect::empty, "empty file");
 
   polygon_soup s;
@@ -390,9 +411,110 @@ inline eigen_mesh triangulate(const polygon_soup& soup, const std::filesystem::p
   return m;
 }
 
+namespace detail {
+
+// The common OFF file in one pass: "OFF", the counts, one vertex of 3 finite coordinates per
+// line, one triangle "3 a b c" (indices in range) per line, nothing else (no comment, no
+// colour, no other header). Numbers by std::from_chars, correctly rounded as CGAL's stream
+// reader: the same doubles. Anything else gives nullopt, and the caller reads the file with
+// CGAL's reader, whose errors the diagnosis explains.
+inline std::optional<eigen_mesh> parse_triangle_off(std::string_view text) {
+  if (text.find('#') != std::string_view::npos) return std::nullopt;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  auto skip_space = [&] {  // any whitespace, newlines included
+    while (p < end && (blank(*p) || *p == '\n')) ++p;
+  };
+  auto at_line_end = [&] {  // only blanks, then a newline or the end
+    while (p < end && blank(*p)) ++p;
+    if (p == end) return true;
+    if (*p != '\n') return false;
+    ++p;
+    return true;
+  };
+  skip_space();
+  if (end - p < 3 || std::string_view(p, 3) != "OFF") return std::nullopt;
+  p += 3;
+  if (p < end && !blank(*p) && *p != '\n') return std::nullopt;  // COFF, OFF3, ...
+  long long counts[3];
+  for (long long& c : counts) {
+    skip_space();
+    const auto r = std::from_chars(p, end, c);
+    if (r.ec != std::errc() || c < 0) return std::nullopt;
+    p = r.ptr;
+  }
+  if (!at_line_end() || counts[0] == 0 || counts[1] == 0 ||
+      counts[0] > std::numeric_limits<int>::max() || counts[1] > std::numeric_limits<int>::max())
+    return std::nullopt;
+  eigen_mesh m;
+  const auto nv = static_cast<Eigen::Index>(counts[0]), nf = static_cast<Eigen::Index>(counts[1]);
+  // Row-major reading into the column-major matrices: through a buffer.
+  std::vector<double> xyz(static_cast<std::size_t>(3 * nv));
+  for (double& x : xyz) {
+    skip_space();
+    const auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc() || !std::isfinite(x)) return std::nullopt;
+    p = r.ptr;
+  }
+  std::vector<int> tri(static_cast<std::size_t>(3 * nf));
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    skip_space();
+    int n = 0;
+    auto r = std::from_chars(p, end, n);
+    if (r.ec != std::errc() || n != 3) return std::nullopt;
+    p = r.ptr;
+    for (int k = 0; k < 3; ++k) {
+      while (p < end && blank(*p)) ++p;
+      int i = 0;
+      r = std::from_chars(p, end, i);
+      if (r.ec != std::errc() || i < 0 || i >= nv) return std::nullopt;
+      p = r.ptr;
+      tri[static_cast<std::size_t>(3 * f + k)] = i;
+    }
+    if (!at_line_end()) return std::nullopt;
+  }
+  skip_space();
+  if (p != end) return std::nullopt;
+  m.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(xyz.data(),
+                                                                                    nv, 3);
+  m.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(tri.data(), nf,
+                                                                                 3);
+  return m;
+}
+
+inline std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size <= 0) return text;
+  text.resize(static_cast<std::size_t>(size));
+  in.seekg(0);
+  in.read(text.data(), size);
+  if (!in) text.clear();
+  return text;
+}
+
+// The triangle mesh of a common OFF file (`parse_triangle_off`), nullopt for anything else,
+// another format included.
+inline std::optional<eigen_mesh> read_common_off(const std::filesystem::path& path) {
+  if (extension_of(path) != ".off") return std::nullopt;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  const std::string text = file_bytes(path);
+  if (text.empty()) return std::nullopt;
+  return parse_triangle_off(text);
+}
+
+}  // namespace detail
+
 /// Reads a triangle mesh (OFF, OBJ, PLY, STL) as an `eigen_mesh`, polygons triangulated as
-/// `triangulate` does. Checks what `read_polygon_soup` checks, not the topology.
+/// `triangulate` does. Checks what `read_polygon_soup` checks, not the topology. A common OFF
+/// file of triangles (`detail::parse_triangle_off`) is parsed once, directly; any other file
+/// goes through `read_polygon_soup`, with the same result.
 inline eigen_mesh read_mesh(const std::filesystem::path& path) {
+  if (auto m = detail::read_common_off(path)) return std::move(*m);
   return triangulate(read_polygon_soup(path), path);
 }
 

@@ -20,13 +20,34 @@
 //      validation's area threshold, by collapsing their shortest collapsible edge);
 //   4. keep the largest connected component (by face count; ties to the component of the
 //      lowest face), provided it holds at least `min_kept_fraction` of the faces;
-//   5. fill holes of at most `max_hole_edges` border edges (minimal-area triangulation,
-//      no new vertex) while the patches add at most `max_added_fraction` of the faces;
+//   5. fill the holes that are small against the object (the rule below) with CGAL's
+//      `triangulate_refine_and_fair_hole`: a patch of triangles like their neighbours, faired
+//      (C1) so that it follows the surface around it, not a flat fan;
 //   6. orient the closed result outward (positive enclosed volume, else reverse all faces);
 //   7. validate with `make_topology`.
 // A mesh that is still invalid after that, or whose defect no repair can address (no face,
 // an index out of range, a non-finite coordinate), keeps the `invalid_mesh` of the validation
 // of the input, its message followed by what stopped the repair.
+//
+// Holes (issue 18). Scans and cut-outs leave 1 to 4 boundary loops of 6 to about 60 edges on
+// surfaces that are otherwise one closed manifold. Whether a hole is small is measured against
+// the object, not counted in edges (a 60-edge hole is a pinprick on a 50k-face scan and half a
+// limb on a 3k-face mesh), by two limits, both free of the object's scale and pose:
+//   - each hole's boundary length L <= `max_hole_perimeter` * sqrt(A), A the surface area of
+//     the open mesh (default 1.5). sqrt(A), not the bounding-box diagonal: the diagonal changes
+//     when a figure stretches its arms, the area does not (the method's invariance, section 3).
+//     A round flat disc of perimeter L covers L^2 / (4 pi): 2 % of A at L = 0.5 sqrt(A). But a
+//     hole's boundary runs along the mesh's edges and zigzags: a disc of 2.4 % of the area cut
+//     from whole faces of PSB mesh 125 (2.7k faces) has L = 1.13 sqrt(A), twice a round one's;
+//     1.5 leaves room for that. Above it: a sphere without its southern hemisphere
+//     (L = 2.5 sqrt(A)), a mesh missing a side (two triangles: L = 4 sqrt(A));
+//   - the patches together add an area <= `max_patch_area` * A (default 0.10): the faired patch
+//     bulges, and this bounds how much of the object is made up, whatever the holes' shapes.
+// A hole above either limit is a larger opening: the mesh is refused, never filled silently,
+// with a message naming the opening (its edges, its length against sqrt(A), the patch area
+// against A) and the limit; raising the limits (the tool's --max-hole-perimeter,
+// --max-hole-area) fills it, reported as any repair. The report gives the holes filled, the
+// faces, vertices and area added and the largest hole's boundary (edges, length).
 #pragma once
 
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -38,6 +59,9 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_sparse_matrix.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -68,12 +92,47 @@ struct repair_options {
   /// is clearly "the object" (a triangle soup, an assembly of equal parts) and the mesh is
   /// rejected rather than reduced to an arbitrary piece.
   double min_kept_fraction = 0.5;
-  /// Holes bounded by at most this many edges are filled: a missing face or a small fan,
-  /// which a patch replaces faithfully. Larger holes are left and the mesh is rejected.
-  std::size_t max_hole_edges = 8;
-  /// The patches together add at most this fraction of the faces: a file missing a few
-  /// faces, not a surface missing a side (two triangles would otherwise become a tetrahedron).
-  double max_added_fraction = 0.01;
+  /// A hole is filled when its boundary length is at most this times sqrt(surface area) (the
+  /// header comment says why); a longer one refuses the mesh, naming the opening.
+  double max_hole_perimeter = 1.5;
+  /// The patches together add at most this fraction of the surface area; more refuses the
+  /// mesh (two triangles would otherwise become a tetrahedron).
+  double max_patch_area = 0.10;
+
+  /// "max_hole_perimeter=1,max_patch_area=0.1": what a database records (`from_parameters`
+  /// reads it back).
+  std::string parameters() const {
+    std::ostringstream o;
+    o.precision(17);
+    o << "max_hole_perimeter=" << max_hole_perimeter << ",max_patch_area=" << max_patch_area
+      << ",keep_largest_component=" << (keep_largest_component ? 1 : 0)
+      << ",min_kept_fraction=" << min_kept_fraction;
+    return o.str();
+  }
+  /// The options `parameters()` wrote; throws `invalid_argument` on anything else.
+  static repair_options from_parameters(const std::string& text) {
+    repair_options r;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+      const auto eq = item.find('=');
+      const std::string key = item.substr(0, eq);
+      double v = 0;
+      std::size_t used = 0;
+      try {
+        v = eq == std::string::npos ? 0 : std::stod(item.substr(eq + 1), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (eq == std::string::npos || used != item.size() - eq - 1)
+        throw invalid_argument("repair parameters: cannot read \"" + item + "\"");
+      if (key == "max_hole_perimeter") r.max_hole_perimeter = v;
+      else if (key == "max_patch_area") r.max_patch_area = v;
+      else if (key == "keep_largest_component") r.keep_largest_component = v != 0;
+      else if (key == "min_kept_fraction") r.min_kept_fraction = v;
+      else throw invalid_argument("repair parameters: unknown \"" + key + "\"");
+    }
+    return r;
+  }
 };
 
 /// What `repair` changed in one mesh; all zero and `changed == false` for a valid input.
@@ -93,6 +152,12 @@ struct repair_report {
   std::size_t faces_dropped = 0;    ///< faces of the dropped components
   std::size_t holes_filled = 0;
   std::size_t hole_faces_added = 0;
+  std::size_t hole_vertices_added = 0;  ///< inside the patches (refinement)
+  std::size_t holes_not_faired = 0;     ///< patches whose fairing failed (kept refined, flat)
+  std::size_t largest_hole_edges = 0;   ///< the boundary edges of the longest hole
+  double largest_hole_boundary = 0;     ///< the longest hole's boundary length
+  double hole_area_added = 0;           ///< the patches' area
+  double surface_area = 0;              ///< the open mesh's area, when it had holes
 
   /// One line: "repaired (inconsistent_orientation): 1 face flipped" or "unchanged".
   std::string to_string() const {
@@ -104,7 +169,22 @@ struct repair_report {
       s += (first ? " " : ", ") + std::to_string(value) + " " + name;
       first = false;
     }
+    if (holes_filled > 0) {
+      std::ostringstream o;
+      o.precision(3);
+      o << "; hole area added " << hole_area_added << " (" << 100 * area_fraction()
+        << " % of the surface), largest hole " << largest_hole_edges << " edges, boundary "
+        << largest_hole_boundary << " (" << perimeter_ratio() << " sqrt(area))";
+      s += o.str();
+    }
     return s;
+  }
+
+  /// The patches' area over the open mesh's area (0 without holes).
+  double area_fraction() const { return surface_area > 0 ? hole_area_added / surface_area : 0; }
+  /// The largest hole's boundary length over sqrt(surface area) (0 without holes).
+  double perimeter_ratio() const {
+    return surface_area > 0 ? largest_hole_boundary / std::sqrt(surface_area) : 0;
   }
 
   /// A JSON object with every field: {"changed": true, "input_defect": "...", ...}.
@@ -119,7 +199,14 @@ struct repair_report {
         if (c == ' ') c = '_';
       s += ", \"" + key + "\": " + std::to_string(value);
     }
-    return s + "}";
+    std::ostringstream o;
+    o.precision(9);
+    o << ", \"largest_hole_edges\": " << largest_hole_edges
+      << ", \"largest_hole_boundary\": " << largest_hole_boundary
+      << ", \"largest_hole_boundary_sqrt_area\": " << perimeter_ratio()
+      << ", \"hole_area_added\": " << hole_area_added
+      << ", \"hole_area_fraction\": " << area_fraction();
+    return s + o.str() + "}";
   }
 
  private:
@@ -134,7 +221,9 @@ struct repair_report {
             {"components dropped", components_dropped},
             {"faces dropped", faces_dropped},
             {"holes filled", holes_filled},
-            {"hole faces added", hole_faces_added}};
+            {"hole faces added", hole_faces_added},
+            {"hole vertices added", hole_vertices_added},
+            {"holes not faired", holes_not_faired}};
   }
   static std::string escaped(const std::string& in) {
     std::string out;
@@ -307,26 +396,70 @@ inline repaired_mesh repair_invalid(const eigen_mesh& m, const invalid_mesh& inp
   }
   mesh.remove_property_map(component);
 
-  // 5. Small holes.
+  // 5. Holes small against the object (the header comment's rule).
   std::vector<sm::Halfedge_index> borders;
   pmp::extract_boundary_cycles(mesh, std::back_inserter(borders));
-  const double allowed = options.max_added_fraction * static_cast<double>(mesh.number_of_faces());
-  for (sm::Halfedge_index h : borders) {
-    std::size_t edges = 0;
-    for (auto g : CGAL::halfedges_around_face(h, mesh)) {
-      (void)g;
-      ++edges;
+  if (!borders.empty()) {
+    const double area = pmp::area(mesh);
+    r.surface_area = area;
+    struct hole {
+      sm::Halfedge_index h;
+      std::size_t edges = 0;
+      double length = 0;
+    };
+    std::vector<hole> holes;
+    for (sm::Halfedge_index h : borders) {
+      hole x{h};
+      for (auto g : CGAL::halfedges_around_face(h, mesh)) {
+        ++x.edges;
+        x.length += std::sqrt(
+            CGAL::squared_distance(mesh.point(mesh.source(g)), mesh.point(mesh.target(g))));
+      }
+      holes.push_back(x);
+      if (x.length > r.largest_hole_boundary) {
+        r.largest_hole_boundary = x.length;
+        r.largest_hole_edges = x.edges;
+      }
     }
-    // A patch of a hole of n edges has n - 2 faces.
-    if (edges > options.max_hole_edges ||
-        static_cast<double>(r.hole_faces_added + edges - 2) > allowed)
-      continue;
-    std::vector<sm::Face_index> patch;
-    pmp::triangulate_hole(mesh, h, std::back_inserter(patch));
-    if (patch.empty()) continue;
-    ++r.holes_filled;
-    r.hole_faces_added += patch.size();
-    for (sm::Face_index f : patch) origin[f] = -1;
+    const double limit = options.max_hole_perimeter * std::sqrt(area);
+    std::ostringstream why;
+    why.precision(3);
+    if (r.largest_hole_boundary > limit) {
+      why << "an opening of " << r.largest_hole_edges << " edges, boundary length "
+          << r.largest_hole_boundary << " = " << r.largest_hole_boundary / std::sqrt(area)
+          << " sqrt(area), above the limit of " << options.max_hole_perimeter
+          << " sqrt(area) for a hole (max_hole_perimeter; " << holes.size() << " boundary "
+          << (holes.size() == 1 ? "loop" : "loops") << ")";
+      repair_failed(input, why.str());
+    }
+    using solver = CGAL::Eigen_solver_traits<
+        Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::COLAMDOrdering<int>>>;
+    for (const hole& x : holes) {
+      std::vector<sm::Face_index> patch;
+      std::vector<sm::Vertex_index> inner;
+      const auto [faired, f_out, v_out] = pmp::triangulate_refine_and_fair_hole(
+          mesh, x.h, std::back_inserter(patch), std::back_inserter(inner),
+          pmp::parameters::sparse_linear_solver(solver()).fairing_continuity(1));
+      (void)f_out;
+      (void)v_out;
+      if (patch.empty()) continue;  // no triangulation: validation names the boundary
+      ++r.holes_filled;
+      r.holes_not_faired += faired ? 0 : 1;
+      r.hole_faces_added += patch.size();
+      r.hole_vertices_added += inner.size();
+      for (sm::Face_index f : patch) {
+        origin[f] = -1;
+        r.hole_area_added += pmp::face_area(f, mesh);
+      }
+    }
+    if (r.hole_area_added > options.max_patch_area * area) {
+      why << "the patches of " << holes.size() << (holes.size() == 1 ? " hole" : " holes")
+          << " add an area of " << 100 * r.area_fraction()
+          << " % of the surface, above the limit of " << 100 * options.max_patch_area
+          << " % (max_patch_area; the largest opening has " << r.largest_hole_edges
+          << " edges, boundary " << r.perimeter_ratio() << " sqrt(area))";
+      repair_failed(input, why.str());
+    }
   }
 
   // 6. Outward orientation of a closed result.
@@ -411,6 +544,12 @@ inline repaired_mesh repair(const polygon_soup& soup, const repair_options& opti
 /// prefixed by the path and keeps its defect.
 inline repaired_mesh read_repaired(const std::filesystem::path& path,
                                    const repair_options& options = {}) {
+  try {
+    // A common OFF file of triangles: one parse, one validation (that of `repair`).
+    if (auto m = detail::read_common_off(path)) return repair(*m, options);
+  } catch (const invalid_mesh& e) {
+    throw invalid_mesh(e.defect(), path.string() + ": " + e.what());
+  }
   const polygon_soup soup = read_polygon_soup(path);
   try {
     return repair(soup, options);

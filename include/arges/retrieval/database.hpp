@@ -167,6 +167,11 @@ class database {
   const entry& operator[](std::size_t i) const { return entries_[i]; }
   std::span<const skipped_mesh> skipped() const { return skipped_; }
 
+  /// How the meshes were made valid before segmentation, as the caller says (the tool: its
+  /// repair options, cgal/repair.hpp); recorded in the file, empty by default.
+  const std::string& repair_parameters() const { return repair_parameters_; }
+  void set_repair_parameters(std::string p) { repair_parameters_ = std::move(p); }
+
   /// True when an object or a skipped mesh is called `name`.
   bool contains(const std::string& name) const { return names_.contains(name); }
 
@@ -334,6 +339,7 @@ class database {
   std::vector<entry> entries_;
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
+  std::string repair_parameters_;
 };
 
 /// Joins databases of the same policies (the shards of `arges index --shard`): their objects and
@@ -345,6 +351,11 @@ template <attribute_policy P, segmentation_policy S = segmenter<>>
 database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts) {
   if (parts.empty()) throw invalid_argument("merge: no database to merge");
   database<P, S> out(parts.front().policy(), parts.front().segmentation());
+  out.set_repair_parameters(parts.front().repair_parameters());
+  for (const auto& db : parts)
+    if (db.repair_parameters() != out.repair_parameters())
+      throw invalid_argument("merge: databases of different repair parameters (\"" +
+                             out.repair_parameters() + "\", \"" + db.repair_parameters() + "\")");
   std::map<std::string, const typename database<P, S>::entry*> indexed;
   for (const auto& db : parts)
     for (const auto& e : db.entries()) {

@@ -10,6 +10,8 @@
 //   policy params    string (the policy's `parameters()`)
 //   segmentation     string, its name ("paper", "sdf", "whole")
 //   segm. params     string (the segmentation's `parameters()`)
+//   repair params    string (`database::repair_parameters()`: how the tool repaired the
+//                    meshes, cgal/repair.hpp `repair_options::parameters()`, or "strict")
 //   objects          uint64 n, then per object: name, class (strings), ordinal (uint64),
 //                    its ARG (graph/arg.hpp `write`)
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
@@ -44,8 +46,8 @@ namespace arges {
 /// of another. Version 1 had no segmentation fields (every database was "paper"). Version 2
 /// wrote the policies' parameters in forms their `from_parameters` do not all read back (the
 /// paper's band as "band=low,high"; sdf without min_area_fraction when it was 0; crsp's
-/// outer_radius at 6 decimals).
-inline constexpr std::uint32_t database_file_version = 3;
+/// outer_radius at 6 decimals). Version 3 had no repair parameters.
+inline constexpr std::uint32_t database_file_version = 4;
 
 /// The policies a database file was built with.
 struct database_header {
@@ -54,6 +56,7 @@ struct database_header {
   std::string policy_parameters;
   std::string segmentation_name;
   std::string segmentation_parameters;
+  std::string repair_parameters;
 };
 
 namespace detail {
@@ -155,6 +158,7 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   h.policy_parameters = r.get_string("the policy parameters");
   h.segmentation_name = r.get_string("the segmentation name");
   h.segmentation_parameters = r.get_string("the segmentation parameters");
+  h.repair_parameters = r.get_string("the repair parameters");
   return h;
 }
 
@@ -180,6 +184,7 @@ void save_database(const database<P, S>& db, const std::filesystem::path& file) 
   detail::put_string(out, db.policy().parameters());
   detail::put_string(out, std::string(S::name));
   detail::put_string(out, db.segmentation().parameters());
+  detail::put_string(out, db.repair_parameters());
   detail::put(out, static_cast<std::uint64_t>(db.size()));
   for (const auto& e : db.entries()) {
     detail::put_string(out, e.name);
@@ -238,6 +243,7 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
            h.segmentation_parameters + "), not " + std::string(S::name) + " (" +
            segmentation.parameters() + ")");
   database<P, S> db(std::move(policy), std::move(segmentation));
+  db.set_repair_parameters(h.repair_parameters);
   // The checksum matched, so what follows is what save_database wrote, unless a writer of
   // another build wrote it: everything stays bounds-checked.
   const auto n = r.get<std::uint64_t>("the object count");

@@ -1,0 +1,123 @@
+// examples/arges/holes_command.hpp: `arges holes`, a labelled collection with seeded holes
+// (mesh/holes.hpp): the test data of the hole repair (issue 18), written to a folder.
+#pragma once
+
+#include <tbb/parallel_for.h>
+
+#include <arges/cgal/io.hpp>
+#include <arges/cgal/repair.hpp>
+#include <arges/mesh/holes.hpp>
+#include <arges/retrieval/labels.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+
+namespace arges::cli {
+
+inline constexpr const char* holes_usage =
+    "arges holes LABELS OUTDIR [--seed S] [--holes MIN-MAX] [--edges MIN-MAX] [--max-area X]";
+
+inline constexpr const char* holes_help = R"(
+
+Cuts seeded holes into every mesh of a labels file (repaired into a closed manifold first,
+as the other commands do) and writes the
+holed meshes as OFF files under OUTDIR, with the labels file OUTDIR/labels.tsv (the same
+classes) and OUTDIR/holes.tsv (per mesh: its holes' sites, boundary edges, faces and area
+shares). Each hole is a geodesic disc centred at a limb tip, on a limb or on the body
+(mesh/holes.hpp), bounded by MIN-MAX boundary edges (--edges, default 6-60) or, first, by an
+area of X of the surface (--max-area, default 0.025); MIN-MAX holes per mesh (--holes, default
+1-4). Mesh i (0-based, in LABELS' order) is cut with the seed S * 1000003 + i (--seed, default
+1): the same options give the same files.
+)";
+
+namespace detail {
+
+inline std::pair<std::size_t, std::size_t> range_option(const std::string& option,
+                                                        const std::string& text) {
+  const auto dash = text.find('-');
+  if (dash == std::string::npos) throw usage_error(option + " wants MIN-MAX, not " + text);
+  const auto lo = number<std::size_t>(option, text.substr(0, dash), 0);
+  const auto hi = number<std::size_t>(option, text.substr(dash + 1), lo);
+  return {lo, hi};
+}
+
+inline void write_off(const std::filesystem::path& file, const eigen_mesh& m) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "OFF\n" << m.V.rows() << ' ' << m.F.rows() << " 0\n";
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    out << m.V(v, 0) << ' ' << m.V(v, 1) << ' ' << m.V(v, 2) << '\n';
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    out << "3 " << m.F(f, 0) << ' ' << m.F(f, 1) << ' ' << m.F(f, 2) << '\n';
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream f(file);
+  f << out.str();
+  if (!f) throw std::runtime_error("cannot write " + file.string());
+}
+
+}  // namespace detail
+
+inline int run_holes(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  return run_command("holes", holes_usage, [&] {
+    arguments args(argc, argv);
+    if (args.flag("--help") || args.flag("-h")) {
+      std::cout << wrapped_usage(holes_usage) << holes_help << exit_status_help();
+      return exit_ok;
+    }
+    hole_options o;
+    std::uint64_t seed = 1;
+    if (const auto v = args.option("--seed")) seed = number<std::uint64_t>("--seed", *v);
+    if (const auto v = args.option("--holes")) {
+      const auto [lo, hi] = detail::range_option("--holes", *v);
+      o.min_holes = static_cast<int>(lo);
+      o.max_holes = static_cast<int>(hi);
+    }
+    if (const auto v = args.option("--edges")) {
+      const auto [lo, hi] = detail::range_option("--edges", *v);
+      o.min_edges = std::max<std::size_t>(lo, 3);
+      o.max_edges = hi;
+    }
+    if (const auto v = args.option("--max-area"))
+      o.max_area_fraction = number<double>("--max-area", *v, 0.0);
+    const auto pos = args.positional();
+    if (pos.size() != 2) throw usage_error("holes takes a labels file and an output folder");
+    const fs::path labels_file = pos[0], out_dir = pos[1];
+    const auto items = read_labels(labels_file);
+    const fs::path folder = labels_file.parent_path();
+    std::vector<std::string> rows(items.size()), paths(items.size());
+    tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
+      // Repaired first (PSB 351 has zero-area faces): the holes are cut into a closed mesh.
+      const topology t = read_repaired(items[i].path).topo;
+      hole_options oi = o;
+      oi.seed = seed * 1000003 + i;
+      const holed_mesh h = cut_holes(t, oi);
+      fs::path rel = items[i].path.lexically_relative(folder);
+      rel.replace_extension(".off");
+      paths[i] = rel.generic_string();
+      detail::write_off(out_dir / rel, h.mesh);
+      std::ostringstream row;
+      row << std::setprecision(4) << paths[i] << '\t' << h.holes.size() << '\t';
+      for (std::size_t k = 0; k < h.holes.size(); ++k)
+        row << (k ? ";" : "") << to_string(h.holes[k].site) << ':' << h.holes[k].boundary_edges
+            << ':' << h.holes[k].faces << ':' << h.holes[k].area_fraction;
+      rows[i] = row.str();
+    });
+    std::ofstream l(out_dir / "labels.tsv"), s(out_dir / "holes.tsv");
+    l << "path\tclass\n";
+    s << "path\tholes\tsite:boundary_edges:faces:area_fraction\n";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      l << paths[i] << '\t' << items[i].label << '\n';
+      s << rows[i] << '\n';
+    }
+    if (!l || !s) throw std::runtime_error("cannot write " + out_dir.string());
+    std::printf("%s: %zu meshes with holes\n", out_dir.c_str(), items.size());
+    return exit_ok;
+  });
+}
+
+}  // namespace arges::cli
