@@ -175,6 +175,8 @@ for command in $commands; do
       grep -q "paper (the default --method) has no option --clusters (an option of --method sdf)" \
         status.txt || fail "segment --clusters: $(cat status.txt)"
       expect 2 segment c5_1.off --method sdf --length-weighted
+      expect 2 segment c5_1.off --max-hole-perimeter x
+      expect 2 segment c5_1.off --strict --max-hole-area 0.2
       expect 1 segment no-such.off ;;
     seg-eval)
       expect 2 seg-eval . --labels
@@ -217,6 +219,10 @@ for command in $commands; do
       expect 2 creature new.off --limbs
       expect 2 creature new.off --limbs 9
       expect 1 creature no-such-folder/new.off ;;
+    holes)
+      expect 2 holes labels.tsv holed --holes 3
+      expect 2 holes labels.tsv holed --seed x
+      expect 1 holes no-such.tsv holed ;;
     *) fail "no exit status checks for the command $command" ;;
   esac
 done

@@ -230,6 +230,20 @@ TEST_CASE("holes: with both limits raised, a large opening is filled and reporte
   validate(r.mesh);
 }
 
+TEST_CASE("holes: the repair options as a database records them, and back") {
+  const repair_options d;
+  CHECK(d.parameters() ==
+        "max_hole_perimeter=1.5,max_patch_area=0.1,keep_largest_component=1,min_kept_fraction=0.5");
+  const repair_options o{.max_hole_perimeter = 2.25, .max_patch_area = 0.3};
+  const repair_options back = repair_options::from_parameters(o.parameters());
+  CHECK(back.max_hole_perimeter == 2.25);
+  CHECK(back.max_patch_area == 0.3);
+  CHECK(back.parameters() == o.parameters());
+  CHECK(repair_options::from_parameters("").parameters() == d.parameters());
+  CHECK_THROWS_AS(repair_options::from_parameters("max_hole_perimeter=x"), invalid_argument);
+  CHECK_THROWS_AS(repair_options::from_parameters("depth=3"), invalid_argument);
+}
+
 TEST_CASE("holes: two triangles stay refused (a hole is not a missing side)") {
   eigen_mesh m;
   m.V.resize(4, 3);

@@ -172,7 +172,8 @@ inline bool wants_help(int argc, char** argv, const std::string& help,
                        std::string_view more_exit_status = "") {
   for (int i = 1; i < argc; ++i)
     if (std::string_view(argv[i]) == "--help" || std::string_view(argv[i]) == "-h") {
-      std::cout << help << cli::exit_status_help(more_exit_status);
+      // One write: a reader that stops early (grep -q) must not cut a second one (SIGPIPE).
+      std::cout << (help + cli::exit_status_help(more_exit_status)) << std::flush;
       return true;
     }
   return false;

@@ -78,8 +78,10 @@ inline int run_segment(int argc, char** argv) {
   return run_command("segment", segment_usage, [&] {
     arguments args(argc, argv);
     if (args.flag("--help") || args.flag("-h")) {
-      std::cout << wrapped_usage(segment_usage) << segment_help << segmenter_options_help << '\n'
-                << repair_options_help << '\n' << exit_status_help();
+      // One write: a reader that stops early (grep -q) must not cut a second one (SIGPIPE).
+      std::cout << (wrapped_usage(segment_usage) + segment_help + segmenter_options_help + '\n' +
+                    repair_options_help + '\n' + exit_status_help())
+                << std::flush;
       return exit_ok;
     }
     const offered_segmentations offered = segmentations_from(args);
@@ -183,9 +185,11 @@ inline int run_seg_eval(int argc, char** argv) {
   return run_command("seg-eval", seg_eval_usage, [&] {
     arguments args(argc, argv);
     if (args.flag("--help") || args.flag("-h")) {
-      std::cout << wrapped_usage(seg_eval_usage) << seg_eval_help << segmenter_options_help << '\n'
-                << repair_options_help << '\n'
-                << exit_status_help(",\n3 done, but some meshes skipped (listed on stderr)");
+      // One write: a reader that stops early (grep -q) must not cut a second one (SIGPIPE).
+      std::cout << (wrapped_usage(seg_eval_usage) + seg_eval_help + segmenter_options_help +
+                    '\n' + repair_options_help + '\n' +
+                    exit_status_help(",\n3 done, but some meshes skipped (listed on stderr)"))
+                << std::flush;
       return exit_ok;
     }
     const offered_segmentations offered = segmentations_from(args);

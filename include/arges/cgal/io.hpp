@@ -21,9 +21,13 @@
 // non-convex polygon needs a constrained triangulation whose result depends on the projection
 // plane, and no file of the collections arges targets has one (PSB: triangles only).
 //
-// Reading speed (PSB, 380 OFF files, 7.8 M faces, CGAL's OFF reader): 29 ms of CPU per mesh
-// on average, 1.4 us per face (worst file about 0.1 s). A dedicated parser could be several
-// times faster, should reading ever dominate a collection's indexing time.
+// Reading speed. CGAL's OFF reader (PSB, 380 OFF files, 7.8 M faces): 29 ms of CPU per mesh
+// on average, 1.4 us per face; with the soup's copies and the validation, `read_repaired` took
+// 88 ms of CPU on PSB mesh 305 (27.8k vertices), 18 % of its segmentation (480 ms, one core).
+// A common OFF file of triangles (no comment, no colour: every PSB file) is now parsed in one
+// pass by `std::from_chars` into the `eigen_mesh` and validated once: 21 ms, 4 % of the
+// segmentation (bench_cgal_io: read_repaired_cgal_path/1 against read_repaired_one_pass/1).
+// Any other file goes through CGAL's readers as before.
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -67,6 +67,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -102,12 +103,16 @@ struct repair_options {
   /// "max_hole_perimeter=1,max_patch_area=0.1": what a database records (`from_parameters`
   /// reads it back).
   std::string parameters() const {
-    std::ostringstream o;
-    o.precision(17);
-    o << "max_hole_perimeter=" << max_hole_perimeter << ",max_patch_area=" << max_patch_area
-      << ",keep_largest_component=" << (keep_largest_component ? 1 : 0)
-      << ",min_kept_fraction=" << min_kept_fraction;
-    return o.str();
+    // The shortest text that reads back as the same double ("0.1", not "0.10000000000000001").
+    auto shortest = [](double x) {
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, x);
+      return std::string(buf, r.ptr);
+    };
+    return "max_hole_perimeter=" + shortest(max_hole_perimeter) +
+           ",max_patch_area=" + shortest(max_patch_area) +
+           ",keep_largest_component=" + (keep_largest_component ? "1" : "0") +
+           ",min_kept_fraction=" + shortest(min_kept_fraction);
   }
   /// The options `parameters()` wrote; throws `invalid_argument` on anything else.
   static repair_options from_parameters(const std::string& text) {
