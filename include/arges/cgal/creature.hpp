@@ -70,7 +70,7 @@ struct creature_options {
   unsigned seed = 1;                                  // drives `jitter` only
   /// Limbs placed by hand (a quadruped's legs, head and tail): when not empty, these replace
   /// the `limbs` evenly spread ones (`limbs` is then ignored); `jitter` applies to them too.
-  std::vector<creature_limb> placed;
+  std::vector<creature_limb> placed{};
 };
 
 /// A generated creature: a closed, oriented (outward), connected 2-manifold `mesh`; `labels[f]`
