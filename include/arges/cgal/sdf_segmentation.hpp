@@ -37,7 +37,6 @@
 #include <CGAL/mesh_segmentation.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstddef>
 #include <numeric>
 #include <string>
@@ -96,15 +95,8 @@ struct sdf_segmenter {
                              "positive, smoothing_lambda and min_area_fraction non-negative");
     using mesh_t = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
     using face_t = mesh_t::Face_index;
-    using clock = std::chrono::steady_clock;
     segmentation s;
-    auto start = clock::now();
-    const auto lap = [&](const char* stage) {
-      const auto now = clock::now();
-      s.timings_ms.emplace_back(stage,
-                                std::chrono::duration<double, std::milli>(now - start).count());
-      start = now;
-    };
+    stage_timer lap(s);
 
     // Vertex and face indices of a freshly filled Surface_mesh are the insertion order.
     mesh_t m;

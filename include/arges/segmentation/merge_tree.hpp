@@ -38,7 +38,6 @@
 #pragma once
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <span>
@@ -175,14 +174,7 @@ struct merge_tree_segmenter {
 
   segmentation operator()(const topology& t) const {
     segmentation s;
-    using clock = std::chrono::steady_clock;
-    auto start = clock::now();
-    const auto lap = [&](const char* stage) {
-      const auto now = clock::now();
-      s.timings_ms.emplace_back(stage,
-                                std::chrono::duration<double, std::milli>(now - start).count());
-      start = now;
-    };
+    stage_timer lap(s);
     const auto n = static_cast<index_t>(t.vertex_count());
     protrusion::sampled pf_stage;
     pf_stage.opt.base_vertices = opt.base_vertices;

@@ -64,6 +64,24 @@ struct segmentation {
   std::size_t protrusion_count() const { return parts.empty() ? 0 : parts.size() - 1; }
 };
 
+/// Records the stages of a segmentation in its `timings_ms`: `lap("stage")` adds the time since
+/// the previous lap (or the timer's start) under that name.
+class stage_timer {
+ public:
+  explicit stage_timer(segmentation& s) : s_(s) {}
+  void operator()(const char* stage) {
+    const auto now = clock::now();
+    s_.timings_ms.emplace_back(stage,
+                               std::chrono::duration<double, std::milli>(now - start_).count());
+    start_ = now;
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  segmentation& s_;
+  clock::time_point start_ = clock::now();
+};
+
 /// What the retrieval database (retrieval/database.hpp) asks of a segmentation policy:
 ///   - `S::name`: a `std::string_view` constant naming it in database file headers ("paper");
 ///   - `s.parameters()`: its options as a string, so that a database records how its parts
@@ -156,14 +174,7 @@ struct segmenter {
 
   segmentation operator()(const topology& t) const {
     segmentation s;
-    using clock = std::chrono::steady_clock;
-    auto start = clock::now();
-    const auto lap = [&](const char* stage) {
-      const auto now = clock::now();
-      s.timings_ms.emplace_back(stage,
-                                std::chrono::duration<double, std::milli>(now - start).count());
-      start = now;
-    };
+    stage_timer lap(s);
     s.pf = protrusion(t);
     lap("protrusion");
     s.salient = salient(t, s.pf);
