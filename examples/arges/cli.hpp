@@ -181,6 +181,14 @@ class arguments {
   std::vector<std::string> args_, taken_;
 };
 
+/// For --help or -h: prints `text` and returns true. In one write, so that a reader that stops
+/// early (grep -q) cannot cut a second one (SIGPIPE).
+inline bool printed_help(arguments& args, const std::string& text) {
+  if (!args.flag("--help") && !args.flag("-h")) return false;
+  std::cout << text << std::flush;
+  return true;
+}
+
 /// The items of a comma-separated option value (`--classes A,B`), empty ones left out; a
 /// `usage_error` naming `option` when none is left.
 inline std::vector<std::string> comma_list(const std::string& option, const std::string& text) {

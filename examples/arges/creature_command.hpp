@@ -27,10 +27,8 @@ same options give the same mesh, bit for bit.
 inline int run_creature(int argc, char** argv) {
   return run_command("creature", creature_usage, [&] {
     arguments args(argc, argv);
-    if (args.flag("--help") || args.flag("-h")) {
-      std::cout << wrapped_usage(creature_usage) << creature_help << exit_status_help();
+    if (printed_help(args, wrapped_usage(creature_usage) + creature_help + exit_status_help()))
       return exit_ok;
-    }
     creature_options o;
     if (const auto v = args.option("--limbs")) o.limbs = number<int>("--limbs", *v);
     if (const auto v = args.option("--bend")) o.bend = number<double>("--bend", *v);

@@ -65,10 +65,8 @@ inline int run_holes(int argc, char** argv) {
   namespace fs = std::filesystem;
   return run_command("holes", holes_usage, [&] {
     arguments args(argc, argv);
-    if (args.flag("--help") || args.flag("-h")) {
-      std::cout << wrapped_usage(holes_usage) << holes_help << exit_status_help();
+    if (printed_help(args, wrapped_usage(holes_usage) + holes_help + exit_status_help()))
       return exit_ok;
-    }
     hole_options o;
     std::uint64_t seed = 1;
     if (const auto v = args.option("--seed")) seed = number<std::uint64_t>("--seed", *v);

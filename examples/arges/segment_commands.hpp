@@ -77,13 +77,9 @@ Segmentation options (below) of another method than --method's are refused (exit
 inline int run_segment(int argc, char** argv) {
   return run_command("segment", segment_usage, [&] {
     arguments args(argc, argv);
-    if (args.flag("--help") || args.flag("-h")) {
-      // One write: a reader that stops early (grep -q) must not cut a second one (SIGPIPE).
-      std::cout << (wrapped_usage(segment_usage) + segment_help + segmenter_options_help + '\n' +
-                    repair_options_help + '\n' + exit_status_help())
-                << std::flush;
+    if (printed_help(args, wrapped_usage(segment_usage) + segment_help + segmenter_options_help +
+                               '\n' + repair_options_help + '\n' + exit_status_help()))
       return exit_ok;
-    }
     const offered_segmentations offered = segmentations_from(args);
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
@@ -188,14 +184,10 @@ inline int run_seg_eval(int argc, char** argv) {
   namespace fs = std::filesystem;
   return run_command("seg-eval", seg_eval_usage, [&] {
     arguments args(argc, argv);
-    if (args.flag("--help") || args.flag("-h")) {
-      // One write: a reader that stops early (grep -q) must not cut a second one (SIGPIPE).
-      std::cout << (wrapped_usage(seg_eval_usage) + seg_eval_help + segmenter_options_help +
-                    '\n' + repair_options_help + '\n' +
-                    exit_status_help(",\n3 done, but some meshes skipped (listed on stderr)"))
-                << std::flush;
+    const char* status_3 = ",\n3 done, but some meshes skipped (listed on stderr)";
+    if (printed_help(args, wrapped_usage(seg_eval_usage) + seg_eval_help + segmenter_options_help +
+                               '\n' + repair_options_help + '\n' + exit_status_help(status_3)))
       return exit_ok;
-    }
     const offered_segmentations offered = segmentations_from(args);
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     const auto method = args.option("--method");
