@@ -14,6 +14,9 @@ option(ARGES_BUILD_BENCHMARKS "Build the benchmarks" ${ARGES_MAIN_PROJECT})
 option(ARGES_BUILD_EXAMPLES "Build the examples and the arges tool" ${ARGES_MAIN_PROJECT})
 option(ARGES_WITH_CGAL "Provide arges::cgal (CGAL adapters, file input, repair)" ON)
 option(ARGES_INSTALL "Generate the install target" ${ARGES_MAIN_PROJECT})
+option(ARGES_BUILD_COMPILED
+       "Build arges::cgal_compiled: the CGAL-heavy functions compiled once (cgal/compiled.hpp)"
+       ${ARGES_MAIN_PROJECT})
 include(CMakeDependentOption)
 cmake_dependent_option(ARGES_BUILD_TOOL "Build the arges command-line tool (with the examples)" ON
                        "ARGES_BUILD_EXAMPLES;ARGES_WITH_CGAL" OFF)
@@ -42,6 +45,21 @@ if(ARGES_WITH_CGAL)
   # CGAL::CGAL is an alias of CGAL's target `CGAL`, which an export would name instead: the
   # installed package links CGAL::CGAL itself, after finding CGAL (argesConfig.cmake.in).
   target_link_libraries(arges_cgal INTERFACE arges $<BUILD_INTERFACE:CGAL::CGAL>)
+  # arges::cgal_compiled: the same, with the readers, the repair, the creature mesher, the hull
+  # and the ray casting compiled once into a static library instead of in every translation
+  # unit that includes them (example 01: 4x less CPU to compile; docs/compile-times.md).
+  if(ARGES_BUILD_COMPILED)
+    add_library(arges_cgal_compiled STATIC src/cgal_compiled.cpp)
+    add_library(arges::cgal_compiled ALIAS arges_cgal_compiled)
+    set_target_properties(arges_cgal_compiled PROPERTIES EXPORT_NAME cgal_compiled
+                          POSITION_INDEPENDENT_CODE ON)
+    target_compile_definitions(arges_cgal_compiled PUBLIC ARGES_CGAL_COMPILED)
+    target_link_libraries(arges_cgal_compiled PUBLIC arges_cgal)
+    if(ARGES_MAIN_PROJECT)
+      include(argesWarnings)
+      arges_warnings(arges_cgal_compiled)
+    endif()
+  endif()
 endif()
 
 if(ARGES_BUILD_TESTS)

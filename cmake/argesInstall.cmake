@@ -7,6 +7,9 @@ install(TARGETS arges EXPORT argesTargets)
 install(EXPORT argesTargets NAMESPACE arges:: DESTINATION ${config_dir})
 if(ARGES_WITH_CGAL)
   install(TARGETS arges_cgal EXPORT argesCgalTargets)
+  if(TARGET arges_cgal_compiled)
+    install(TARGETS arges_cgal_compiled EXPORT argesCgalTargets)
+  endif()
   install(EXPORT argesCgalTargets NAMESPACE arges:: DESTINATION ${config_dir})
 endif()
 if(TARGET arges_tool)
@@ -15,9 +18,15 @@ endif()
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/arges)
 configure_package_config_file(cmake/argesConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/argesConfig.cmake INSTALL_DESTINATION ${config_dir})
-# Header-only: the version file does not depend on the architecture.
+# Header-only, the version file does not depend on the architecture; with the compiled
+# library (arges::cgal_compiled) it does.
+if(TARGET arges_cgal_compiled)
+  set(arch_independent)
+else()
+  set(arch_independent ARCH_INDEPENDENT)
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/argesConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion ${arch_independent})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/argesConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/argesConfigVersion.cmake
               cmake/argesDependencies.cmake

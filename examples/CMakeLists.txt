@@ -1,11 +1,19 @@
 include(argesWarnings)
 
+# The programs that need CGAL link the compiled library when it is built (cgal/compiled.hpp):
+# what each of their translation units would compile of CGAL is compiled once.
+if(TARGET arges::cgal_compiled)
+  set(arges_cgal_target arges::cgal_compiled)
+else()
+  set(arges_cgal_target arges::cgal)
+endif()
+
 # The command-line tool (it needs the cgal component).
 if(ARGES_BUILD_TOOL)
   add_executable(arges_tool arges/main.cpp)
   set_target_properties(arges_tool PROPERTIES OUTPUT_NAME arges
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  target_link_libraries(arges_tool PRIVATE arges::cgal)
+  target_link_libraries(arges_tool PRIVATE ${arges_cgal_target})
   arges_warnings(arges_tool)
 endif()
 
@@ -22,8 +30,8 @@ endfunction()
 arges_example(02_custom_ground_distance arges::arges)  # a ground distance of one's own
 arges_example(04_custom_arg_distance arges::arges)  # ARGs under a ground distance of one's own
 if(ARGES_WITH_CGAL)
-  arges_example(01_compare_two_objects arges::cgal)  # segment, build ARGs, compare, swap a policy
-  arges_example(03_custom_attributes arges::cgal)  # an attribute policy of one's own
+  arges_example(01_compare_two_objects ${arges_cgal_target})  # segment, build ARGs, compare, swap a policy
+  arges_example(03_custom_attributes ${arges_cgal_target})  # an attribute policy of one's own
 endif()
 
 # The tool as a user runs it (tests/cli_test.sh): segment, index, query, eval, a broken file.

@@ -35,6 +35,21 @@ grep -q '"c2_1.off"' query.json || fail "query: the object itself is not in its 
 grep -q '"queries": 6' eval.json || fail "eval: not 6 queries: $(cat eval.json)"
 grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
 
+# The intrinsic profile attributes with an option of theirs, recorded and checked on resume;
+# a key the policy does not have is a usage error (status 2).
+"$arges" index labels.tsv -o profile.arges --attributes profile --attribute-options bands=4 \
+  >profile.txt 2>&1 || fail "index --attributes profile: $(cat profile.txt)"
+"$arges" eval profile.arges --json >profile.json || fail "eval of a profile DB"
+grep -q '"queries": 6' profile.json || fail "eval profile: $(cat profile.json)"
+"$arges" index labels.tsv -o profile.arges --attribute-options bands=6 >pr6.txt 2>&1 &&
+  fail "index accepted other attribute options for an existing database"
+grep -q "built with the attribute options bands=4, not 6" pr6.txt || fail "index: $(cat pr6.txt)"
+status=0
+"$arges" index labels.tsv -o p2.arges --attributes profile --attribute-options spheres=3 \
+  >pbad.txt 2>&1 || status=$?
+[[ $status -eq 2 ]] || fail "--attribute-options with a foreign key: status $status"
+grep -q 'profile has no option "spheres"' pbad.txt || fail "index: $(cat pbad.txt)"
+
 # The global baseline beside the paper's parts: one table, one row per method and class.
 "$arges" index labels.tsv -o global.arges --method whole --attributes crsp >global.txt 2>&1 ||
   fail "index --method whole: $(cat global.txt)"
@@ -59,8 +74,8 @@ grep -q "0 indexed" g4again.txt || fail "resume recomputed: $(cat g4again.txt)"
 "$arges" eval g4.arges >g4eval.txt 2>&1 || fail "eval of a DB with other options: $(cat g4eval.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor 0.3 >g3.txt 2>&1 &&
   fail "index accepted other segmentation options for an existing database"
-# The values as a user types them: the shortest text that reads back to the same double, not
-# the 17 digits the file records.
+# The values as a user types them: the shortest text that reads back to the same double (what
+# the file records; earlier files recorded 17 digits).
 built="g4.arges: built with the segmentation options group_factor=0.4"
 grep -q "$built, not 0.3 (the command line: --group-factor 0.3)" g3.txt ||
   fail "index: $(cat g3.txt)"

@@ -7,6 +7,8 @@
 #include <arges/cgal/creature.hpp>
 #include <arges/graph/build_arg.hpp>
 #include <arges/graph/crsp.hpp>
+#include <arges/graph/crsp_profile.hpp>
+#include <arges/graph/geodesic_profile.hpp>
 #include <arges/graph/mpeg7.hpp>
 #include <arges/mesh/topology.hpp>
 #include <cmath>
@@ -373,15 +375,16 @@ int check_crsp_shells(const std::vector<double>& d, const arges::part_geometry& 
     const auto point = [&](arges::index_t v) {
       return kernel::Point_3(x[v].x(), x[v].y(), x[v].z());
     };
-    inner = std::min(inner, std::sqrt(CGAL::to_double(CGAL::squared_distance(
-                                centre, kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2]))))));
+    inner =
+        std::min(inner, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                            centre, kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2]))))));
     for (arges::index_t v : t) outer = std::max(outer, (x[v] - c).norm());
   }
   mean /= area;
   const double shell = 2.5 * mean / spheres;
   int full = 0;
   for (int k = 0; k < spheres; ++k) {
-    const bool inside = (k + 1) * shell < inner, outside = k * shell > outer;
+    const bool inside = (k + 1) * shell<inner, outside = k * shell> outer;
     full += inside;
     if (!inside && !outside) continue;
     CAPTURE(k);
@@ -427,7 +430,10 @@ TEST_CASE("crsp: the quadrature grid makes the real harmonics orthonormal") {
 
 TEST_CASE("attribute policies are rebuilt from their recorded parameters") {
   using arges::attributes::crsp;
-  const crsp a{{.spheres = 12, .bandwidth = 8, .grid = 10, .outer_radius = 1.0 / 3.0,
+  const crsp a{{.spheres = 12,
+                .bandwidth = 8,
+                .grid = 10,
+                .outer_radius = 1.0 / 3.0,
                 .kept = crsp::coefficients::per_order}};
   const crsp b = crsp::from_parameters(a.parameters());
   CHECK(b.parameters() == a.parameters());
@@ -528,9 +534,8 @@ TEST_CASE("crsp: an ARG of a segmented ellipsoid, and its serialisation") {
   // The ARG of the moved mesh: every part's descriptor equal to rounding (caps included).
   for (double scale : {1.0, 0.02, 30.0}) {
     CAPTURE(scale);
-    const auto h =
-        arges::build_arg(arges::make_topology(arges::test::transformed(s.mesh, scale, 4)),
-                         s.labels, c);
+    const auto h = arges::build_arg(
+        arges::make_topology(arges::test::transformed(s.mesh, scale, 4)), s.labels, c);
     for (std::size_t i = 0; i < 3; ++i) CHECK(l1(g.unary[i], h.unary[i]) < 1e-9 * l1(g.unary[i]));
   }
   std::stringstream io;
@@ -580,4 +585,95 @@ TEST_CASE("the ARG of a generated creature has one node per limb plus the core")
     if (limbs >= 2) CHECK(limbs_apart < 0.2 * body_apart);
     CHECK(body < 0.05);
   }
+}
+
+TEST_CASE("profile: sizes sum to 1, a limb's length and profile do not change when it bends") {
+  using arges::attributes::crsp;
+  using arges::attributes::geodesic_profile;
+  const geodesic_profile profile;
+  auto arg_of = [](const arges::creature& c, const auto& policy) {
+    return arges::build_arg(arges::make_topology(c.mesh), c.labels, policy);
+  };
+  const auto straight = arges::make_creature({.limbs = 3, .bend = 0.0, .vertices = 4000});
+  const auto bent = arges::make_creature({.limbs = 3, .bend = 1.2, .vertices = 4000});
+  const auto longer =
+      arges::make_creature({.limbs = 3, .limb_length = 2.25, .bend = 0.0, .vertices = 4000});
+  const auto g = arg_of(straight, profile), h = arg_of(bent, profile), l = arg_of(longer, profile);
+  REQUIRE(g.node_count() == 4);
+  REQUIRE(h.node_count() == 4);
+  REQUIRE(l.node_count() == 4);
+  double areas = 0;
+  for (const auto& u : g.unary) {
+    REQUIRE(u.size() == profile.descriptor_size());
+    areas += u[0];
+    double bands = 0;
+    for (std::size_t k = 2; k < u.size(); ++k) bands += u[k];
+    CHECK(bands == doctest::Approx(1.0).epsilon(1e-9));
+  }
+  CHECK(areas == doctest::Approx(1.0).epsilon(1e-9));
+  auto l1 = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double s = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) s += std::abs(a[k] - b[k]);
+    return s;
+  };
+  const auto gc = arg_of(straight, crsp{}), hc = arg_of(bent, crsp{});
+  for (std::size_t i = 1; i < 4; ++i) {
+    CAPTURE(i);
+    // Bending at the knee: the geodesic length stays within 5% (a straight-line extent would
+    // shrink by a fifth at 1.2 rad), and the whole descriptor moves far less, against its
+    // size, than the extrinsic CRSP one does.
+    CHECK(h.unary[i][1] == doctest::Approx(g.unary[i][1]).epsilon(0.05));
+    const double profile_change =
+        l1(g.unary[i], h.unary[i]) / l1(g.unary[i], profile.delete_unary());
+    const double crsp_change =
+        l1(gc.unary[i], hc.unary[i]) / l1(gc.unary[i], crsp{}.delete_unary());
+    MESSAGE("limb " << i << ": relative change when bent, profile " << profile_change << ", crsp "
+                    << crsp_change);
+    CHECK(profile_change < 0.5 * crsp_change);
+    // Limbs 1.5 times as long: about 1.3 times the length against sqrt(A) (the limbs' area
+    // grows too: sqrt(A) by about 9%; the base sits in the body's blend).
+    const double ratio = l.unary[i][1] / g.unary[i][1];
+    CHECK(ratio > 1.2);
+    CHECK(ratio < 1.6);
+  }
+  // The core's base is its three loops; a core without protrusions has none.
+  const auto ball = arges::make_creature({.limbs = 0, .vertices = 2000});
+  const auto b = arg_of(ball, profile);
+  REQUIRE(b.node_count() == 1);
+  CHECK(b.unary[0][0] == doctest::Approx(1.0));
+  CHECK(b.unary[0][1] == 0.0);
+  CHECK(b.unary[0][2] == doctest::Approx(1.0));
+  CHECK(geodesic_profile::from_parameters(profile.parameters()).parameters() ==
+        profile.parameters());
+  CHECK_THROWS_AS(arg_of(ball, geodesic_profile{{.bands = 0}}), arges::invalid_argument);
+}
+
+TEST_CASE("crsp+profile: CRSP's values, then the profile's times profile_weight") {
+  using arges::attributes::crsp_profile;
+  const auto c = arges::make_creature({.limbs = 2, .vertices = 2000});
+  const auto t = arges::make_topology(c.mesh);
+  crsp_profile both;
+  both.opt.profile_weight = 0.25;
+  both.shape.opt.spheres = 8;
+  both.profile.opt.bands = 4;
+  const auto g = arges::build_arg(t, c.labels, both);
+  const auto s = arges::build_arg(t, c.labels, both.shape);
+  const auto p = arges::build_arg(t, c.labels, both.profile);
+  REQUIRE(g.node_count() == 3);
+  for (std::size_t i = 0; i < g.node_count(); ++i) {
+    REQUIRE(g.unary[i].size() == s.unary[i].size() + p.unary[i].size());
+    for (std::size_t k = 0; k < s.unary[i].size(); ++k) CHECK(g.unary[i][k] == s.unary[i][k]);
+    for (std::size_t k = 0; k < p.unary[i].size(); ++k)
+      CHECK(g.unary[i][s.unary[i].size() + k] == 0.25 * p.unary[i][k]);
+  }
+  CHECK(both.delete_unary().size() == g.unary[0].size());
+  const crsp_profile back = crsp_profile::from_parameters(both.parameters());
+  CHECK(back.parameters() == both.parameters());
+  CHECK(back.shape.opt.spheres == 8);
+  CHECK(back.profile.opt.bands == 4);
+  CHECK(back.opt.profile_weight == 0.25);
+  CHECK(both.parameters().find("profile_weight=0.25") != std::string::npos);
+  CHECK_THROWS_AS(crsp_profile::from_parameters("clusters=3"), arges::invalid_argument);
+  both.opt.profile_weight = -1;
+  CHECK_THROWS_AS(arges::build_arg(t, c.labels, both), arges::invalid_argument);
 }

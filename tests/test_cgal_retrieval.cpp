@@ -25,6 +25,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -314,6 +315,30 @@ TEST_CASE("a broken mesh is skipped and reported by name with its reason, and th
     CHECK(db[i].graph.node_count() == std::set<int>(s.labels.begin(), s.labels.end()).size());
     CHECK(db[i].graph.node_count() > 1);
   }
+}
+
+TEST_CASE("parameters are recorded in their shortest text, and 17-digit records still match") {
+  const std::string text = segmenter<>{}.parameters();
+  CHECK(text.find(" radius_area_factor=0.005 ") != std::string::npos);
+  CHECK(text.find("000000") == std::string::npos);  // no "0.0050000000000000001"
+  // An earlier file's text: every double at 17 significant digits.
+  std::string old;
+  for (const auto& [key, value] : parameter_pairs(text)) {
+    std::string v = value;
+    if (v.find('.') != std::string::npos) {
+      std::ostringstream o;
+      o.precision(17);
+      o << std::stod(v);
+      v = o.str();
+    }
+    old += (old.empty() ? "" : " ") + key + "=" + v;
+  }
+  REQUIRE(old.find("radius_area_factor=0.0050000000000000001") != std::string::npos);
+  CHECK(detail::same_parameters(old, segmenter<>{}));
+  segmenter<> other;
+  other.boundary.opt.delta = 0.41;
+  CHECK_FALSE(detail::same_parameters(old, other));
+  CHECK_FALSE(detail::same_parameters(old + " clusters=5", segmenter<>{}));  // not an option
 }
 
 TEST_CASE("a database file round trips, and bad files are format errors naming the file") {

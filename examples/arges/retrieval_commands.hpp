@@ -42,6 +42,8 @@
 #include "arges/retrieval/labels.hpp"
 #include "arges/retrieval/measures.hpp"
 #include "arges/graph/crsp.hpp"
+#include "arges/graph/crsp_profile.hpp"
+#include "arges/graph/geodesic_profile.hpp"
 #include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
 #include "repair_choice.hpp"
@@ -67,12 +69,41 @@ inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
                                                threads);
 }
 
-// Calls f(std::type_identity<P>{}) for the attribute policy P named `name` (mpeg7, crsp).
+// Calls f(std::type_identity<P>{}) for the attribute policy P named `name` (mpeg7, crsp,
+// profile, crsp+profile).
 template <class F>
 decltype(auto) with_policy_type(std::string_view name, F&& f) {
   if (name == attributes::mpeg7::name) return f(std::type_identity<attributes::mpeg7>{});
   if (name == attributes::crsp::name) return f(std::type_identity<attributes::crsp>{});
-  throw usage_error("unknown attribute set \"" + std::string(name) + "\" (mpeg7 or crsp)");
+  if (name == attributes::geodesic_profile::name)
+    return f(std::type_identity<attributes::geodesic_profile>{});
+  if (name == attributes::crsp_profile::name)
+    return f(std::type_identity<attributes::crsp_profile>{});
+  throw usage_error("unknown attribute set \"" + std::string(name) +
+                    "\" (mpeg7, crsp, profile or crsp+profile)");
+}
+
+// The `parameters()` of the attribute policy P whose parameters are `base` with the options
+// of `typed` ("key=value ...", from --attribute-options) set on them; `base` when none are
+// typed. A key P does not have, or a value it does not read, is a usage error.
+template <class P>
+std::string with_options(const std::string& base, const std::optional<std::string>& typed) {
+  if (!typed) return base;
+  try {
+    auto pairs = parameter_pairs(base);
+    for (auto& [key, value] : parameter_pairs(*typed)) {
+      const auto same = [&](const auto& p) { return p.first == key; };
+      if (const auto it = std::find_if(pairs.begin(), pairs.end(), same); it != pairs.end())
+        it->second = value;
+      else
+        pairs.emplace_back(key, value);
+    }
+    std::string text;
+    for (const auto& [key, value] : pairs) text += (text.empty() ? "" : " ") + key + "=" + value;
+    return P::from_parameters(text).parameters();
+  } catch (const invalid_argument& e) {
+    throw usage_error("--attribute-options \"" + *typed + "\": " + e.what());
+  }
 }
 
 // Throws `format_error` naming `file` when the policies its header `h` names are not the tool's
@@ -136,7 +167,8 @@ inline std::string parameters_named(std::string_view name,
 }
 
 // A parameter value as a user types it: a number in the shortest text that reads back to the
-// same double ("0.4", not the recorded "0.40000000000000002"), any other value as it is. Text
+// same double ("0.4", not the "0.40000000000000002" earlier databases recorded), any other
+// value as it is. Text
 // without '.' or an exponent is a count, a bool or an enum: as it is, whatever its size.
 inline std::string typed_form(const std::string& value) {
   if (value.find_first_of(".eE") == std::string::npos) return value;
@@ -144,8 +176,7 @@ inline std::string typed_form(const std::string& value) {
   const char* const end = value.data() + value.size();
   const auto [last, ec] = std::from_chars(value.data(), end, x);
   if (ec != std::errc{} || last != end) return value;
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+  return shortest_text(x);
 }
 
 // The options whose values differ between `recorded` and `given`, both `parameters()` of one
@@ -155,7 +186,7 @@ inline std::string differences(const std::string& recorded, const std::string& g
   const auto r = parameter_pairs(recorded), g = parameter_pairs(given);
   std::string out;
   for (std::size_t i = 0; i < r.size() && i < g.size(); ++i)
-    if (r[i] != g[i])
+    if (r[i].first != g[i].first || typed_form(r[i].second) != typed_form(g[i].second))
       out += (out.empty() ? "" : "; ") + r[i].first + "=" + typed_form(r[i].second) + ", not " +
              typed_form(g[i].second);
   return out;
@@ -255,14 +286,16 @@ inline topology read_input(const std::filesystem::path& path, bool strict,
 }  // namespace detail
 
 inline constexpr const char* index_usage =
-    "arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|merge_tree|sdf|whole] "
+    "arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile] "
+    "[--attribute-options TEXT] [--method paper|merge_tree|sdf|whole] "
     "[segmentation options] [repair options] [--threads N] [--shard I/N] [--save-every N] "
     "[--strict]";
 
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp] [--method paper|merge_tree|sdf|whole]\n"
+      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile]\n"
+      "                   [--attribute-options TEXT] [--method paper|merge_tree|sdf|whole]\n"
       "                   [segmentation options] [--threads N] [--shard I/N]\n"
       "                   [--save-every N] [--strict]\n"
       "\n"
@@ -272,7 +305,14 @@ inline int run_index(int argc, char** argv) {
       "                    or a Princeton Shape Benchmark .cla file\n"
       "  -o DB             the database file; when it exists, only the meshes it lacks are\n"
       "                    computed (a stopped run started again continues)\n"
-      "  --attributes A    mpeg7 (default) or crsp; an existing DB keeps its own\n"
+      "  --attributes A    mpeg7 (default), crsp, or profile (intrinsic: a part's area, length\n"
+      "                    and area profile along the geodesic distance from its base, which\n"
+      "                    do not change with pose; graph/geodesic_profile.hpp), or\n"
+      "                    crsp+profile (both, graph/crsp_profile.hpp); an existing DB keeps\n"
+      "                    its own\n"
+      "  --attribute-options TEXT  the attribute policy's options as its parameters() write\n"
+      "                    them, e.g. \"spheres=16 bandwidth=8\" (crsp) or \"profile_weight=0.5\"\n"
+      "                    (crsp+profile); recorded in DB, absent keys keep their defaults\n"
       "  --method M        the parts: paper (default: core and protrusions, section 3.1),\n"
       "                    merge_tree (one part per persistent maximum of pf),\n"
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
@@ -305,13 +345,14 @@ inline int run_index(int argc, char** argv) {
     const std::vector<std::string> typed = args.taken();  // the segmentation options
     bool repair_typed = false;
     const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
-    std::optional<std::string> labels, output, attributes, method;
+    std::optional<std::string> labels, output, attributes, attribute_options, method;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "-o") output = args.value(a);
       else if (a == "--attributes") attributes = args.value(a);
+      else if (a == "--attribute-options") attribute_options = args.value(a);
       else if (a == "--method") method = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
@@ -336,8 +377,12 @@ inline int run_index(int argc, char** argv) {
     const bool exists = std::filesystem::exists(db_file);
     database_header h;
     h.policy_name = attributes.value_or("mpeg7");
-    h.policy_parameters = detail::with_policy_type(
-        h.policy_name, []<class P>(std::type_identity<P>) { return P{}.parameters(); });
+    // A new DB's policy options: the defaults with those of --attribute-options set on them.
+    h.policy_parameters =
+        detail::with_policy_type(h.policy_name, [&]<class P>(std::type_identity<P>) {
+          const std::string defaults = P{}.parameters();
+          return exists ? defaults : detail::with_options<P>(defaults, attribute_options);
+        });
     h.segmentation_name = method.value_or(std::string(cli::default_method));
     h.segmentation_parameters = detail::parameters_named(h.segmentation_name, offered);
     if (exists) {
@@ -346,6 +391,15 @@ inline int run_index(int argc, char** argv) {
       if (attributes && *attributes != h.policy_name)
         throw format_error(db_file.string() + ": built with the attributes " + h.policy_name +
                            ", not " + *attributes);
+      if (attribute_options) {
+        const std::string run = detail::with_policy_type(
+            h.policy_name, [&]<class P>(std::type_identity<P>) {
+              return detail::with_options<P>(h.policy_parameters, attribute_options);
+            });
+        if (const std::string d = detail::differences(h.policy_parameters, run); !d.empty())
+          throw format_error(db_file.string() + ": built with the attribute options " + d +
+                             " (--attribute-options " + *attribute_options + ")");
+      }
       if (method && *method != h.segmentation_name)
         throw format_error(db_file.string() + ": built with the segmentation " +
                            h.segmentation_name + ", not " + *method);

@@ -1,18 +1,20 @@
 // arges/parameters.hpp: a policy's options as the text a database file records
-// ("delta=0.40000000000000002 d1=0.10000000000000001 ..."), and the options read back.
+// ("delta=0.4 d1=0.1 ..."), and the options read back.
 //
 // An options struct lists its fields once, in a static member
 //   template <class Self, class Visit> static void fields(Self& o, Visit&& visit)
 // that calls visit("key", o.field) for each field. `write_parameters` and `read_parameters`
 // both go through that list, so writing and reading cannot disagree, and a policy rebuilt
 // from its recorded text records the same text (databases compare it when they load).
-// Values: numbers (doubles with 17 significant digits, which read back exactly), bools as 0/1,
-// enums by the names of their `to_string`/`from_string` overloads (found by ADL). The shortest
-// text that reads back would do as well, but `load_database` compares a file's text with the
-// rebuilt policy's byte for byte: another form would refuse every database written before.
+// Values: numbers in the shortest text that reads back as the same double (`shortest_text`:
+// "0.005", not "0.0050000000000000001"), bools as 0/1, enums by the names of their
+// `to_string`/`from_string` overloads (found by ADL). Files written before (doubles at 17
+// significant digits) still load: `load_database` compares a recorded text with a policy's
+// after rebuilding the policy from it (`same_parameters`), not byte for byte.
 // The format is parsed in one place, `parameter_pairs`.
 #pragma once
 
+#include <charconv>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -27,18 +29,25 @@
 
 namespace arges {
 
-/// Appends " key=value" for each field of `opt` to `out`, doubles at 17 significant digits.
+/// The shortest text that reads back as `x` ("0.1", not "0.10000000000000001").
+inline std::string shortest_text(double x) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
+
+/// Appends " key=value" for each field of `opt` to `out`, doubles in their `shortest_text`.
 template <class Options>
 void write_parameters(std::ostream& out, const Options& opt) {
-  const auto precision = out.precision(17);
   Options::fields(opt, [&](std::string_view key, const auto& value) {
+    using T = std::remove_cvref_t<decltype(value)>;
     out << ' ' << key << '=';
-    if constexpr (std::is_enum_v<std::remove_cvref_t<decltype(value)>>)
+    if constexpr (std::is_enum_v<T>)
       out << to_string(value);
+    else if constexpr (std::is_floating_point_v<T>)
+      out << shortest_text(static_cast<double>(value));
     else
       out << value;
   });
-  out.precision(precision);
 }
 
 /// Sets `e` to the one of `values` whose `to_string` is `text`: the `from_string` of an enum

@@ -10,7 +10,8 @@ add_test(NAME package.install
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP arges_installed)
 add_test(NAME package.installed_files
   COMMAND ${CMAKE_COMMAND} -DPREFIX=${work}/prefix -DWITH_CGAL=${ARGES_WITH_CGAL}
-          -DWITH_TOOL=${ARGES_BUILD_TOOL} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_files.cmake)
+          -DWITH_TOOL=${ARGES_BUILD_TOOL} -DWITH_COMPILED=$<TARGET_EXISTS:arges_cgal_compiled>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_files.cmake)
 set_tests_properties(package.installed_files PROPERTIES FIXTURES_REQUIRED arges_installed)
 
 set(components core)
@@ -36,3 +37,15 @@ foreach(component ${components})
             --test-command consumer)
   set_tests_properties(package.find_package.${component} PROPERTIES FIXTURES_REQUIRED arges_installed)
 endforeach()
+# The compiled library as installed: a program that reads a mesh through it (find_package only:
+# through add_subdirectory it would compile the library once more).
+if(TARGET arges_cgal_compiled)
+  add_test(NAME package.find_package.cgal_compiled
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer} ${work}/find_package_cgal_compiled
+            --build-generator ${CMAKE_GENERATOR}
+            --build-options -DARGES_CONSUMER_MODE=find_package -DCMAKE_PREFIX_PATH=${work}/prefix
+                            -DARGES_CONSUMER_COMPONENT=cgal_compiled
+            --test-command consumer)
+  set_tests_properties(package.find_package.cgal_compiled PROPERTIES
+                       FIXTURES_REQUIRED arges_installed)
+endif()

@@ -24,11 +24,7 @@
 // in that eigenspace are arbitrary and a1, a2 with them; no descriptor of axes avoids that.
 #pragma once
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Exact_rational.h>
-#include <CGAL/convex_hull_3.h>
-
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,6 +33,7 @@
 #include <string_view>
 #include <vector>
 
+#include "arges/cgal/compiled.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/part_geometry.hpp"
 
@@ -44,38 +41,9 @@ namespace arges::attributes {
 
 namespace detail {
 
-// Volume of the convex hull of `points`; 0 when they span no volume.
-inline double convex_hull_volume(const std::vector<Eigen::Vector3d>& points) {
-  using kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using point = kernel::Point_3;
-  std::vector<point> p;
-  p.reserve(points.size());
-  for (const auto& x : points) p.emplace_back(x.x(), x.y(), x.z());
-  if (p.size() < 4) return 0;
-  CGAL::Surface_mesh<point> hull;
-  CGAL::convex_hull_3(p.begin(), p.end(), hull);
-  // CGAL's hull lists its faces, and may split a planar facet into triangles, in an order that
-  // depends on memory addresses: the signed volumes are summed exactly (rational arithmetic on
-  // the double coordinates) and rounded once, so the volume is the same bit for bit on every
-  // run whatever the order and the triangulation of the facets.
-  CGAL::Exact_rational sum = 0;
-  for (auto f : hull.faces()) {
-    // convex_hull_3 outputs triangles.
-    std::array<std::array<CGAL::Exact_rational, 3>, 3> q;
-    auto h = hull.halfedge(f);
-    for (auto& x : q) {
-      const point& y = hull.point(hull.target(h));
-      x = {y.x(), y.y(), y.z()};
-      h = hull.next(h);
-    }
-    // det[a; b; c] = a . (b x c)
-    sum += q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
-           q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
-           q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
-  }
-  const double v = CGAL::to_double(sum) / 6.0;
-  return std::max(0.0, v);
-}
+// Volume of the convex hull of `points`; 0 when they span no volume (mpeg7.ipp: CGAL's
+// convex_hull_3, header-only or compiled once as cgal/compiled.hpp says).
+ARGES_CGAL_INLINE double convex_hull_volume(const std::vector<Eigen::Vector3d>& points);
 
 inline double unit_clamp(double x) { return std::clamp(x, 0.0, 1.0); }
 
@@ -132,3 +100,7 @@ struct mpeg7 {
 };
 
 }  // namespace arges::attributes
+
+#ifndef ARGES_CGAL_COMPILED
+#include "arges/graph/mpeg7.ipp"
+#endif

@@ -225,6 +225,25 @@ void save_database(const database<P, S>& db, const std::filesystem::path& file) 
   }
 }
 
+namespace detail {
+/// Whether `recorded`, a file's parameter text, describes `policy`: the same text, or, for a
+/// policy that rebuilds itself from its text (`from_parameters`), the text of the rebuilt one
+/// (earlier files recorded doubles at 17 digits, "0.40000000000000002" for today's "0.4").
+template <class P>
+bool same_parameters(const std::string& recorded, const P& policy) {
+  const std::string current = policy.parameters();
+  if (recorded == current) return true;
+  if constexpr (requires { P::from_parameters(recorded); }) {
+    try {
+      return P::from_parameters(recorded).parameters() == current;
+    } catch (const invalid_argument&) {
+      return false;
+    }
+  }
+  return false;
+}
+}  // namespace detail
+
 /// Reads the database file `file` built with an attribute policy of type P and a segmentation
 /// of type S whose `parameters()` equal those of `policy` and `segmentation`. Throws
 /// `format_error` naming the file when it is truncated, corrupt, of another version, or of
@@ -235,10 +254,11 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
   const std::string bytes = detail::read_whole_file(file);
   detail::byte_reader r(bytes, file);
   const database_header h = detail::read_database_header(r, bytes);
-  if (h.policy_name != P::name || h.policy_parameters != policy.parameters())
+  if (h.policy_name != P::name || !detail::same_parameters(h.policy_parameters, policy))
     r.fail("built with the attributes " + h.policy_name + " (" + h.policy_parameters +
            "), not " + std::string(P::name) + " (" + policy.parameters() + ")");
-  if (h.segmentation_name != S::name || h.segmentation_parameters != segmentation.parameters())
+  if (h.segmentation_name != S::name ||
+      !detail::same_parameters(h.segmentation_parameters, segmentation))
     r.fail("built with the segmentation " + h.segmentation_name + " (" +
            h.segmentation_parameters + "), not " + std::string(S::name) + " (" +
            segmentation.parameters() + ")");

@@ -1,10 +1,16 @@
 // Builds against arges as a user would, and checks one real result: an octahedron's area (and,
-// with the cgal component, the same through CGAL's Surface_mesh).
+// with the cgal component, the same through CGAL's Surface_mesh; with the compiled library,
+// the same read from an OFF file by the library's reader).
 #include <arges/arges.hpp>
 #ifdef ARGES_CONSUMER_CGAL
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <arges/cgal/surface_mesh.hpp>
+#endif
+#ifdef ARGES_CONSUMER_COMPILED
+#include <arges/cgal/io.hpp>
+#include <filesystem>
+#include <fstream>
 #endif
 
 #include <cmath>
@@ -29,6 +35,23 @@ int main() {
   const double cgal_area = arges::make_topology(sm).area;
   std::printf("the same through CGAL's Surface_mesh %.6f\n", cgal_area);
   if (!(std::abs(cgal_area - expected) < 1e-12)) return 1;
+#endif
+#ifdef ARGES_CONSUMER_COMPILED
+#ifndef ARGES_CGAL_COMPILED
+#error "arges::cgal_compiled did not define ARGES_CGAL_COMPILED"
+#endif
+  const auto file = std::filesystem::temp_directory_path() / "arges_consumer_octahedron.off";
+  {
+    std::ofstream off(file);
+    off << "OFF\n6 8 0\n";
+    for (int i = 0; i < 6; ++i) off << m.V(i, 0) << ' ' << m.V(i, 1) << ' ' << m.V(i, 2) << '\n';
+    for (int f = 0; f < 8; ++f)
+      off << "3 " << m.F(f, 0) << ' ' << m.F(f, 1) << ' ' << m.F(f, 2) << '\n';
+  }
+  const double read_area = arges::read_topology(file).area;
+  std::filesystem::remove(file);
+  std::printf("the same read by the compiled library %.6f\n", read_area);
+  if (!(std::abs(read_area - expected) < 1e-12)) return 1;
 #endif
   return 0;
 }

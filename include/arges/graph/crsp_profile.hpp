@@ -1,0 +1,79 @@
+// arges/graph/crsp_profile.hpp: a part described by its shape and by its intrinsic profile
+// at once: the CRSP descriptor (graph/crsp.hpp, extrinsic, the paper's EMD-PPPT attributes)
+// followed by `profile_weight` times the geodesic profile (graph/geodesic_profile.hpp, which
+// does not change with pose).
+//
+// Both are compared with the L1 norm, so the L1 norm of the concatenation is the CRSP
+// distance plus profile_weight times the profile distance: the ground distance of eq. 4 sees
+// one distance that grows with either difference. Delete nodes are the zero vector of both, no
+// binary attributes. Needs CGAL (CRSP's ray casting). Not from the paper (issue 20).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arges/emd/ground_distance.hpp"
+#include "arges/error.hpp"
+#include "arges/graph/arg.hpp"
+#include "arges/graph/crsp.hpp"
+#include "arges/graph/geodesic_profile.hpp"
+#include "arges/graph/part_geometry.hpp"
+#include "arges/parameters.hpp"
+
+namespace arges::attributes {
+
+/// CRSP and the geodesic profile side by side (an `attribute_policy`): unary a
+/// `std::vector<double>` of crsp's values then the profile's, no binary attributes, L1.
+struct crsp_profile {
+  using unary_type = std::vector<double>;
+  using binary_type = no_binary;
+  using norm_type = norm::l1;
+  static constexpr std::string_view name = "crsp+profile";
+
+  struct options {
+    double profile_weight = 1.0;  // the profile's share of the distance against CRSP's
+    /// The fields by name (parameters.hpp).
+    template <class Self, class Visit>
+    static void fields(Self& o, Visit&& visit) {
+      visit("profile_weight", o.profile_weight);
+    }
+  };
+  crsp shape{};
+  geodesic_profile profile{};
+  options opt{};
+
+  /// crsp's parameters, the profile's, then profile_weight (their keys differ).
+  std::string parameters() const {
+    return shape.parameters() + ' ' + profile.parameters() + ' ' + parameters_of(opt);
+  }
+  /// The policy whose `parameters()` are `text` (keys absent keep their defaults). Throws
+  /// `invalid_argument` naming a key that is not an option or a value that does not read.
+  static crsp_profile from_parameters(std::string_view text) {
+    parameter_text p(text);
+    crsp_profile c;
+    p.read(c.shape.opt);
+    p.read(c.profile.opt);
+    p.read(c.opt);
+    p.expect_all_read("crsp+profile");
+    return c;
+  }
+
+  unary_type delete_unary() const {
+    return unary_type(shape.descriptor_size() + profile.descriptor_size(), 0.0);
+  }
+
+  unary_type unary(const part_geometry& part, const object_geometry& object) const {
+    if (!(opt.profile_weight >= 0))
+      throw invalid_argument("crsp+profile: profile_weight must be >= 0; got " + parameters());
+    unary_type u = shape.unary(part, object);
+    for (const double x : profile.unary(part, object)) u.push_back(opt.profile_weight * x);
+    return u;
+  }
+
+  binary_type binary(const part_geometry&, const part_geometry&, const object_geometry&) const {
+    return {};
+  }
+};
+
+}  // namespace arges::attributes
