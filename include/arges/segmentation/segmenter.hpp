@@ -238,13 +238,8 @@ struct segmenter {
   }
 };
 
-/// One-shot: the segmentation of `t` by `s`, the paper's by default. A template, so that a
-/// translation unit that includes this header and never calls it does not compile the whole
-/// pipeline (1.9 s of the 9.2 s `#include <arges/arges.hpp>` took; docs/compile-times.md).
-template <segmentation_policy S = segmenter<>>
-segmentation segment(const topology& t, const S& s = {}) {
-  return s(t);
-}
+/// One-shot: the paper's segmentation of `t`.
+inline segmentation segment(const topology& t) { return segmenter<>{}(t); }
 
 static_assert(segmentation_policy<segmenter<>>);
 
