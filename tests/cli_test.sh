@@ -59,14 +59,14 @@ grep -q "built with the segmentation whole" mixed.txt || fail "index: $(cat mixe
 "$arges" eval db.arges global.arges --classes limbs5 --pr both.svg >both.txt 2>/dev/null ||
   fail "eval of two databases"
 [[ $(grep -c '^limbs5 ' both.txt) -eq 2 ]] || fail "eval: not one row per method: $(cat both.txt)"
-grep -q '^Selected *EMD-MPEG7 *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
+grep -q '^Selected *EMD-CRSP+PROFILE/MT *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
 grep -q '^Selected *CRSP global *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
 grep -q 'limbs2' both.txt && fail "eval --classes kept another class: $(cat both.txt)"
 [[ $(grep -c '<polyline' both.svg) -eq 2 ]] || fail "eval --pr: not one curve per database"
 
 # A database of other segmentation options: recorded, resumed without them, read back by
 # eval, and refused with yet other options.
-"$arges" index labels.tsv -o g4.arges --group-factor 0.4 >g4.txt 2>&1 ||
+"$arges" index labels.tsv -o g4.arges --method paper --group-factor 0.4 >g4.txt 2>&1 ||
   fail "index --group-factor: $(cat g4.txt)"
 "$arges" index labels.tsv -o g4.arges >g4again.txt 2>&1 ||
   fail "resume without the options: $(cat g4again.txt)"
@@ -98,15 +98,15 @@ grep -q "$built, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
 grep -q "0 indexed" g4same.txt || fail "resume recomputed: $(cat g4same.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor 0.400 >g4same.txt 2>&1 ||
   fail "index refused the database's own option as 0.400: $(cat g4same.txt)"
-"$arges" index labels.tsv -o db.arges --group-factor 0.5 --grouping transitive >dbsame.txt 2>&1 ||
+"$arges" index labels.tsv -o db.arges --persistence 0.25 --cut jump >dbsame.txt 2>&1 ||
   fail "index refused the default options on a default database: $(cat dbsame.txt)"
 
 # An option of another method than the database's would be ignored: refused, naming the
 # option, its method and the database's (exit status 1, as the other disagreements with the
 # file); on a new database, one of another method than --method is a usage error (below).
 "$arges" index labels.tsv -o db.arges --clusters 5 >foreign.txt 2>&1 &&
-  fail "index accepted --clusters (sdf) for a paper database"
-no_option="built with the segmentation paper, which has no option"
+  fail "index accepted --clusters (sdf) for a merge_tree database"
+no_option="built with the segmentation merge_tree, which has no option"
 grep -q "db.arges: $no_option --clusters (an option of sdf)" foreign.txt ||
   fail "index: $(cat foreign.txt)"
 "$arges" index labels.tsv -o global.arges --delta 0.3 >foreign.txt 2>&1 &&
@@ -132,7 +132,7 @@ grep -q "sdf.arges: $no_option --rmax (an option of paper)" sdf.txt || fail "ind
 # then die of SIGPIPE, which pipefail reports as a failure.)
 "$arges" seg-eval --help >help.txt
 grep -q -- "--method paper|merge_tree|sdf" help.txt || fail "seg-eval --help"
-"$arges" segment c5_1.off --group-factor half >bad.txt 2>&1 &&
+"$arges" segment c5_1.off --method paper --group-factor half >bad.txt 2>&1 &&
   fail "segment accepted --group-factor half"
 grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
 
@@ -142,7 +142,7 @@ grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad numb
   fail "segment accepted --delta (paper) with --method whole"
 grep -q "the segmentation whole has no option --delta (an option of --method paper)" \
   foreign.txt || fail "segment --method whole --delta: $(cat foreign.txt)"
-"$arges" segment c2_1.off --delta 0.3 --length-weighted >own.txt 2>&1 ||
+"$arges" segment c2_1.off --method paper --delta 0.3 --length-weighted >own.txt 2>&1 ||
   fail "segment refused the paper's own options: $(cat own.txt)"
 # A benchmark folder of one mesh, its human segmentation the paper's own.
 mkdir -p bench/off bench/seg/c2_1
@@ -190,7 +190,7 @@ for command in $commands; do
       expect 2 segment c5_1.off --svg
       expect 2 segment c5_1.off --base-vertices 2.5
       expect 2 segment c5_1.off --clusters 5
-      grep -q "paper (the default --method) has no option --clusters (an option of --method sdf)" \
+      grep -q "merge_tree (the default --method) has no option --clusters (an option of --method sdf)" \
         status.txt || fail "segment --clusters: $(cat status.txt)"
       expect 2 segment c5_1.off --method sdf --length-weighted
       expect 2 segment c5_1.off --max-hole-perimeter x
@@ -213,7 +213,7 @@ for command in $commands; do
       expect 2 index labels.tsv -o
       expect 2 index labels.tsv -o new.arges --threads 0
       expect 2 index labels.tsv -o new.arges --clusters 5
-      grep -q "paper (the default --method) has no option --clusters (an option of --method sdf)" \
+      grep -q "merge_tree (the default --method) has no option --clusters (an option of --method sdf)" \
         status.txt || fail "index --clusters: $(cat status.txt)"
       expect 2 index labels.tsv -o new.arges --method sdf --delta 0.3
       grep -q "the segmentation sdf has no option --delta (an option of --method paper)" \

@@ -69,6 +69,11 @@ inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
                                                threads);
 }
 
+// The attributes `arges index` uses without --attributes: CRSP with the geodesic profile, the
+// best measured on the PSB (with the default merge-tree parts: NN 88.9, FT 59.8, ST 72.5, DCG
+// 84.5 on all 19 classes, against 79.7, 36.7, 48.6, 71.1 for the paper's MPEG-7; README).
+inline constexpr std::string_view default_attributes = attributes::crsp_profile::name;
+
 // Calls f(std::type_identity<P>{}) for the attribute policy P named `name` (mpeg7, crsp,
 // profile, crsp+profile).
 template <class F>
@@ -305,16 +310,16 @@ inline int run_index(int argc, char** argv) {
       "                    or a Princeton Shape Benchmark .cla file\n"
       "  -o DB             the database file; when it exists, only the meshes it lacks are\n"
       "                    computed (a stopped run started again continues)\n"
-      "  --attributes A    mpeg7 (default), crsp, or profile (intrinsic: a part's area, length\n"
-      "                    and area profile along the geodesic distance from its base, which\n"
-      "                    do not change with pose; graph/geodesic_profile.hpp), or\n"
-      "                    crsp+profile (both, graph/crsp_profile.hpp); an existing DB keeps\n"
-      "                    its own\n"
+      "  --attributes A    crsp+profile (default: CRSP and the profile, graph/crsp_profile.hpp),\n"
+      "                    mpeg7 or crsp (the paper's two), or profile (intrinsic: a part's\n"
+      "                    area, length and area profile along the geodesic distance from its\n"
+      "                    base, which do not change with pose; graph/geodesic_profile.hpp);\n"
+      "                    an existing DB keeps its own\n"
       "  --attribute-options TEXT  the attribute policy's options as its parameters() write\n"
       "                    them, e.g. \"spheres=16 bandwidth=8\" (crsp) or \"profile_weight=0.5\"\n"
       "                    (crsp+profile); recorded in DB, absent keys keep their defaults\n"
-      "  --method M        the parts: paper (default: core and protrusions, section 3.1),\n"
-      "                    merge_tree (one part per persistent maximum of pf),\n"
+      "  --method M        the parts: merge_tree (default: one part per persistent maximum\n"
+      "                    of pf), paper (core and protrusions, the paper's section 3.1),\n"
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
       "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
       "                    baseline with --attributes crsp); an existing DB keeps its own\n"
@@ -376,7 +381,7 @@ inline int run_index(int argc, char** argv) {
     const std::filesystem::path db_file = *output;
     const bool exists = std::filesystem::exists(db_file);
     database_header h;
-    h.policy_name = attributes.value_or("mpeg7");
+    h.policy_name = attributes.value_or(std::string(detail::default_attributes));
     // A new DB's policy options: the defaults with those of --attribute-options set on them.
     h.policy_parameters =
         detail::with_policy_type(h.policy_name, [&]<class P>(std::type_identity<P>) {

@@ -28,8 +28,11 @@ namespace arges::cli {
 using offered_segmentations =
     std::tuple<segmenter<>, merge_tree_segmenter, sdf_segmenter, whole_object>;
 
-/// The method the commands run without --method.
-inline constexpr std::string_view default_method = segmenter<>::name;
+/// The method the commands run without --method: the merge tree, which measured better than
+/// the paper's segmentation on the PSB's segmentation scores (Rand Index error 0.202 against
+/// 0.218 on all 19 classes, limbs right on 94% of the articulated meshes against 60%) and on
+/// retrieval (README); `--method paper` is the paper's procedure.
+inline constexpr std::string_view default_method = merge_tree_segmenter::name;
 
 /// Calls f(std::type_identity<S>{}) for the offered policy S named `name` (paper, merge_tree,
 /// sdf, whole).
@@ -75,8 +78,8 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --no-extend-below      a jump at the sweep's first step is taken as it is (the paper's
                          literal procedure) instead of looking below the interval
   --length-weighted      min-cut capacities weighted by edge length
-  --method paper|merge_tree|sdf|whole   the paper's segmentation (default), one part per
-                         persistent maximum of pf (segmentation/merge_tree.hpp), CGAL's shape
+  --method paper|merge_tree|sdf|whole   the paper's segmentation, one part per persistent
+                         maximum of pf (default; segmentation/merge_tree.hpp), CGAL's shape
                          diameter function segmentation (sdf_values,
                          segmentation_from_sdf_values), or one part, the whole object; seg-eval
                          takes a list (--method paper,sdf) and scores each in the same run
