@@ -1,13 +1,16 @@
 // Benchmarks of the retrieval database (arges/retrieval/database.hpp): one query against 1k, 10k
 // and 100k generated ARGs, and the all-pairs distance matrix of 380 objects (the PSB's size).
-// ARGs have MPEG-7 attribute types and 1 + 0..8 parts (PSB: 1 + 2..6 typically), attributes
-// uniform in [0, 1], from a fixed seed.
+// ARGs have 1 + 0..8 parts (PSB: 1 + 2..6 typically), attributes uniform, from a fixed seed,
+// of two kinds: MPEG-7's types (4 unary and 3 binary values, L2) and those of the tool's
+// default, crsp+profile (778 unary values, no binary, L1; graph/crsp_profile.hpp).
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include <arges/retrieval/database.hpp>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -26,6 +29,39 @@ struct generated_attributes {
 };
 
 using generated_db = arges::database<generated_attributes>;
+
+// The crsp+profile attribute types (graph/crsp_profile.hpp: 2 x 24 x 16 CRSP values, then
+// 2 + 8 profile values) without their geometry.
+struct generated_default_attributes {
+  static constexpr std::size_t size = 2 * 24 * 16 + 10;
+  using unary_type = std::vector<double>;
+  using binary_type = arges::no_binary;
+  using norm_type = arges::norm::l1;
+  static constexpr std::string_view name = "generated_default";
+  std::string parameters() const { return ""; }
+  unary_type delete_unary() const { return unary_type(size, 0.0); }
+  unary_type unary(const arges::part_geometry&, const arges::object_geometry&) const { return {}; }
+  binary_type binary(const arges::part_geometry&, const arges::part_geometry&,
+                     const arges::object_geometry&) const {
+    return {};
+  }
+};
+
+using default_db = arges::database<generated_default_attributes>;
+
+default_db::arg_type random_default_arg(std::mt19937& g) {
+  std::uniform_real_distribution<double> u(0, 0.2);  // the scale of CRSP's values on the PSB
+  std::uniform_int_distribution<int> parts(0, 8);
+  default_db::arg_type a;
+  const int n = 1 + parts(g);
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> x(generated_default_attributes::size);
+    for (double& v : x) v = u(g);
+    a.unary.push_back(std::move(x));
+    a.binary.push_back({});
+  }
+  return a;
+}
 
 generated_db::arg_type random_arg(std::mt19937& g) {
   std::uniform_real_distribution<double> u(0, 1);
@@ -59,6 +95,25 @@ void query(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(query)
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The same with the default attributes' types (3.1 GB of attributes at 100k objects).
+void query_default_attributes(benchmark::State& state) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(state.range(1)));
+  std::mt19937 g(42);
+  default_db db;
+  for (std::int64_t i = 0; i < state.range(0); ++i)
+    db.add({std::to_string(i), std::to_string(i % 20), static_cast<std::size_t>(i),
+            random_default_arg(g)});
+  std::mt19937 h(7);
+  const auto q = random_default_arg(h);
+  for (auto _ : state) benchmark::DoNotOptimize(db.query(q, 10));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(query_default_attributes)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
