@@ -1,4 +1,4 @@
-// src/cgal_compiled.cpp: the arges_cgal library (target arges::cgal_compiled): the CGAL-heavy
+// src/cgal_compiled.cpp: libarges_cgal_compiled (target arges::cgal_compiled): the CGAL-heavy
 // functions of the cgal component compiled once, for programs whose translation units then
 // only declare them (cgal/compiled.hpp). ARGES_CGAL_COMPILED is defined for this file too, so
 // the definitions below are ordinary (not inline) functions.

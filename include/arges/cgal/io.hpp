@@ -28,11 +28,10 @@
 // pass by `std::from_chars` into the `eigen_mesh` and validated once: 21 ms, 4 % of the
 // segmentation (bench_cgal_io: read_repaired_cgal_path/1 against read_repaired_one_pass/1).
 // Any other file goes through CGAL's readers as before.
-#pragma once
 //
 // The definitions of the functions below are in io.ipp: included here (header-only, target
-// arges::cgal), or compiled once into the arges_cgal library (target arges::cgal_compiled,
-// cgal/compiled.hpp), when CGAL's readers are parsed by that library alone.
+// arges::cgal), or compiled once into libarges_cgal_compiled (target arges::cgal_compiled,
+// cgal/compiled.hpp), so that CGAL's readers are parsed by that library alone.
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

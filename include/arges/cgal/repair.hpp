@@ -50,7 +50,7 @@
 // faces, vertices and area added and the largest hole's boundary (edges, length).
 //
 // repair and read_repaired are defined in repair.ipp (cgal/compiled.hpp: header-only, or
-// compiled once into the arges_cgal library).
+// compiled once into libarges_cgal_compiled).
 #pragma once
 
 #include <algorithm>
