@@ -173,8 +173,8 @@ inline std::string parameters_named(std::string_view name,
 
 // A parameter value as a user types it: a number in the shortest text that reads back to the
 // same double ("0.4", not the "0.40000000000000002" earlier databases recorded), any other
-// value as it is. Text
-// without '.' or an exponent is a count, a bool or an enum: as it is, whatever its size.
+// value as it is. Text without '.' or an exponent is a count, a bool or an enum: as it is,
+// whatever its size.
 inline std::string typed_form(const std::string& value) {
   if (value.find_first_of(".eE") == std::string::npos) return value;
   double x = 0;
