@@ -7,7 +7,6 @@
 #include <tbb/global_control.h>
 
 #include <arges/retrieval/database.hpp>
-#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -75,25 +74,31 @@ generated_db::arg_type random_arg(std::mt19937& g) {
   return a;
 }
 
-generated_db make_db(std::size_t n) {
+// A database of `n` ARGs drawn by `random` from a fixed seed.
+template <class DB, class Random>
+DB make_db(std::size_t n, Random random) {
   std::mt19937 g(42);
-  generated_db db;
+  DB db;
   for (std::size_t i = 0; i < n; ++i)
-    db.add({std::to_string(i), std::to_string(i % 20), i, random_arg(g)});
+    db.add({std::to_string(i), std::to_string(i % 20), i, random(g)});
   return db;
 }
 
-// Arguments: database size, threads. Wall time is what counts (UseRealTime): the scan runs on
-// TBB's workers, not on the benchmark's thread.
-void query(benchmark::State& state) {
+// One query of an ARG drawn by `random` against a database of them. Arguments: database size,
+// threads. Wall time is what counts (UseRealTime): the scan runs on TBB's workers, not on the
+// benchmark's thread.
+template <class DB, class Random>
+void run_query(benchmark::State& state, Random random) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(state.range(1)));
-  const generated_db db = make_db(static_cast<std::size_t>(state.range(0)));
+  const DB db = make_db<DB>(static_cast<std::size_t>(state.range(0)), random);
   std::mt19937 g(7);
-  const auto q = random_arg(g);
+  const auto q = random(g);
   for (auto _ : state) benchmark::DoNotOptimize(db.query(q, 10));
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+
+void query(benchmark::State& state) { run_query<generated_db>(state, random_arg); }
 BENCHMARK(query)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
     ->UseRealTime()
@@ -101,17 +106,7 @@ BENCHMARK(query)
 
 // The same with the default attributes' types (3.1 GB of attributes at 100k objects).
 void query_default_attributes(benchmark::State& state) {
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                                  static_cast<std::size_t>(state.range(1)));
-  std::mt19937 g(42);
-  default_db db;
-  for (std::int64_t i = 0; i < state.range(0); ++i)
-    db.add({std::to_string(i), std::to_string(i % 20), static_cast<std::size_t>(i),
-            random_default_arg(g)});
-  std::mt19937 h(7);
-  const auto q = random_default_arg(h);
-  for (auto _ : state) benchmark::DoNotOptimize(db.query(q, 10));
-  state.SetItemsProcessed(state.iterations() * state.range(0));
+  run_query<default_db>(state, random_default_arg);
 }
 BENCHMARK(query_default_attributes)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
@@ -121,7 +116,7 @@ BENCHMARK(query_default_attributes)
 void distance_matrix(benchmark::State& state) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(state.range(1)));
-  const generated_db db = make_db(static_cast<std::size_t>(state.range(0)));
+  const auto db = make_db<generated_db>(static_cast<std::size_t>(state.range(0)), random_arg);
   for (auto _ : state) benchmark::DoNotOptimize(db.distance_matrix());
   state.SetItemsProcessed(state.iterations() * state.range(0) * (state.range(0) - 1) / 2);
 }
