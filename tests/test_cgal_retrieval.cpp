@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <filesystem>
 #include <fstream>
@@ -399,6 +401,39 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
             .find("steps=3") != std::string::npos);
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "none.arges"); })
             .find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("a database file records its labels file; a version-4 file, without it, still loads") {
+  const auto& c = shared_collection();
+  mpeg7_db db = shared_database();
+  const fs::path labels = fs::absolute(c.folder / "labels.tsv");
+  db.set_labels_file(labels);
+  const fs::path file = c.folder / "with_labels.arges";
+  save_database(db, file);
+  CHECK(read_database_header(file).labels_file == labels.string());
+  CHECK(load_database<attributes::mpeg7>(file).labels_file() == labels);
+  CHECK(merge<attributes::mpeg7>(std::vector{db, shared_database()}).labels_file() == labels);
+
+  // The same database as version 4 wrote it: no labels file after the repair parameters.
+  std::string bytes = read_bytes(file);
+  bytes.resize(bytes.size() - sizeof(std::uint64_t));  // the checksum
+  std::size_t at = 16;                                  // magic, version, byte order mark
+  for (int field = 0; field < 5; ++field) {             // policy, its parameters, segmentation,
+    std::uint32_t n = 0;                                // its parameters, repair parameters
+    std::memcpy(&n, bytes.data() + at, sizeof n);
+    at += sizeof n + n;
+  }
+  bytes.erase(at, sizeof(std::uint32_t) + labels.string().size());
+  const std::uint32_t four = 4;
+  std::memcpy(bytes.data() + 8, &four, sizeof four);
+  const std::uint64_t sum = detail::fnv1a(bytes);
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  write_bytes(file, bytes);
+  CHECK(read_database_header(file).version == 4);
+  const mpeg7_db old = load_database<attributes::mpeg7>(file);
+  CHECK(old.labels_file().empty());
+  REQUIRE(old.size() == db.size());
+  for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
 }
 
 TEST_CASE("indexing again computes nothing new, and a stopped run resumes to the same database") {

@@ -5,6 +5,7 @@
 
 #include "creature_command.hpp"
 #include "holes_command.hpp"
+#include "match_command.hpp"
 #include "retrieval_commands.hpp"
 #include "segment_commands.hpp"
 
@@ -23,9 +24,11 @@ commands:
   index LABELS     segment every mesh of a labelled collection and store its attributed
                    relational graph in a database file (-o DB); resumable, shardable
   merge DB...      join database files (shards) into one
-  query DB MESH    rank the database's objects by EMD to a mesh
+  query DB MESH    rank the database's objects by EMD to a mesh; a page of pictures (--html)
+  match A B        why two objects match: the pairs of parts the EMD joins, a picture (--svg)
   eval DB          every object queries the others: NN, FT, ST, E, DCG per class and overall
-                   (the paper's Table 1), precision-recall plot (--pr OUT.svg)
+                   (the paper's Table 1), precision-recall plot (--pr OUT.svg), a page
+                   with the worst queries pictured (--html OUT.html)
   creature OUT     write a generated creature (a body with limbs) as a mesh file
   holes LABELS OUT a labelled collection with seeded holes cut into its meshes (repair tests)
 
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
   if (command == "merge") return tool::run_merge(argc - 1, argv + 1);
   if (command == "query") return tool::run_query(argc - 1, argv + 1);
   if (command == "eval") return tool::run_eval(argc - 1, argv + 1);
+  if (command == "match") return tool::run_match(argc - 1, argv + 1);
   std::cerr << "arges: unknown command '" << command << "' (see arges --help)\n";
   return cli::exit_usage;
 }

@@ -34,6 +34,7 @@
 #include "arges/cgal/io.hpp"
 #include "arges/cgal/repair.hpp"
 #include "arges/cgal/sdf_segmentation.hpp"
+#include "arges/draw/precision_recall_svg.hpp"
 #include "arges/emd/arg_ground_distance.hpp"
 #include "arges/graph/mpeg7.hpp"
 #include "arges/parameters.hpp"
@@ -46,6 +47,7 @@
 #include "arges/graph/geodesic_profile.hpp"
 #include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
+#include "pictures.hpp"
 #include "repair_choice.hpp"
 #include "segmentation_choice.hpp"
 
@@ -216,64 +218,77 @@ inline bool wants_help(int argc, char** argv, const std::string& help,
   return false;
 }
 
-inline std::string xml_text(std::string_view s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
+// Writes `text` to `file`; `what` names it in the error.
+inline void write_text(const std::filesystem::path& file, const std::string& text,
+                       const std::string& what) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw format_error(file.string() + ": cannot write " + what);
 }
 
-// The precision-recall plot: one polyline per curve, recall on x, precision on y, both [0, 1].
-inline void write_pr_svg(const std::filesystem::path& file,
-                         const std::vector<std::pair<std::string,
-                                                     std::vector<precision_recall_point>>>& curves,
+// The --html section of the worst query of each class of `db` (lowest First Tier, then
+// lowest DCG, then first in the database) with its first three answers by the distances `d`
+// (ties by index, as queries rank), each drawn with `answer_cells`.
+template <class Database, class D>
+std::string worst_queries_html(const Database& db, const Eigen::MatrixXd& d,
+                               const retrieval_evaluation& ev, const mesh_finder& finder,
+                               const D& ground, const mesh_reading& reading) {
+  constexpr std::size_t answers_shown = 3;
+  std::map<std::string, std::size_t> worst;
+  for (std::size_t q = 0; q < db.size(); ++q) {
+    if (!ev.per_query[q]) continue;
+    const auto& label = db[q].label;
+    const auto it = worst.find(label);
+    const auto& s = ev.per_query[q]->scores;
+    if (it == worst.end()) {
+      worst.emplace(label, q);
+      continue;
+    }
+    const auto& w = ev.per_query[it->second]->scores;
+    if (s.ft < w.ft || (s.ft == w.ft && s.dcg < w.dcg)) it->second = q;
+  }
+  std::ostringstream out;
+  out << "<h3>The worst query of each class, with its first " << answers_shown
+      << " answers</h3>\n";
+  for (const auto& [label, q] : worst) {
+    std::vector<match> answers;
+    for (std::size_t j = 0; j < db.size(); ++j)
+      if (j != q) answers.push_back({j, d(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(j))});
+    const auto n = std::min(answers_shown, answers.size());
+    std::partial_sort(answers.begin(), answers.begin() + static_cast<std::ptrdiff_t>(n),
+                      answers.end(), [](const match& a, const match& b) {
+                        return a.distance < b.distance ||
+                               (a.distance == b.distance && a.index < b.index);
+                      });
+    answers.resize(n);
+    const auto& scores = ev.per_query[q]->scores;
+    page_cell query;
+    query.heading = "query";
+    query.name = db[q].name;
+    query.label = label;
+    std::string why;
+    if (const auto path = finder.find(db[q].name, why))
+      query.object = draw_object(*path, db.segmentation(), reading.strict, reading.repair,
+                                 db[q].graph.node_count(), page_cells);
+    else
+      query.object.problem = why;
+    std::vector<page_cell> cells{std::move(query)};
+    for (auto& c : answer_cells(db, finder, db[q].graph, answers, ground, reading))
+      cells.push_back(std::move(c));
+    out << "<p class=\"note\">" << xml_text(label) << ": " << xml_text(db[q].name) << ", First Tier "
+        << html_number(100 * scores.ft, 1) << ", DCG " << html_number(100 * scores.dcg, 1)
+        << "</p>\n";
+    write_cells(out, cells, "w" + std::to_string(q));
+  }
+  return out.str();
+}
+
+// The precision-recall plot (draw/precision_recall_svg.hpp) written to `file`.
+inline void write_pr_svg(const std::filesystem::path& file, const std::vector<precision_recall_curve>& curves,
                          const std::string& title) {
-  static constexpr const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
-                                            "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-                                            "#bcbd22", "#17becf"};
-  const double left = 60, top = 40, size = 400, legend = 280;
-  std::ostringstream svg;
-  svg << std::fixed << std::setprecision(1);
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << left + size + legend + 20
-      << "\" height=\"" << top + size + 60 << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << left << "\" y=\"24\" font-size=\"14\">" << xml_text(title)
-      << "</text>\n";
-  for (int k = 0; k <= 10; ++k) {
-    const double x = left + size * k / 10, y = top + size - size * k / 10;
-    svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\""
-        << top + size << "\" stroke=\"#ddd\"/>\n<line x1=\"" << left << "\" y1=\"" << y
-        << "\" x2=\"" << left + size << "\" y2=\"" << y << "\" stroke=\"#ddd\"/>\n"
-        << "<text x=\"" << x << "\" y=\"" << top + size + 16 << "\" text-anchor=\"middle\">"
-        << k / 10.0 << "</text>\n<text x=\"" << left - 6 << "\" y=\"" << y + 4
-        << "\" text-anchor=\"end\">" << k / 10.0 << "</text>\n";
-  }
-  svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << size << "\" height=\""
-      << size << "\" fill=\"none\" stroke=\"black\"/>\n"
-      << "<text x=\"" << left + size / 2 << "\" y=\"" << top + size + 36
-      << "\" text-anchor=\"middle\">recall</text>\n<text transform=\"translate(18,"
-      << top + size / 2 << ") rotate(-90)\" text-anchor=\"middle\">precision</text>\n";
-  for (std::size_t c = 0; c < curves.size(); ++c) {
-    const std::string colour = colours[c % std::size(colours)];
-    const char* dash = c / std::size(colours) ? " stroke-dasharray=\"6 3\"" : "";
-    svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"" << dash
-        << " points=\"";
-    for (const auto& p : curves[c].second)
-      svg << left + size * p.recall << ',' << top + size - size * p.precision << ' ';
-    svg << "\"/>\n";
-    const double y = top + 10 + 16 * static_cast<double>(c);
-    svg << "<line x1=\"" << left + size + 16 << "\" y1=\"" << y << "\" x2=\"" << left + size + 40
-        << "\" y2=\"" << y << "\" stroke=\"" << colour << "\" stroke-width=\"2\"" << dash
-        << "/>\n<text x=\"" << left + size + 46 << "\" y=\"" << y + 4 << "\">"
-        << xml_text(curves[c].first) << "</text>\n";
-  }
-  svg << "</svg>\n";
   std::ofstream out(file);
-  out << svg.str();
+  write_precision_recall_svg(out, curves, title);
   if (!out) throw format_error(file.string() + ": cannot write the precision-recall plot");
 }
 
@@ -456,6 +471,9 @@ inline int run_index(int argc, char** argv) {
       database<P, S> db = exists ? load_database<P, S>(db_file, policy, segmentation)
                                  : database<P, S>(policy, segmentation);
       if (!exists) db.set_repair_parameters(h.repair_parameters);
+      // Where pictures of the answers find the meshes (query --html); a file of an older arges
+      // that recorded none learns it from the run that continues it.
+      if (db.labels_file().empty()) db.set_labels_file(std::filesystem::absolute(*labels));
       detail::progress_bar bar("indexing");
       const auto start = std::chrono::steady_clock::now();
       const build_report r = db.add_meshes(
@@ -525,12 +543,14 @@ inline int run_merge(int argc, char** argv) {
 }
 
 inline constexpr const char* query_usage =
-    "arges query DB MESH [-k 10] [--json] [--amplifier power|coefficient] [--threads N]";
+    "arges query DB MESH [-k 10] [--json] [--html OUT.html [--labels LABELS]] "
+    "[--amplifier power|coefficient] [--threads N] [--strict]";
 
 /// `arges query`: the objects of a database nearest to a mesh.
 inline int run_query(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges query DB MESH [-k 10] [--json] [--amplifier power|coefficient] [--threads N]\n"
+      "usage: arges query DB MESH [-k 10] [--json] [--html OUT.html [--labels LABELS]]\n"
+      "                   [--amplifier power|coefficient] [--threads N] [--strict]\n"
       "\n"
       "Segments MESH (OFF, OBJ, PLY or STL) as DB's objects were segmented, builds its graph\n"
       "with DB's attributes and prints the k objects of DB nearest to it by the Earth Mover's\n"
@@ -538,6 +558,14 @@ inline int run_query(int argc, char** argv) {
       "  -k K              answers wanted (default 10)\n"
       "  --json            {\"query\": MESH, \"parts\": P, \"results\": [{\"rank\": 1,\n"
       "                    \"name\": N, \"class\": C, \"distance\": D}, ...], \"time_ms\": T}\n"
+      "  --html OUT.html   a page of pictures, one file that needs nothing else: the query\n"
+      "                    coloured by part, each answer with its rank, distance, class and\n"
+      "                    name, its parts in the colour of the query part each corresponds\n"
+      "                    to (EMD flows; hatched: no counterpart), the pairs beside it\n"
+      "  --labels LABELS   where the answers' meshes are (default: the labels file DB was\n"
+      "                    indexed from, as arges index recorded it); a mesh not found gets a\n"
+      "                    note in its cell\n"
+      "  --strict          validate MESH without repairing it (default: DB's repair options)\n"
       "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
       "  --threads N       worker threads (default: all cores)\n";
   if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
@@ -547,10 +575,13 @@ inline int run_query(int argc, char** argv) {
     std::size_t k = 10, threads = 0;
     bool json = false, strict = false;
     std::string amplifier = "power";
+    std::optional<std::filesystem::path> html, labels;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "-k") k = detail::positive(a, args.value(a));
       else if (a == "--json") json = true;
+      else if (a == "--html") html = args.value(a);
+      else if (a == "--labels") labels = args.value(a);
       else if (a == "--amplifier") amplifier = args.value(a);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
@@ -558,6 +589,7 @@ inline int run_query(int argc, char** argv) {
       else positional.push_back(a);
     }
     if (positional.size() != 2) throw detail::usage_error("wants a database and a mesh");
+    if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
     const auto limit = detail::thread_limit(threads);
     const database_header h = read_database_header(positional[0]);
     return detail::with_policies(positional[0], h, [&]<class P, class S>(P policy, S segmentation) {
@@ -568,13 +600,38 @@ inline int run_query(int argc, char** argv) {
       const repair_options repair_opts =
           recorded_strict ? repair_options{}
                           : repair_options::from_parameters(db.repair_parameters());
-      const auto g = object_arg(detail::read_input(positional[1], strict, repair_opts),
-                                db.segmentation(), db.policy());
+      const topology t = detail::read_input(positional[1], strict, repair_opts);
+      const arges::segmentation s = db.segmentation()(t);
+      const auto g = build_arg(t, s.labels, db.policy());
       const double build_ms = 1000 * detail::seconds_since(t0);
       return detail::with_amplifier(amplifier, [&]<class A>(A) {
         const auto t1 = std::chrono::steady_clock::now();
-        const auto answers = db.query(g, k, policy_ground_distance<A>(db.policy()));
+        const auto d = policy_ground_distance<A>(db.policy());
+        const auto answers = db.query(g, k, d);
         const double query_ms = 1000 * detail::seconds_since(t1);
+        if (html) {
+          const auto t2 = std::chrono::steady_clock::now();
+          std::vector<page_cell> cells(1);
+          cells[0].heading = "query";
+          cells[0].name = std::filesystem::path(positional[1]).filename().string();
+          cells[0].object = draw_segmented(t, s, page_cells);
+          const mesh_finder finder(labels ? *labels : db.labels_file());
+          for (auto& c : answer_cells(db, finder, g, answers, d,
+                                      mesh_reading::recorded(db.repair_parameters())))
+            cells.push_back(std::move(c));
+          std::ostringstream page;
+          write_page_head(page, positional[1] + ": " + std::to_string(answers.size()) +
+                                    " nearest of " + std::to_string(db.size()));
+          page << "<p class=\"note\">" << xml_text(positional[0]) << ": "
+               << xml_text(detail::method_name(h)) << ", " << amplifier << " amplifier; the query has "
+               << g.protrusion_count() << " protrusions.</p>\n";
+          write_cells(page, cells, "q");
+          write_page_tail(page);
+          detail::write_text(*html, page.str(), "the page");
+          std::cerr << "page: " << html->string() << " (" << page.str().size() / 1024
+                    << " KiB, " << std::fixed << std::setprecision(2)
+                    << detail::seconds_since(t2) << " s)\n";
+        }
         if (json) {
           std::cout << "{\"query\": " << detail::json_string(positional[1])
                     << ", \"parts\": " << g.node_count() << ", \"results\": [";
@@ -609,14 +666,15 @@ inline int run_query(int argc, char** argv) {
 
 inline constexpr const char* eval_usage =
     "arges eval DB... [--classes C1,C2,...] [--json] [--pr OUT.svg] [--pr-classes] "
-    "[--amplifier power|coefficient] [--threads N]";
+    "[--html OUT.html [--labels LABELS]] [--amplifier power|coefficient] [--threads N]";
 
 /// `arges eval`: the Princeton Shape Benchmark measures of databases side by side (the layout
 /// of the paper's Table 1: per class, one row per method).
 inline int run_eval(int argc, char** argv) {
   static constexpr const char* help =
       "usage: arges eval DB... [--classes C1,C2,...] [--json] [--pr OUT.svg] [--pr-classes]\n"
-      "                  [--amplifier power|coefficient] [--threads N]\n"
+      "                  [--html OUT.html [--labels LABELS]] [--amplifier power|coefficient]\n"
+      "                  [--threads N]\n"
       "\n"
       "Every object of each DB is a query against all the others; prints Nearest Neighbour,\n"
       "First Tier, Second Tier, E-Measure (first 32) and DCG in percent, per class and for the\n"
@@ -631,6 +689,11 @@ inline int run_eval(int argc, char** argv) {
       "                    \"matrix_seconds\": T} (several DBs: an object keyed by file name)\n"
       "  --pr OUT.svg      writes the precision-recall plot: one curve per DB, or with\n"
       "                    --pr-classes one per class of the (first) DB\n"
+      "  --html OUT.html   a page that needs no other file: per DB the table above, the\n"
+      "                    precision-recall plot, and the worst query of each class (lowest\n"
+      "                    First Tier) with its first three answers, pictured as query --html\n"
+      "                    draws them\n"
+      "  --labels LABELS   where the meshes are (default: the labels file each DB recorded)\n"
       "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
       "  --threads N       worker threads (default: all cores)\n";
   if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
@@ -642,9 +705,12 @@ inline int run_eval(int argc, char** argv) {
     bool json = false, pr_classes = false;
     std::size_t threads = 0;
     std::string amplifier = "power";
+    std::optional<std::filesystem::path> html, labels;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "--json") json = true;
+      else if (a == "--html") html = args.value(a);
+      else if (a == "--labels") labels = args.value(a);
       else if (a == "--pr") pr = args.value(a);
       else if (a == "--pr-classes") pr_classes = true;
       else if (a == "--amplifier") amplifier = args.value(a);
@@ -654,6 +720,7 @@ inline int run_eval(int argc, char** argv) {
       else files.push_back(a);
     }
     if (files.empty()) throw detail::usage_error("no database");
+    if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
     const auto limit = detail::thread_limit(threads);
 
     struct method_result {
@@ -661,6 +728,7 @@ inline int run_eval(int argc, char** argv) {
       retrieval_evaluation ev;
       std::size_t skipped = 0;
       double matrix_seconds = 0;
+      std::string worst_queries;  // the --html section of the worst queries
     };
     std::vector<method_result> results;
     for (const auto& file : files) {
@@ -687,6 +755,11 @@ inline int run_eval(int argc, char** argv) {
           r.ev = evaluate_retrieval(d, db.labels());
           std::cerr << file << ": distance matrix of " << db.size() << " objects in " << std::fixed
                     << std::setprecision(2) << r.matrix_seconds << " s\n";
+          if (html)
+            r.worst_queries = detail::worst_queries_html(
+                db, d, r.ev, mesh_finder(labels ? *labels : loaded.labels_file()),
+                policy_ground_distance<A>(db.policy()),
+                mesh_reading::recorded(loaded.repair_parameters()));
           results.push_back(std::move(r));
           return 0;
         });
@@ -758,8 +831,28 @@ inline int run_eval(int argc, char** argv) {
       for (const auto& r : results) row(classes.empty() ? "All" : "Selected", r, r.ev.queries,
                                         r.ev.all);
     }
+    if (html) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::ostringstream page;
+      write_page_head(page, "Retrieval: " + detail::joined(files));
+      std::vector<precision_recall_curve> curves;
+      for (const auto& r : results) curves.emplace_back(r.method, r.ev.pr_curve);
+      page << "<h2>Precision and recall</h2>\n";
+      write_precision_recall_svg(page, curves, "precision-recall");
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const auto& r = results[i];
+        page << "<h2>" << xml_text(r.method) << "</h2>\n<p class=\"note\">" << xml_text(r.file)
+             << " (" << xml_text(r.indexed_as) << "): " << r.ev.queries << " queries</p>\n";
+        write_scores_table(page, r.ev);
+        page << r.worst_queries;
+      }
+      write_page_tail(page);
+      detail::write_text(*html, page.str(), "the page");
+      std::cerr << "page: " << html->string() << " (" << page.str().size() / 1024 << " KiB, "
+                << std::fixed << std::setprecision(2) << detail::seconds_since(t0) << " s to write)\n";
+    }
     if (pr) {
-      std::vector<std::pair<std::string, std::vector<precision_recall_point>>> curves;
+      std::vector<precision_recall_curve> curves;
       if (pr_classes)
         for (const auto& [c, curve] : results.front().ev.class_pr_curves)
           curves.emplace_back(c, curve);

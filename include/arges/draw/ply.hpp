@@ -5,7 +5,7 @@
 #include <ostream>
 #include <span>
 
-#include "arges/draw/segmentation_svg.hpp"
+#include "arges/draw/orthographic_svg.hpp"
 #include "arges/mesh/topology.hpp"
 
 namespace arges {

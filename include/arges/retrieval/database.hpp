@@ -143,6 +143,10 @@ class database {
   /// repair options, cgal/repair.hpp); recorded in the file, empty by default.
   const std::string& repair_parameters() const { return repair_parameters_; }
   void set_repair_parameters(std::string p) { repair_parameters_ = std::move(p); }
+  /// The labels file the objects were indexed from (its absolute path), where pictures of the
+  /// answers find their meshes (`read_labels` resolves the names); empty when unknown.
+  const std::filesystem::path& labels_file() const { return labels_file_; }
+  void set_labels_file(std::filesystem::path p) { labels_file_ = std::move(p); }
 
   /// True when an object or a skipped mesh is called `name`.
   bool contains(const std::string& name) const { return names_.contains(name); }
@@ -315,6 +319,7 @@ class database {
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
   std::string repair_parameters_;
+  std::filesystem::path labels_file_;
 };
 
 /// Joins databases of the same policies (the shards of `arges index --shard`): their objects and
@@ -327,6 +332,8 @@ database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts
   if (parts.empty()) throw invalid_argument("merge: no database to merge");
   database<P, S> out(parts.front().policy(), parts.front().segmentation());
   out.set_repair_parameters(parts.front().repair_parameters());
+  // Shards of one labels file share it; of several, the first one's is kept.
+  out.set_labels_file(parts.front().labels_file());
   for (const auto& db : parts)
     if (db.repair_parameters() != out.repair_parameters())
       throw invalid_argument("merge: databases of different repair parameters (\"" +

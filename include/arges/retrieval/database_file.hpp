@@ -12,6 +12,8 @@
 //   segm. params     string (the segmentation's `parameters()`)
 //   repair params    string (`database::repair_parameters()`: how the tool repaired the
 //                    meshes, cgal/repair.hpp `repair_options::parameters()`, or "strict")
+//   labels file      string (`database::labels_file()`: the file the objects were indexed
+//                    from, where their meshes are found; may be empty)
 //   objects          uint64 n, then per object: name, class (strings), ordinal (uint64),
 //                    its ARG (graph/arg.hpp `write`)
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
@@ -46,8 +48,10 @@ namespace arges {
 /// of another. Version 1 had no segmentation fields (every database was "paper"). Version 2
 /// wrote the policies' parameters in forms their `from_parameters` do not all read back (the
 /// paper's band as "band=low,high"; sdf without min_area_fraction when it was 0; crsp's
-/// outer_radius at 6 decimals). Version 3 had no repair parameters.
-inline constexpr std::uint32_t database_file_version = 4;
+/// outer_radius at 6 decimals). Version 3 had no repair parameters. Version 4 had no labels
+/// file; it is still read (the labels file is then unknown).
+inline constexpr std::uint32_t database_file_version = 5;
+inline constexpr std::uint32_t oldest_database_file_version = 4;
 
 /// The policies a database file was built with.
 struct database_header {
@@ -57,6 +61,7 @@ struct database_header {
   std::string segmentation_name;
   std::string segmentation_parameters;
   std::string repair_parameters;
+  std::string labels_file;
 };
 
 namespace detail {
@@ -143,8 +148,9 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   r.skip(sizeof database_magic);
   database_header h;
   h.version = r.get<std::uint32_t>("the version");
-  if (h.version != database_file_version)
+  if (h.version < oldest_database_file_version || h.version > database_file_version)
     r.fail("database file version " + std::to_string(h.version) + ", this arges reads " +
+           std::to_string(oldest_database_file_version) + " to " +
            std::to_string(database_file_version));
   if (r.get<std::uint32_t>("the byte order mark") != byte_order_mark)
     r.fail("written on a machine of another byte order");
@@ -159,6 +165,7 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   h.segmentation_name = r.get_string("the segmentation name");
   h.segmentation_parameters = r.get_string("the segmentation parameters");
   h.repair_parameters = r.get_string("the repair parameters");
+  if (h.version >= 5) h.labels_file = r.get_string("the labels file");
   return h;
 }
 
@@ -185,6 +192,7 @@ void save_database(const database<P, S>& db, const std::filesystem::path& file) 
   detail::put_string(out, std::string(S::name));
   detail::put_string(out, db.segmentation().parameters());
   detail::put_string(out, db.repair_parameters());
+  detail::put_string(out, db.labels_file().string());
   detail::put(out, static_cast<std::uint64_t>(db.size()));
   for (const auto& e : db.entries()) {
     detail::put_string(out, e.name);
@@ -264,6 +272,7 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
            segmentation.parameters() + ")");
   database<P, S> db(std::move(policy), std::move(segmentation));
   db.set_repair_parameters(h.repair_parameters);
+  db.set_labels_file(h.labels_file);
   // The checksum matched, so what follows is what save_database wrote, unless a writer of
   // another build wrote it: everything stays bounds-checked.
   const auto n = r.get<std::uint64_t>("the object count");

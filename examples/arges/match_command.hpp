@@ -1,0 +1,227 @@
+// examples/arges/match_command.hpp: `arges match A B`: why two objects match, the pairs of
+// parts the Earth Mover's Distance's flows join (emd/correspondence.hpp), as a table, JSON or
+// a picture of both objects with each pair in one colour (draw/correspondence_svg.hpp).
+#pragma once
+
+#include <arges/draw/correspondence_svg.hpp>
+#include <arges/emd/correspondence.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "pictures.hpp"
+#include "repair_choice.hpp"
+#include "retrieval_commands.hpp"
+#include "segmentation_choice.hpp"
+
+namespace arges::tool {
+
+inline constexpr const char* match_usage =
+    "arges match A B [--svg OUT.svg] [--json] [--db DB [--labels LABELS]] "
+    "[--attributes A] [--attribute-options TEXT] [--method M] [segmentation options] "
+    "[repair options] [--strict] [--amplifier power|coefficient]";
+
+inline constexpr const char* match_help = R"(
+
+Compares two objects by the Earth Mover's Distance between their attributed relational graphs
+and says why they match: which part of A went to which part of B, each pair's ground
+distance (eq. 4) and its share of the distance; parts matched to a delete node have no
+counterpart.
+
+  A, B            two mesh files (OFF, OBJ, PLY or STL), segmented with --method and its
+                  options, graphs built with --attributes; or, with --db, names of DB's
+                  objects (their graphs as indexed; a name that is not in DB is read as a mesh
+                  file and segmented as DB's objects were)
+  --db DB         take the objects, the attributes and the segmentation from DB
+  --labels LABELS with --db and --svg: where DB's meshes are (default: the labels file DB was
+                  indexed from)
+  --svg OUT.svg   both objects side by side, each pair of parts in one colour (A's part
+                  colours as in segment --svg), parts without a counterpart hatched grey, the
+                  pairs listed below
+  --json          {"a": {"name", "parts"}, "b": {...}, "distance", "method",
+                   "matched": [{"a", "b", "flow", "ground_distance", "share"}],
+                   "deleted": [...]} (a part index 0 is the core, -1 a delete node)
+  --attributes A  crsp+profile (default), crsp, mpeg7 or profile (as arges index)
+  --attribute-options TEXT  the attribute policy's options (as arges index)
+  --amplifier X   the reading of the paper's eq. 4: power (default) or coefficient
+  --strict        validate the meshes without repairing them
+)";
+
+namespace detail {
+
+// One side of a match: its name, graph and picture.
+template <class Arg>
+struct match_side {
+  std::string name;
+  Arg graph;
+  drawn_object object;
+};
+
+// Prints the pairs of `c` as a table.
+inline void print_pairs(const correspondence& c) {
+  std::cout << "  part A  part B    flow  ground distance   share\n";
+  const auto name = [](index_t n) {
+    return n == part_pair::unmatched ? std::string("-") : n == 0 ? std::string("core")
+                                                                  : std::to_string(n);
+  };
+  const auto row = [&](const part_pair& p) {
+    std::cout << std::setw(8) << name(p.a) << std::setw(8) << name(p.b) << std::fixed
+              << std::setprecision(4) << std::setw(8) << p.flow << std::setw(17) << p.cost
+              << std::setprecision(1) << std::setw(7) << 100 * p.share << "%\n";
+  };
+  for (const part_pair& p : c.matched) row(p);
+  for (const part_pair& p : c.deleted) row(p);
+}
+
+inline std::string pairs_json(const std::vector<part_pair>& pairs) {
+  std::ostringstream o;
+  o << std::setprecision(9) << '[';
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const part_pair& p = pairs[i];
+    o << (i ? ", " : "") << "{\"a\": " << p.a << ", \"b\": " << p.b << ", \"flow\": " << p.flow
+      << ", \"ground_distance\": " << p.cost << ", \"share\": " << p.share << '}';
+  }
+  o << ']';
+  return o.str();
+}
+
+// The match of the sides a and b under the policy's ground distance with amplifier A, printed
+// as `json` says, drawn to `svg` when given.
+template <class Policy, class Arg>
+int report_match(const Policy& policy, const std::string& amplifier, const std::string& method,
+                 const match_side<Arg>& a, const match_side<Arg>& b, bool json,
+                 const std::optional<std::filesystem::path>& svg) {
+  return with_amplifier(amplifier, [&]<class A>(A) {
+    const auto d = policy_ground_distance<A>(policy);
+    const correspondence c = correspond(a.graph, b.graph, d, arg_distance(a.graph, b.graph, d));
+    if (svg) {
+      for (const auto* side : {&a, &b})
+        if (!side->object.problem.empty())
+          throw format_error("cannot draw " + side->name + ": " + side->object.problem);
+      std::ostringstream picture;
+      write_match_svg(picture, a.object.mesh, b.object.mesh, a.graph.node_count(),
+                      b.graph.node_count(), c,
+                      {.title_a = "A: " + a.name, .title_b = "B: " + b.name});
+      write_text(*svg, picture.str(), "the picture");
+    }
+    if (json) {
+      std::cout << std::setprecision(9) << "{\"a\": {\"name\": " << json_string(a.name)
+                << ", \"parts\": " << a.graph.node_count() << "}, \"b\": {\"name\": "
+                << json_string(b.name) << ", \"parts\": " << b.graph.node_count()
+                << "}, \"distance\": " << c.distance << ", \"method\": " << json_string(method)
+                << ", \"amplifier\": " << json_string(amplifier)
+                << ", \"matched\": " << pairs_json(c.matched)
+                << ", \"deleted\": " << pairs_json(c.deleted) << "}\n";
+      return 0;
+    }
+    std::cout << "A: " << a.name << " (" << a.graph.protrusion_count() << " protrusions), B: "
+              << b.name << " (" << b.graph.protrusion_count() << " protrusions); distance "
+              << std::fixed << std::setprecision(6) << c.distance << " (" << method << ", "
+              << amplifier << ")\n";
+    print_pairs(c);
+    if (svg) std::cerr << "picture: " << svg->string() << '\n';
+    return 0;
+  });
+}
+
+// A side from a mesh file: read as `reading` says, segmented by `segment`, its graph built
+// with `policy`; `draw` when a picture is wanted.
+template <class Policy, class Segmentation>
+auto side_from_mesh(const std::string& path, const Segmentation& segment, const Policy& policy,
+                    const mesh_reading& reading, bool draw) {
+  const topology t = read_input(path, reading.strict, reading.repair);
+  const segmentation s = segment(t);
+  match_side<decltype(build_arg(t, s.labels, policy))> side{
+      std::filesystem::path(path).filename().string(), build_arg(t, s.labels, policy), {}};
+  if (draw) side.object = draw_segmented(t, s, match_picture_cells);
+  return side;
+}
+
+}  // namespace detail
+
+/// `arges match`: the part correspondence of two objects.
+inline int run_match(int argc, char** argv) {
+  return cli::run_command("match", match_usage, [&] {
+    cli::arguments args(argc - 1, argv + 1);
+    if (cli::printed_help(args, cli::wrapped_usage(match_usage, "usage: ") + match_help +
+                                    cli::segmenter_options_help + '\n' +
+                                    cli::repair_options_help + '\n' + cli::exit_status_help()))
+      return cli::exit_ok;
+    const cli::offered_segmentations offered = cli::segmentations_from(args);
+    const std::vector<std::string> typed = args.taken();
+    bool repair_typed = false;
+    const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
+    const auto method = args.option("--method"), attributes = args.option("--attributes"),
+               attribute_options = args.option("--attribute-options"),
+               db_file = args.option("--db"), labels = args.option("--labels"),
+               svg_file = args.option("--svg");
+    const std::string amplifier = args.option("--amplifier").value_or("power");
+    const bool json = args.flag("--json"), strict = args.flag("--strict");
+    const auto pos = args.positional();
+    if (pos.size() != 2) throw cli::usage_error("match takes two objects (A B)");
+    if (strict && repair_typed) throw cli::usage_error("--strict runs no repair: no repair option");
+    if (labels && !db_file) throw cli::usage_error("--labels is for the meshes of --db");
+    const std::optional<std::filesystem::path> svg =
+        svg_file ? std::optional<std::filesystem::path>(*svg_file) : std::nullopt;
+
+    if (!db_file) {
+      const std::string m = method.value_or(std::string(cli::default_method));
+      cli::refuse_foreign_options({m}, method.has_value(), typed);
+      const std::string a_name = attributes.value_or(std::string(detail::default_attributes));
+      const mesh_reading reading{strict, repair_opts};
+      return detail::with_policy_type(a_name, [&]<class P>(std::type_identity<P>) {
+        const P policy = P::from_parameters(detail::with_options<P>(P{}.parameters(), attribute_options));
+        return cli::with_segmentation_type(m, [&]<class S>(std::type_identity<S>) {
+          const S& segment = std::get<S>(offered);
+          database_header h;
+          h.policy_name = P::name;
+          h.segmentation_name = S::name;
+          const auto a = detail::side_from_mesh(pos[0], segment, policy, reading, svg.has_value());
+          const auto b = detail::side_from_mesh(pos[1], segment, policy, reading, svg.has_value());
+          return detail::report_match(policy, amplifier, detail::method_name(h), a, b, json, svg);
+        });
+      });
+    }
+    // From a database: its policies; options that would change them are refused.
+    if (method || attributes || attribute_options || !typed.empty() || repair_typed)
+      throw cli::usage_error("with --db the attributes, segmentation and repair are DB's");
+    const database_header h = read_database_header(*db_file);
+    return detail::with_policies(*db_file, h, [&]<class P, class S>(P policy, S segmentation) {
+      const database<P, S> db = load_database<P, S>(*db_file, policy, segmentation);
+      const mesh_reading reading =
+          strict ? mesh_reading{true, {}} : mesh_reading::recorded(db.repair_parameters());
+      const mesh_finder finder(labels ? std::filesystem::path(*labels) : db.labels_file());
+      using side = detail::match_side<typename database<P, S>::arg_type>;
+      const auto side_of = [&](const std::string& name) {
+        const auto found = std::ranges::find_if(db.entries(), [&](const auto& e) {
+          return e.name == name;
+        });
+        if (found == db.entries().end()) {
+          if (!std::filesystem::exists(name))
+            throw format_error(*db_file + ": no object \"" + name + "\", and no such mesh file");
+          return detail::side_from_mesh(name, db.segmentation(), db.policy(), reading,
+                                        svg.has_value());
+        }
+        side s{found->name, found->graph, {}};
+        if (svg) {
+          std::string why;
+          if (const auto path = finder.find(name, why))
+            s.object = draw_object(*path, db.segmentation(), reading.strict, reading.repair,
+                                   found->graph.node_count(), match_picture_cells);
+          else
+            s.object.problem = why;
+        }
+        return s;
+      };
+      return detail::report_match(db.policy(), amplifier, detail::method_name(h), side_of(pos[0]),
+                                  side_of(pos[1]), json, svg);
+    });
+  });
+}
+
+}  // namespace arges::tool
