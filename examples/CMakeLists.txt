@@ -44,4 +44,10 @@ if(ARGES_BUILD_TESTS AND ARGES_BUILD_TOOL)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_labels_test.sh $<TARGET_FILE:arges_tool>
                    "${ARGES_PSB_DIR}" ${CMAKE_CURRENT_BINARY_DIR}/cli_labels_test)
   set_tests_properties(cli.labels_humans PROPERTIES SKIP_RETURN_CODE 77)
+  # The pages and pictures (query --html, eval --html, match --svg) in headless Chromium: loaded
+  # without errors, every picture drawn (skipped where no Chromium is installed).
+  add_test(NAME cli.pages_in_browser
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/browser_test.py
+                   $<TARGET_FILE:arges_tool> ${CMAKE_CURRENT_BINARY_DIR}/browser_test)
+  set_tests_properties(cli.pages_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -35,6 +35,37 @@ grep -q '"c2_1.off"' query.json || fail "query: the object itself is not in its 
 grep -q '"queries": 6' eval.json || fail "eval: not 6 queries: $(cat eval.json)"
 grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
 
+# Why two objects match (issue 21): the pairs of parts as JSON and a picture, from meshes or
+# from a database by name, at the distance query ranks by.
+"$arges" match c5_1.off c5_2.off --json --svg match.svg >match.json || fail "match"
+[[ $(grep -o '"a": [0-9]*, "b": [0-9]*' match.json | wc -l) -eq 6 ]] ||
+  fail "match: not six pairs of five limbs and the cores: $(cat match.json)"
+grep -q '"deleted": \[\]' match.json || fail "match: parts deleted: $(cat match.json)"
+grep -q '<pattern id="match-hatch"' match.svg || fail "match --svg wrote no picture"
+"$arges" match c5_1.off c2_1.off --json >m52.json || fail "match 5 and 2 limbs"
+[[ $(grep -o '"b": -1' m52.json | wc -l) -eq 3 ]] ||
+  fail "match: three of five limbs should have no counterpart among two: $(cat m52.json)"
+"$arges" match --db db.arges c5_1.off c2_2.off --json >mdb.json || fail "match --db"
+"$arges" query db.arges c5_1.off -k 6 --json >q5.json || fail "query c5_1"
+ranked=$(grep -o '"name": "c2_2.off", "class": "limbs2", "distance": [0-9.e-]*' q5.json | sed 's/.* //')
+matched=$(grep -o '"distance": [0-9.e-]*' mdb.json | sed 's/.* //')
+awk -v a="$ranked" -v b="$matched" 'BEGIN { d = a - b; exit !(a != "" && d < 1e-9 && d > -1e-9) }' ||
+  fail "match --db distance $matched, query ranks by $ranked"
+# The pages: one picture per object; a mesh moved since indexing gets a note in its cell.
+"$arges" query db.arges c5_1.off -k 5 --html page.html 2>page.txt || fail "query --html: $(cat page.txt)"
+[[ $(grep -o '<div class="pic">' page.html | wc -l) -eq 6 ]] || fail "query --html: not 6 pictures"
+grep -q 'src=\|href=\|<script src' page.html && fail "query --html: the page refers to other files"
+mv c2_3.off moved.off
+"$arges" query db.arges c5_1.off -k 6 --html moved.html &>/dev/null || fail "query --html, a mesh moved"
+mv moved.off c2_3.off
+[[ $(grep -o '<div class="pic">' moved.html | wc -l) -eq 6 ]] || fail "query --html: moved mesh drawn"
+grep -q 'c2_3.off: no such mesh (moved since indexing?)' moved.html ||
+  fail "query --html: no note for the moved mesh"
+"$arges" eval db.arges --html eval.html 2>/dev/null >/dev/null || fail "eval --html"
+grep -q '<table class="scores">' eval.html || fail "eval --html: no table"
+[[ $(grep -o '<div class="pic">' eval.html | wc -l) -eq 8 ]] ||
+  fail "eval --html: not a worst query and three answers per class"
+
 # The intrinsic profile attributes with an option of theirs, recorded and checked on resume;
 # a key the policy does not have is a usage error (status 2).
 "$arges" index labels.tsv -o profile.arges --attributes profile --attribute-options bands=4 \
@@ -227,9 +258,18 @@ for command in $commands; do
     query)
       expect 2 query db.arges c2_1.off -k
       expect 2 query db.arges c2_1.off --amplifier cube
+      expect 2 query db.arges c2_1.off --labels labels.tsv
       expect 1 query db.arges no-such.off
       expect 1 query no-such.arges c2_1.off ;;
+    match)
+      expect 2 match c5_1.off
+      expect 2 match c5_1.off c5_2.off --labels labels.tsv
+      expect 2 match c5_1.off c5_2.off --attributes none
+      expect 2 match --db db.arges c5_1.off c5_2.off --method paper
+      expect 1 match c5_1.off no-such.off
+      expect 1 match --db db.arges c5_1.off no-such ;;
     eval)
+      expect 2 eval db.arges --labels labels.tsv
       expect 2 eval db.arges --pr
       expect 2 eval db.arges --classes ,
       expect 1 eval no-such.arges ;;

@@ -74,12 +74,16 @@ inline void write_match_svg(std::ostream& out, const picture_mesh& a, const pict
   };
   va.draw(out, a, style_in(sa), "match-hatch");
   vb.draw(out, b, style_in(sb), "match-hatch");
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "<text x=\"10\" y=\"%d\" font-weight=\"bold\">part  \xe2\x86\x92  part   "
-                "ground distance   share of %.4f</text>\n",
-                legend_top + 4, c.distance);
-  out << buf;
+  // Columns: the pair, its ground distance, its share of the distance.
+  const auto columns = [&](int y, const std::string& pair, const std::string& cost,
+                           const std::string& share, const char* weight) {
+    out << "<text y=\"" << y << "\" font-weight=\"" << weight << "\"><tspan x=\"32\">"
+        << pair << "</tspan><tspan x=\"200\">" << cost << "</tspan><tspan x=\"330\">" << share
+        << "</tspan></text>\n";
+  };
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "share of %.4f", c.distance);
+  columns(legend_top + 4, "A \xe2\x86\x92 B", "ground distance", buf, "bold");
   int y = legend_top + 22;
   const auto row = [&](const part_pair& p, const part_style& s) {
     const auto name = [](index_t n) {
@@ -91,9 +95,10 @@ inline void write_match_svg(std::ostream& out, const picture_mesh& a, const pict
     if (s.hatched)
       out << "<rect x=\"10\" y=\"" << y - 11
           << "\" width=\"14\" height=\"14\" fill=\"url(#match-hatch)\"/>";
-    std::snprintf(buf, sizeof buf, "<text x=\"32\" y=\"%d\">%s \xe2\x86\x92 %s   %.4f   %.1f%%</text>\n",
-                  y, name(p.a).c_str(), name(p.b).c_str(), p.cost, 100 * p.share);
-    out << buf;
+    char cost[32], share[32];
+    std::snprintf(cost, sizeof cost, "%.4f", p.cost);
+    std::snprintf(share, sizeof share, "%.1f%%", 100 * p.share);
+    columns(y, name(p.a) + " \xe2\x86\x92 " + name(p.b), cost, share, "normal");
     y += 18;
   };
   for (const part_pair& p : c.matched) row(p, sa[static_cast<std::size_t>(p.a)]);

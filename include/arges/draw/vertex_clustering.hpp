@@ -4,7 +4,7 @@
 // The bounding box is cut into cubic cells, `cells` along its longest side; the vertices of a
 // cell become one, at their mean; a face whose three vertices fall in three cells is kept with
 // its part label, the others vanish, and of faces with the same three cells one is kept (the
-// first, by face order). One pass, linear in the mesh, deterministic, and every part keeps its
+// first, by face order); so does a face the clustering turned over (a fold). One pass, linear in the mesh, deterministic, and every part keeps its
 // label: what a page of pictures needs, where 30k faces drawn as SVG paths would weigh 2 MB per
 // object and a picture of 240 pixels shows no more than about 60 cells across. The result need
 // not be a manifold (two sheets may meet at a cell), which the drawing does not mind; it is not
@@ -67,6 +67,16 @@ inline picture_mesh cluster_vertices(const picture_mesh& m, int cells) {
                                 vertex[static_cast<std::size_t>(q[1])],
                                 vertex[static_cast<std::size_t>(q[2])]};
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
+    // A face the clustering turned over is a fold of the surface: drawn, it would show its
+    // back, and its neighbours cover the place.
+    const auto normal = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& d) { return (b - a).cross(d - a); };
+    const auto at = [&](index_t v) -> const Eigen::Vector3d& {
+      return out.positions[static_cast<std::size_t>(v)];
+    };
+    if (normal(at(c[0]), at(c[1]), at(c[2]))
+            .dot(normal(m.positions[q[0]], m.positions[q[1]], m.positions[q[2]])) <= 0)
+      continue;
     std::array<index_t, 3> key = c;
     std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
     if (!seen.emplace(key, 0).second) continue;
