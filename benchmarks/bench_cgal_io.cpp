@@ -23,6 +23,7 @@
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/repair.hpp>
 #include <arges/mesh/holes.hpp>
+#include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -119,7 +120,7 @@ void segment_after_reading(benchmark::State& state) {
   const auto p = state.range(0) == 0 ? sphere_file() : psb_305();
   if (p.empty()) return state.SkipWithError("ARGES_PSB_DIR is not set");
   const arges::topology t = arges::read_topology(p);
-  for (auto _ : state) benchmark::DoNotOptimize(arges::segment(t));
+  for (auto _ : state) benchmark::DoNotOptimize(arges::segment_paper(t));
 }
 BENCHMARK(segment_after_reading)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -8,6 +8,7 @@
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/segmentation/merge_tree.hpp>
+#include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -80,7 +81,7 @@ void bm_refine(benchmark::State& state) {
 }
 void bm_segment(benchmark::State& state) {
   const topology& t = mesh(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(segment(t));
+  for (auto _ : state) benchmark::DoNotOptimize(segment_paper(t));
   label(state, t);
 }
 

@@ -9,6 +9,7 @@
 #include <arges/graph/build_arg.hpp>
 #include <arges/graph/crsp.hpp>
 #include <arges/graph/mpeg7.hpp>
+#include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <cstdio>
 

@@ -15,6 +15,7 @@
 #include <arges/mesh/holes.hpp>
 #include <arges/retrieval/database.hpp>
 #include <arges/retrieval/labels.hpp>
+#include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <algorithm>
 #include <cmath>

@@ -306,12 +306,12 @@ TEST_CASE("a broken mesh is skipped and reported by name with its reason, and th
                                        "m/c3.off", "m/c4.off", "m/c5.off"};
   for (std::size_t i = 0; i < 6; ++i) CHECK(db[i].name == names[i]);
   CHECK(db[1].label == "quadruped");
-  // One node per part of the paper's segmentation of the mesh, and the segmentation finds
-  // limbs on these creatures (more than the core alone).
+  // One node per part of the default segmentation of the mesh (the merge tree), and the
+  // segmentation finds limbs on these creatures (more than the core alone).
   for (std::size_t i = 0; i < db.size(); ++i) {
     const auto& item = *std::find_if(c.items.begin(), c.items.end(),
                                      [&](const labelled_mesh& m) { return m.name == db[i].name; });
-    const segmentation s = segmenter<>{}(read_topology(item.path));
+    const segmentation s = segment(read_topology(item.path));
     CAPTURE(db[i].name);
     CHECK(db[i].graph.node_count() == s.parts.size());
     CHECK(db[i].graph.node_count() == std::set<int>(s.labels.begin(), s.labels.end()).size());
@@ -358,8 +358,8 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK(h.version == database_file_version);
   CHECK(h.policy_name == "mpeg7");
   CHECK(h.policy_parameters == attributes::mpeg7{}.parameters());
-  CHECK(h.segmentation_name == "paper");
-  CHECK(h.segmentation_parameters == segmenter<>{}.parameters());
+  CHECK(h.segmentation_name == "merge_tree");  // the default segmentation
+  CHECK(h.segmentation_parameters == default_segmentation{}.parameters());
 
   const std::string bytes = read_bytes(file);
   const fs::path bad = c.folder / "bad.arges";
@@ -394,16 +394,18 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
         std::string::npos);
   // Mismatched segmentation: another policy, or the paper's with other options.
   CHECK(format_error_of([&] { load_database<attributes::mpeg7, whole_object>(file); })
-            .find("built with the segmentation paper") != std::string::npos);
-  segmenter<> fewer_steps;
-  fewer_steps.boundary.opt.steps = 3;
+            .find("built with the segmentation merge_tree") != std::string::npos);
+  CHECK(format_error_of([&] { load_database<attributes::mpeg7, segmenter<>>(file); })
+            .find("not paper") != std::string::npos);
+  merge_tree_segmenter fewer_steps;
+  fewer_steps.opt.steps = 3;
   CHECK(format_error_of([&] { load_database(file, attributes::mpeg7{}, fewer_steps); })
             .find("steps=3") != std::string::npos);
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "none.arges"); })
             .find("cannot open") != std::string::npos);
 }
 
-TEST_CASE("a database file records its labels file; a version-4 file, without it, still loads") {
+TEST_CASE("a database file records its labels file, and a version-4 file without it still loads") {
   const auto& c = shared_collection();
   mpeg7_db db = shared_database();
   const fs::path labels = fs::absolute(c.folder / "labels.tsv");

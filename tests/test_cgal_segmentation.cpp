@@ -10,6 +10,7 @@
 #include <arges/geodesic/iso_contour.hpp>
 #include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/refine.hpp>
+#include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <algorithm>
 #include <chrono>
@@ -181,7 +182,7 @@ TEST_CASE("creatures: every limb found, and 95% of the faces right") {
     for (double bend : {0.0, 0.6}) {
       const creature c = make_creature(pose(limbs, bend, static_cast<unsigned>(limbs)));
       const topology t = make_topology(c.mesh);
-      const segmentation s = segment(t);
+      const segmentation s = segment_paper(t);
       CAPTURE(limbs);
       CAPTURE(bend);
       CHECK(s.protrusion_count() == static_cast<std::size_t>(limbs));
@@ -194,14 +195,14 @@ TEST_CASE("segmentation is invariant under rotation, scale and renumbering") {
   // not identical bit for bit: renumbering changes which of two equal-cost paths Dijkstra
   // keeps, and rounding differs after a rotation.
   const creature c = make_creature(pose(5, 0.4, 3));
-  const segmentation s = segment(make_topology(c.mesh));
+  const segmentation s = segment_paper(make_topology(c.mesh));
   REQUIRE(s.protrusion_count() == 5);
-  const segmentation moved = segment(make_topology(test::transformed(c.mesh, 3.0)));
+  const segmentation moved = segment_paper(make_topology(test::transformed(c.mesh, 3.0)));
   CHECK(moved.protrusion_count() == 5);
   CHECK(agreement(moved.labels, c.labels) >= 0.95);
   CHECK(agreement(moved.labels, s.labels) >= 0.95);
   std::vector<int> vmap, fmap;
-  const segmentation renum = segment(make_topology(test::renumbered(c.mesh, &vmap, &fmap)));
+  const segmentation renum = segment_paper(make_topology(test::renumbered(c.mesh, &vmap, &fmap)));
   std::vector<int> back(s.labels.size());
   for (std::size_t f = 0; f < back.size(); ++f) back[f] = renum.labels[fmap[f]];
   CHECK(renum.protrusion_count() == 5);
@@ -255,7 +256,7 @@ TEST_CASE("a sphere and an ellipsoid give a core only") {
   ellipsoid.V.col(2) *= 0.7;
   for (const eigen_mesh& m : {test::icosphere(4), ellipsoid}) {
     const topology t = make_topology(m);
-    const segmentation s = segment(t);
+    const segmentation s = segment_paper(t);
     CHECK(s.protrusion_count() == 0);
     CHECK(s.parts.size() == 1);
     for (int l : s.labels) CHECK(l == 0);
@@ -266,7 +267,7 @@ TEST_CASE("every face is labelled and parts add up") {
   const creature c = make_creature(pose(4, 0.5, 2));
   const topology t = make_topology(c.mesh);
   const auto before = std::chrono::steady_clock::now();
-  const segmentation s = segment(t);
+  const segmentation s = segment_paper(t);
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
   REQUIRE(s.labels.size() == t.face_count());
@@ -298,7 +299,7 @@ TEST_CASE("repaired defects segment as the clean mesh does") {
   // Issue 7: a mesh with the defects of real collections, repaired, gives the parts the clean
   // mesh gives (same count, each part's area within 1% of the surface).
   const creature c = make_creature(pose(4, 0.5, 5));
-  const segmentation clean = segment(make_topology(c.mesh));
+  const segmentation clean = segment_paper(make_topology(c.mesh));
   REQUIRE(clean.protrusion_count() == 4);
   const auto areas = [](const segmentation& s) {
     std::vector<double> a;
@@ -324,7 +325,7 @@ TEST_CASE("repaired defects segment as the clean mesh does") {
     REQUIRE_THROWS_AS((void)make_topology(m), invalid_mesh);
     const repaired_mesh r = repair(m);
     CHECK(r.report.changed);
-    const segmentation s = segment(r.topo);
+    const segmentation s = segment_paper(r.topo);
     CHECK(s.protrusion_count() == clean.protrusion_count());
     const auto a = areas(s), b = areas(clean);
     if (a.size() == b.size())

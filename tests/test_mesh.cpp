@@ -467,7 +467,7 @@ TEST_CASE("orthographic pictures: the faces facing the viewer, hatched parts hat
     }
 }
 
-TEST_CASE("match colours: a pair in one colour, the first object's; no counterpart: hatched") {
+TEST_CASE("match colours: a pair in one colour, the first object's, and no counterpart hatched") {
   correspondence c;
   c.matched = {{0, 0, 0.25, 0.1, 0}, {1, 2, 0.25, 0.2, 0}, {2, 1, 0.2, 0.3, 0},
                {3, 1, 0.05, 0.3, 0}};  // part 3 of A sends a little to B's 1 too

@@ -11,8 +11,9 @@
 // name), so a database built in shards and merged equals the one built in a single run.
 //
 // Two policies make a database: the attributes (`attribute_policy`, graph/build_arg.hpp) and the
-// segmentation (`segmentation_policy`, segmentation/segmenter.hpp): the paper's `segmenter<>` by
-// default, `sdf_segmenter` (cgal/sdf_segmentation.hpp) for CGAL's parts, or `whole_object`
+// segmentation (`segmentation_policy`, segmentation/segmenter.hpp): the merge tree by default
+// (`default_segmentation`, segmentation/segment.hpp), the paper's `segmenter<>`, `sdf_segmenter`
+// (cgal/sdf_segmentation.hpp) for CGAL's parts, or `whole_object`
 // (segmentation/whole_object.hpp) for one global descriptor per object:
 //
 //   arges::database<arges::attributes::crsp, arges::whole_object> global;   // no parts
@@ -58,6 +59,7 @@
 #include "arges/graph/build_arg.hpp"
 #include "arges/mesh/topology.hpp"
 #include "arges/retrieval/labels.hpp"
+#include "arges/segmentation/segment.hpp"
 #include "arges/segmentation/segmenter.hpp"
 
 namespace arges {
@@ -71,11 +73,11 @@ arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& 
   return build_arg(t, s.labels, policy);
 }
 
-/// The ARG of a mesh with the paper's segmentation.
+/// The ARG of a mesh with the default segmentation (segmentation/segment.hpp).
 template <attribute_policy P>
 arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
                                                                 const P& policy) {
-  return object_arg(t, segmenter<>{}, policy);
+  return object_arg(t, default_segmentation{}, policy);
 }
 
 /// A mesh the database could not index, and why (the exception's message).
@@ -113,7 +115,7 @@ struct build_report {
 
 /// A retrieval database over the attribute policy `Policy` and the segmentation policy
 /// `Segmentation` (see the header comment).
-template <attribute_policy Policy, segmentation_policy Segmentation = segmenter<>>
+template <attribute_policy Policy, segmentation_policy Segmentation = default_segmentation>
 class database {
  public:
   using policy_type = Policy;
@@ -327,7 +329,7 @@ class database {
 /// class and ARG is kept once; with different ones it is an `invalid_argument` naming it. A name
 /// indexed in one and skipped in another keeps the indexed object.
 /// `merge<P>(parts)` or `merge<P, S>(parts)`: the policies are named, so a vector converts.
-template <attribute_policy P, segmentation_policy S = segmenter<>>
+template <attribute_policy P, segmentation_policy S = default_segmentation>
 database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts) {
   if (parts.empty()) throw invalid_argument("merge: no database to merge");
   database<P, S> out(parts.front().policy(), parts.front().segmentation());

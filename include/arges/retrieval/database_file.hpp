@@ -256,7 +256,7 @@ bool same_parameters(const std::string& recorded, const P& policy) {
 /// of type S whose `parameters()` equal those of `policy` and `segmentation`. Throws
 /// `format_error` naming the file when it is truncated, corrupt, of another version, or of
 /// other policies or parameters.
-template <attribute_policy P, segmentation_policy S = segmenter<>>
+template <attribute_policy P, segmentation_policy S = default_segmentation>
 database<P, S> load_database(const std::filesystem::path& file, P policy = {},
                              S segmentation = {}) {
   const std::string bytes = detail::read_whole_file(file);

@@ -238,9 +238,6 @@ struct segmenter {
   }
 };
 
-/// One-shot: the paper's segmentation of `t`.
-inline segmentation segment(const topology& t) { return segmenter<>{}(t); }
-
 static_assert(segmentation_policy<segmenter<>>);
 
 }  // namespace arges

@@ -1,0 +1,27 @@
+// arges/segmentation/segment.hpp: the library's default segmentation, and one call to run it.
+//
+// The default is the merge tree (segmentation/merge_tree.hpp: one part per persistent maximum
+// of the protrusion function, cut where the limb meets the body). On the PSB it finds the
+// limbs of 94% of the articulated meshes against 60% for the paper's procedure, at a lower
+// Rand Index error (0.202 against 0.218 on all 19 classes, 0.169 against 0.199 on the
+// articulated ones) and with better retrieval (README, "One part per limb"); it is worse on
+// the rigid classes' boundary scores. The paper's procedure (section 3.1) stays one name away:
+// `segmenter<>` (segmentation/segmenter.hpp), or `segment_paper(t)`.
+#pragma once
+
+#include "arges/mesh/topology.hpp"
+#include "arges/segmentation/merge_tree.hpp"
+#include "arges/segmentation/segmenter.hpp"
+
+namespace arges {
+
+/// The segmentation policy `database` and `segment` use when none is named.
+using default_segmentation = merge_tree_segmenter;
+
+/// One-shot: the default segmentation of `t`.
+inline segmentation segment(const topology& t) { return default_segmentation{}(t); }
+
+/// One-shot: the paper's segmentation of `t` (section 3.1, every value the paper's).
+inline segmentation segment_paper(const topology& t) { return segmenter<>{}(t); }
+
+}  // namespace arges
