@@ -62,9 +62,24 @@ if(ARGES_WITH_CGAL)
   endif()
 endif()
 
+# The Python module (python/): on by default as the main project when pybind11 is found, for
+# Debian's /usr/bin/python3 (the interpreter Debian's pybind11 and numpy are built for).
+if(ARGES_MAIN_PROJECT AND TARGET arges_cgal_compiled)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the arges module")
+  endif()
+  find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+cmake_dependent_option(ARGES_BUILD_PYTHON "Build the Python module arges (python/)" ON
+                       "pybind11_FOUND;Python_FOUND;TARGET arges_cgal_compiled" OFF)
+
 if(ARGES_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ARGES_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(ARGES_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -1,0 +1,130 @@
+# Type stubs of the arges module (python/arges_module.cpp), for editors and type checkers; the
+# docstrings of the module itself say what each function does (help(arges.segment)).
+import os
+from typing import Any, Callable, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Path = Union[str, os.PathLike[str]]
+Vertices = npt.NDArray[np.float64]  # (n, 3), C-contiguous
+Faces = Union[npt.NDArray[np.int32], npt.NDArray[np.int64]]  # (m, 3), C-contiguous
+Labels = Union[npt.NDArray[np.int32], npt.NDArray[np.int64]]  # (m,), one per face
+OptionValue = Union[int, float, str, bool]
+
+class MeshError(ValueError):
+    """A mesh arges cannot work on; `defect` names the failed check."""
+    defect: str
+
+class Segmentation:
+    """A segmentation: per-face labels (0 = the core) and the parts."""
+    @property
+    def labels(self) -> npt.NDArray[np.int32]: ...
+    @property
+    def parts(self) -> list[dict[str, Any]]: ...
+    @property
+    def salient_points(self) -> int: ...
+    @property
+    def groups(self) -> int: ...
+    @property
+    def timings_ms(self) -> dict[str, float]: ...
+    @property
+    def part_count(self) -> int: ...
+    @property
+    def protrusion_count(self) -> int: ...
+
+class ARG:
+    """An attributed relational graph with the attribute policy that built it."""
+    @property
+    def attributes(self) -> str: ...
+    @property
+    def parameters(self) -> str: ...
+    @property
+    def node_count(self) -> int: ...
+    @property
+    def protrusion_count(self) -> int: ...
+    @property
+    def unary(self) -> list[npt.NDArray[np.float64]]: ...
+    @property
+    def binary(self) -> list[npt.NDArray[np.float64]]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+def read_mesh(
+    path: Path, repair: bool = True, *, max_hole_perimeter: float = ..., max_hole_area: float = ...
+) -> tuple[Vertices, npt.NDArray[np.int32], Optional[dict[str, Any]]]:
+    """Reads (and by default repairs) an OFF, OBJ, PLY or STL file: (V, F, repair report)."""
+
+def segment(V: Vertices, F: Faces, *, method: str = "merge_tree",
+            **options: OptionValue) -> Segmentation:
+    """Segments a closed manifold into a core and protrusions (arges segment)."""
+
+def arg(V: Vertices, F: Faces, labels: Labels, *, attributes: str = "crsp+profile",
+        **attribute_options: OptionValue) -> ARG:
+    """The ARG of a segmentation."""
+
+def distance(g: ARG, h: ARG, correspondence: bool = False,
+             amplifier: str = "power") -> Union[float, tuple[float, dict[str, Any]]]:
+    """The EMD between two ARGs, with the part pairs of the match when asked."""
+
+def score_segmentation(V: Vertices, F: Faces, test: Labels,
+                       reference: Union[Labels, Sequence[Labels]]) -> dict[str, Optional[float]]:
+    """The Princeton Segmentation Benchmark's scores (Rand Index error, HD, GCE, LCE, CD)."""
+
+def evaluate_retrieval(distances: npt.NDArray[np.float64], labels: Sequence[str],
+                       e_measure_depth: int = 32, recall_levels: int = 20) -> dict[str, Any]:
+    """NN, FT, ST, E, DCG (percent) of a distance matrix, for all and per class."""
+
+def read_seg(path: Path) -> npt.NDArray[np.int32]:
+    """The per-face labels of a .seg file."""
+
+def read_labels(path: Path) -> list[tuple[str, str, str]]:
+    """A labels file as arges index reads it: [(name, path, class)]."""
+
+def creature(*, limbs: int = 4, bend: float = 0.0, vertices: int = 4000, jitter: float = 0.0,
+             seed: int = 1) -> tuple[Vertices, npt.NDArray[np.int32], npt.NDArray[np.int32]]:
+    """A generated test shape with its ground-truth parts: (V, F, labels)."""
+
+class Database:
+    """A retrieval database; its files are those of arges index."""
+    def __init__(self, *, attributes: str = "crsp+profile", method: str = "merge_tree",
+                 attribute_options: Union[None, str, dict[str, OptionValue]] = None,
+                 strict: bool = False, **options: OptionValue) -> None: ...
+    @staticmethod
+    def open(path: Path) -> Database: ...
+    def save(self, path: Path) -> None: ...
+    def index(self, paths: Union[Path, Sequence[Path]], labels: Optional[Sequence[str]] = None,
+              *, names: Optional[Sequence[str]] = None, threads: int = 0,
+              progress: Optional[Callable[[int, int], None]] = None, save_every: int = 32,
+              save_to: Optional[Path] = None) -> dict[str, Any]: ...
+    def query(self, V: Vertices, F: Faces, k: int = 10, *, amplifier: str = "power",
+              threads: int = 0) -> list[tuple[str, str, float]]: ...
+    def query_arg(self, g: ARG, k: int = 10, *, amplifier: str = "power",
+                  threads: int = 0) -> list[tuple[str, str, float]]: ...
+    def arg_of(self, V: Vertices, F: Faces) -> ARG: ...
+    def distance_matrix(self, *, amplifier: str = "power",
+                        threads: int = 0) -> npt.NDArray[np.float64]: ...
+    def evaluate(self, *, classes: Optional[Sequence[str]] = None, amplifier: str = "power",
+                 threads: int = 0) -> dict[str, Any]: ...
+    def graph(self, i: int) -> ARG: ...
+    def merge(self, others: Sequence[Database]) -> Database: ...
+    def __len__(self) -> int: ...
+    @property
+    def names(self) -> list[str]: ...
+    @property
+    def classes(self) -> list[str]: ...
+    @property
+    def skipped(self) -> list[tuple[str, str, str]]: ...
+    @property
+    def attributes(self) -> str: ...
+    @property
+    def attribute_parameters(self) -> str: ...
+    @property
+    def method(self) -> str: ...
+    @property
+    def method_parameters(self) -> str: ...
+    @property
+    def repair_parameters(self) -> str: ...
+    @property
+    def labels_file(self) -> str: ...
