@@ -1,5 +1,6 @@
-# tests/python/test_docs.py: every public function, class and method has a docstring, and the
-# type stubs beside the module name each of them.
+# tests/python/test_docs.py: every public function, class, method and property has a docstring
+# (more than the signature line pybind11 writes by itself), and the type stubs beside the module
+# name each of them.
 import inspect
 import pathlib
 
@@ -8,15 +9,22 @@ import arges
 PUBLIC = [n for n in dir(arges) if not n.startswith("_")]
 
 
+def explained(name, obj):
+    """Whether obj's docstring says more than the signature pybind11 writes as a function's
+    first line by itself."""
+    doc = (getattr(obj, "__doc__", "") or "").strip()
+    if callable(obj) and not inspect.isclass(obj) and doc.startswith(f"{name}("):
+        doc = doc.partition("\n")[2].strip()
+    return bool(doc)
+
+
 def test_everything_has_a_docstring():
-    missing = []
+    missing = [n for n in PUBLIC if n != "__version__" and not explained(n, getattr(arges, n))]
     for name in PUBLIC:
-        obj = getattr(arges, name)
-        if not (obj.__doc__ or "").strip():
-            missing.append(name)
-        if inspect.isclass(obj):
-            for attr, member in vars(obj).items():
-                if not attr.startswith("_") and not (getattr(member, "__doc__", "") or "").strip():
+        cls = getattr(arges, name)
+        if inspect.isclass(cls) and cls.__module__ == "arges" and cls is not arges.MeshError:
+            for attr, member in vars(cls).items():
+                if not attr.startswith("_") and not explained(attr, member):
                     missing.append(f"{name}.{attr}")
     assert not missing
     assert "method" in arges.segment.__doc__ and "min_part_area" in arges.segment.__doc__

@@ -180,13 +180,15 @@ def test_skipped_meshes_merge_and_file_errors(creatures, tmp_path):
         db.index(["x", "y"], ["a"])
 
 
-def test_progress_threads_and_resume(creatures, py_db, tmp_path):
+def test_progress_threads_and_resume(creatures, py_db, tmp_path, monkeypatch):
     calls = []
     db = arges.Database()
     labels = creatures / "labels.tsv"
-    report = db.index(labels, threads=1, progress=lambda d, t: calls.append((d, t)),
-                      save_to=tmp_path / "p.arges")
+    monkeypatch.chdir(creatures)
+    db.index("labels.tsv", threads=1, progress=lambda d, t: calls.append((d, t)),
+             save_to=tmp_path / "p.arges")
     assert calls[-1] == (9, 9) and all(t == 9 for _, t in calls)
+    assert db.labels_file == str(labels)  # absolute, as the tool records it
     assert [db.graph(i) == py_db[0].graph(i) for i in range(9)] == [True] * 9  # 1 or 2 threads
     again = arges.Database.open(tmp_path / "p.arges")
     assert again.index(labels)["already_present"] == 9
