@@ -1,8 +1,9 @@
 # tests/python/test_interrupt.py: Ctrl-C during `index` raises KeyboardInterrupt promptly (not
 # after the last mesh) and leaves the database whole (the batches completed kept, and saved),
-# and a stopped index resumes.
+# and a stopped index resumes; Ctrl-C cancels a distance matrix (and so an evaluation) at once.
 import os
 import signal
+import struct
 import threading
 import time
 
@@ -36,3 +37,53 @@ def test_ctrl_c_stops_index_between_meshes(creatures, tmp_path):
     assert db.index(labels)["indexed"] == 9 - kept
     assert db.names == full.names
 
+
+
+def fnv1a(data):
+    h = 0xCBF29CE484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def many_copies(one, n, out):
+    """A database file of n copies of the single object of the file `one` (named o0, o1, ...,
+    classes of 5): written as retrieval/database_file.hpp lays it out (version 5), so that a
+    large database costs no indexing."""
+    data = one.read_bytes()
+    at = 16  # magic, version, byte order mark
+    for _ in range(6):  # policy, its parameters, segmentation, its parameters, repair, labels
+        at += 4 + struct.unpack_from("<I", data, at)[0]
+    header, record = data[:at], data[at + 8:-16]  # one object; no skipped mesh, the checksum
+    assert struct.unpack_from("<Q", data, at)[0] == 1 and data[-16:-8] == bytes(8)
+    name_end = 4 + struct.unpack_from("<I", record, 0)[0]
+    class_end = name_end + 4 + struct.unpack_from("<I", record, name_end)[0]
+    graph = record[class_end + 8:]
+    body = bytearray(header + struct.pack("<Q", n))
+    for i in range(n):
+        for text in (f"o{i}", f"k{i % 5}"):
+            body += struct.pack("<I", len(text)) + text.encode()
+        body += struct.pack("<Q", i) + graph
+    body += struct.pack("<Q", 0)
+    out.write_bytes(bytes(body) + struct.pack("<Q", fnv1a(body)))
+
+
+@pytest.mark.parametrize("call", ["distance_matrix", "evaluate"])
+def test_ctrl_c_cancels_the_distance_matrix(creatures, tmp_path, call):
+    one = arges.Database(attributes="mpeg7")
+    one.index([str(creatures / "c5_1.off")], ["k"], names=["o"])
+    one.save(tmp_path / "one.arges")
+    many_copies(tmp_path / "one.arges", 2000, tmp_path / "many.arges")
+    db = arges.Database.open(tmp_path / "many.arges")
+    assert len(db) == 2000 and db.graph(1999) == one.graph(0)
+    start = time.monotonic()
+    getattr(db, call)()
+    whole = time.monotonic() - start
+    timer = ctrl_c_after(whole / 10)
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        getattr(db, call)()
+        time.sleep(5)
+    timer.join()
+    stopped = time.monotonic() - start
+    assert stopped < whole / 2, (stopped, whole)  # cancelled, not run to its end
