@@ -63,7 +63,9 @@ if(ARGES_WITH_CGAL)
 endif()
 
 # The Python module (python/): on by default as the main project when pybind11 is found, for
-# Debian's /usr/bin/python3 (the interpreter Debian's pybind11 and numpy are built for).
+# Debian's /usr/bin/python3 (the interpreter Debian's pybind11 and numpy are built for), and with
+# the tool, whose policy choosers (examples/arges/) it compiles and whose results its tests
+# compare with (Clang 14 compiles neither: scripts/test's Clang build has no tool).
 if(ARGES_MAIN_PROJECT AND TARGET arges_cgal_compiled)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the arges module")
@@ -72,7 +74,8 @@ if(ARGES_MAIN_PROJECT AND TARGET arges_cgal_compiled)
   find_package(pybind11 2.6 CONFIG QUIET)
 endif()
 cmake_dependent_option(ARGES_BUILD_PYTHON "Build the Python module arges (python/)" ON
-                       "pybind11_FOUND;Python_FOUND;TARGET arges_cgal_compiled" OFF)
+                       "pybind11_FOUND;Python_FOUND;TARGET arges_cgal_compiled;ARGES_BUILD_TOOL"
+                       OFF)
 
 if(ARGES_BUILD_TESTS)
   enable_testing()
