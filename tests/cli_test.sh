@@ -35,6 +35,21 @@ grep -q '"c2_1.off"' query.json || fail "query: the object itself is not in its 
 grep -q '"queries": 6' eval.json || fail "eval: not 6 queries: $(cat eval.json)"
 grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
 
+# Two shards merged are the single run's database, byte for byte (labels order kept).
+"$arges" index labels.tsv -o s0.arges --shard 0/2 >/dev/null 2>&1 || fail "index --shard 0/2"
+"$arges" index labels.tsv -o s1.arges --shard 1/2 >/dev/null 2>&1 || fail "index --shard 1/2"
+"$arges" merge s1.arges s0.arges -o merged.arges 2>/dev/null || fail "merge"
+cmp -s merged.arges db.arges || fail "merged shards differ from the single run's database"
+# The same with GNU parallel, as the README shows it (skipped where parallel is absent).
+if command -v parallel >/dev/null; then
+  parallel --will-cite "$arges" index labels.tsv -o gp{}.arges --shard {}/3 ::: 0 1 2 \
+    >/dev/null 2>&1 || fail "index --shard under GNU parallel"
+  "$arges" merge gp0.arges gp1.arges gp2.arges -o gpmerged.arges 2>/dev/null || fail "merge of 3"
+  cmp -s gpmerged.arges db.arges || fail "GNU parallel's merged shards differ from the single run's"
+else
+  echo "cli test: GNU parallel is absent, its sharded run is not tested" >&2
+fi
+
 # Why two objects match (issue 21): the pairs of parts as JSON and a picture, from meshes or
 # from a database by name, at the distance query ranks by.
 "$arges" match c5_1.off c5_2.off --json --svg match.svg >match.json || fail "match"

@@ -625,9 +625,9 @@ struct zoo_retrieval {
     const auto t0 = std::chrono::steady_clock::now();
     const creature_zoo zoo(bend_step);
     const std::size_t n = zoo.items.size();
-    database<attributes::crsp> c;
+    database<attributes::crsp, segmenter<>> c;
     REQUIRE(c.add_meshes(zoo.items, read_topology).indexed == n);
-    database<attributes::mpeg7> m;
+    database<attributes::mpeg7, segmenter<>> m;
     REQUIRE(m.add_meshes(zoo.items, read_topology).indexed == n);
     // The segmentation finds every limb: one node per limb plus the core.
     for (std::size_t i = 0; i < n; ++i) {

@@ -98,12 +98,13 @@ std::string with_options(const std::string& base, const std::optional<std::strin
   if (!typed) return base;
   try {
     auto pairs = parameter_pairs(base);
-    for (auto& [key, value] : parameter_pairs(*typed)) {
-      const auto same = [&](const auto& p) { return p.first == key; };
+    for (auto& option : parameter_pairs(*typed)) {
+      // No structured binding here: Clang 14 cannot capture one in a lambda.
+      const auto same = [&](const auto& p) { return p.first == option.first; };
       if (const auto it = std::find_if(pairs.begin(), pairs.end(), same); it != pairs.end())
-        it->second = value;
+        it->second = option.second;
       else
-        pairs.emplace_back(key, value);
+        pairs.push_back(std::move(option));
     }
     std::string text;
     for (const auto& [key, value] : pairs) text += (text.empty() ? "" : " ") + key + "=" + value;
@@ -483,7 +484,8 @@ inline int run_index(int argc, char** argv) {
           },
           {.save_every = save_every,
            .on_progress = [&](std::size_t d, std::size_t t) { bar.update(d, t); },
-           .on_batch = [&] { save_database(db, db_file); }});
+           .on_batch = [&] { save_database(db, db_file); }},
+          ordinals);  // positions in the whole labels file, so that merged shards keep its order
       save_database(db, db_file);
       bar.finish();
       const double elapsed = detail::seconds_since(start);
