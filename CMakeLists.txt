@@ -65,7 +65,7 @@ endif()
 # The Python module (python/): on by default as the main project when pybind11 is found, for
 # Debian's /usr/bin/python3 (the interpreter Debian's pybind11 and numpy are built for), and with
 # the tool, whose policy choosers (examples/arges/) it compiles and whose results its tests
-# compare with (Clang 14 compiles neither: scripts/test's Clang build has no tool).
+# compare with (scripts/test's Clang build leaves both out, for time).
 if(ARGES_MAIN_PROJECT AND TARGET arges_cgal_compiled)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the arges module")

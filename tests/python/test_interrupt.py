@@ -73,9 +73,10 @@ def test_ctrl_c_cancels_the_distance_matrix(creatures, tmp_path, call):
     one = arges.Database(attributes="mpeg7")
     one.index([str(creatures / "c5_1.off")], ["k"], names=["o"])
     one.save(tmp_path / "one.arges")
-    many_copies(tmp_path / "one.arges", 2000, tmp_path / "many.arges")
+    # Large enough (about 2 s whole) that the stop, polled every 50 ms, stands out under load.
+    many_copies(tmp_path / "one.arges", 4000, tmp_path / "many.arges")
     db = arges.Database.open(tmp_path / "many.arges")
-    assert len(db) == 2000 and db.graph(1999) == one.graph(0)
+    assert len(db) == 4000 and db.graph(3999) == one.graph(0)
     start = time.monotonic()
     getattr(db, call)()
     whole = time.monotonic() - start
