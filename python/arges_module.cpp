@@ -345,11 +345,10 @@ class py_database {
         save_to.is_none() ? std::nullopt : std::optional<fs::path>(save_to.cast<fs::path>());
 
     // Workers count what is done; the Python thread reports it (progress) and, on Ctrl-C or
-    // an exception of progress, has the next worker to finish a mesh stop the build: the
-    // objects of the batches done are kept (and saved to save_to), the current batch is not.
+    // an exception of progress, stops the build (build_options::stop): no mesh is started
+    // after it, the meshes finished are kept (and saved to save_to).
     std::atomic<std::size_t> done{0}, total{items.size()};
     std::atomic<bool> stop{false};
-    struct stopped {};
     std::size_t reported = ~std::size_t{0};
     const auto limit = thread_limit(threads);
     const build_options options{
@@ -358,9 +357,9 @@ class py_database {
             [&](std::size_t d, std::size_t t) {
               total = t;
               done = d;
-              if (stop) throw stopped{};
             },
-        .on_batch = [&] { if (file) db_->save(*file); }};
+        .on_batch = [&] { if (file) db_->save(*file); },
+        .stop = [&] { return stop.load(); }};
     const build_report r = run_interruptible(
         [&] { return db_->index(items, ordinals, labels_file, options); }, [&] { stop = true; },
         [&] {
@@ -734,8 +733,8 @@ list. A mesh that fails is recorded as skipped with the reason. threads: 0 for a
 progress(done, total) is called on the calling thread; save_to: a file saved after every
 `save_every` meshes and at the end (a stopped run started again continues).
 Ctrl-C (or an exception of progress) stops the build after the meshes being computed:
-KeyboardInterrupt is raised, and the database keeps the objects of the batches of
-`save_every` meshes completed before it (saved to save_to); the current batch is dropped.
+KeyboardInterrupt is raised, and the database keeps every mesh finished before it (saved to
+save_to): indexing again continues with the others.
 Returns {"requested", "already_present", "indexed", "skipped": [(name, class, reason)],
 "skipped_before"}.)")
       .def("query", &py_database::query, "V"_a, "F"_a, "k"_a = 10, py::kw_only(),

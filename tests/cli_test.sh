@@ -50,6 +50,24 @@ else
   echo "cli test: GNU parallel is absent, its sharded run is not tested" >&2
 fi
 
+# Ctrl-C during index: no mesh is started after it, those finished are saved (exit status
+# 130), and the same command continues with the others.
+mkdir -p many
+{ printf 'path\tclass\n'; for i in $(seq 1 60); do cp c5_1.off "many/m$i.off"; printf 'm%s.off\tk\n' "$i"; done; } \
+  >many/labels.tsv
+"$arges" index many/labels.tsv -o many.arges --threads 1 --save-every 1000 2>stop.txt &
+pid=$!
+sleep 1
+kill -INT "$pid"
+status=0
+wait "$pid" || status=$?
+[[ $status -eq 130 ]] || fail "index stopped by SIGINT: exit status $status: $(cat stop.txt)"
+grep -q "stopped; .* the same command continues" stop.txt || fail "index stopped: $(cat stop.txt)"
+"$arges" index many/labels.tsv -o many.arges --threads 1 >again.txt 2>&1 || fail "index after a stop"
+kept=$(grep -o '[0-9]* already present' again.txt | tr -dc 0-9)
+[[ $kept -gt 0 && $kept -lt 60 ]] || fail "index kept $kept meshes of 60 when stopped: $(cat again.txt)"
+grep -q "; 60 objects" again.txt || fail "index after a stop: $(cat again.txt)"
+
 # Why two objects match (issue 21): the pairs of parts as JSON and a picture, from meshes or
 # from a database by name, at the distance query ranks by.
 "$arges" match c5_1.off c5_2.off --json --svg match.svg >match.json || fail "match"

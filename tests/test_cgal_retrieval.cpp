@@ -17,6 +17,7 @@
 #include <arges/retrieval/measures.hpp>
 #include <arges/segmentation/whole_object.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -436,6 +437,27 @@ TEST_CASE("a database file records its labels file, and a version-4 file without
   CHECK(old.labels_file().empty());
   REQUIRE(old.size() == db.size());
   for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
+}
+
+TEST_CASE("a build stopped by build_options::stop keeps the meshes finished, and resumes") {
+  const auto& c = shared_collection();
+  const auto& full = shared_database();
+  mpeg7_db db;
+  std::atomic<int> asked{0};
+  std::size_t batches = 0;
+  // One batch of every mesh: the two started before the stop are kept all the same.
+  const build_report r = db.add_meshes(
+      c.items, read_topology,
+      {.save_every = 100, .on_batch = [&] { ++batches; }, .stop = [&] { return asked++ >= 2; }});
+  CHECK(r.stopped);
+  CHECK(batches == 1);
+  CHECK(r.indexed + r.skipped.size() == 2);
+  CHECK(db.size() + db.skipped().size() == 2);
+  const build_report rest = db.add_meshes(c.items, read_topology);
+  CHECK_FALSE(rest.stopped);
+  CHECK(rest.already_present == 2);
+  REQUIRE(db.size() == full.size());
+  for (std::size_t i = 0; i < db.size(); ++i) CHECK(db[i] == full[i]);
 }
 
 TEST_CASE("indexing again computes nothing new, and a stopped run resumes to the same database") {

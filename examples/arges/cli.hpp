@@ -29,7 +29,8 @@ namespace arges::cli {
 /// The exit status of every command: the work done; an error in the input or the work (a file
 /// that cannot be read or written, a bad mesh or database); a usage error (an unknown option,
 /// a missing or bad value); done, but some meshes skipped (index, seg-eval).
-inline constexpr int exit_ok = 0, exit_error = 1, exit_usage = 2, exit_skipped = 3;
+inline constexpr int exit_ok = 0, exit_error = 1, exit_usage = 2, exit_skipped = 3,
+                     exit_interrupted = 130;  // 128 + SIGINT, as a shell reports it
 
 /// The line of each command's --help that states the convention; `more` adds an outcome of
 /// the command's own (",\n3 ...").

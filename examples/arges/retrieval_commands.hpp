@@ -11,10 +11,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -161,6 +163,25 @@ int with_amplifier(const std::string& name, F&& f) {
   if (name == "coefficient") return f(amplify::coefficient{});
   throw usage_error("--amplifier is coefficient or power, not \"" + name + "\"");
 }
+
+// Set by Ctrl-C (SIGINT) or SIGTERM while `arges index` runs: no mesh is started after it.
+inline std::atomic<bool> interrupted{false};
+extern "C" inline void on_interrupt(int) { interrupted = true; }
+
+// Routes SIGINT and SIGTERM to `interrupted` for its lifetime, then restores the defaults.
+struct interrupt_guard {
+  interrupt_guard() {
+    interrupted = false;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+  }
+  ~interrupt_guard() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  interrupt_guard(const interrupt_guard&) = delete;
+  interrupt_guard& operator=(const interrupt_guard&) = delete;
+};
 
 inline double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -352,13 +373,16 @@ inline int run_index(int argc, char** argv) {
       "  repair options (below) or --strict are recorded in DB, as the segmentation options\n"
       "                    are; resuming needs none of them, others are refused; arges query\n"
       "                    repairs its mesh with DB's\n"
+      "Ctrl-C (or SIGTERM) starts no more meshes: those finished are saved, exit status 130,\n"
+      "and the same command continues.\n"
       "A mesh that cannot be read, validated or segmented is reported with the reason and\n"
       "skipped; the others are indexed. A progress bar is drawn on stderr when it is a terminal,\n"
       "a one-line summary is printed otherwise.\n";
   if (detail::wants_help(argc, argv,
                          std::string(help) + cli::segmenter_options_help + '\n' +
                              cli::repair_options_help + '\n',
-                         ",\n3 done, but some meshes skipped (listed on stderr)"))
+                         ",\n3 done, but some meshes skipped (listed on stderr), 130 stopped by "
+                         "Ctrl-C (the work done saved)"))
     return cli::exit_ok;
   return cli::run_command("index", index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
@@ -477,6 +501,7 @@ inline int run_index(int argc, char** argv) {
       if (db.labels_file().empty()) db.set_labels_file(std::filesystem::absolute(*labels));
       detail::progress_bar bar("indexing");
       const auto start = std::chrono::steady_clock::now();
+      const detail::interrupt_guard guard;  // Ctrl-C: the meshes finished are saved
       const build_report r = db.add_meshes(
           items,
           [&](const std::filesystem::path& p) {
@@ -484,10 +509,17 @@ inline int run_index(int argc, char** argv) {
           },
           {.save_every = save_every,
            .on_progress = [&](std::size_t d, std::size_t t) { bar.update(d, t); },
-           .on_batch = [&] { save_database(db, db_file); }},
+           .on_batch = [&] { save_database(db, db_file); },
+           .stop = [] { return detail::interrupted.load(); }},
           ordinals);  // positions in the whole labels file, so that merged shards keep its order
       save_database(db, db_file);
       bar.finish();
+      if (r.stopped) {
+        std::cerr << db_file.string() << ": stopped; " << r.indexed << " indexed and "
+                  << r.skipped.size() << " skipped in this run are saved (" << db.size()
+                  << " objects); the same command continues\n";
+        return cli::exit_interrupted;
+      }
       const double elapsed = detail::seconds_since(start);
       for (const auto& s : r.skipped) std::cerr << "skipped " << s.name << ": " << s.reason << '\n';
       for (const auto& s : r.skipped_before)

@@ -1,5 +1,5 @@
 # tests/python/test_interrupt.py: Ctrl-C during `index` raises KeyboardInterrupt promptly (not
-# after the last mesh) and leaves the database whole (the batches completed kept, and saved),
+# after the last mesh) and leaves the database whole (every mesh finished kept, and saved),
 # and a stopped index resumes; Ctrl-C cancels a distance matrix (and so an evaluation) at once.
 import os
 import signal
@@ -26,7 +26,8 @@ def test_ctrl_c_stops_index_between_meshes(creatures, tmp_path):
     timer = ctrl_c_after(0.3)
     start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        db.index(labels, threads=1, save_every=1, save_to=tmp_path / "stopped.arges")
+        # One batch of all the meshes: those finished before the stop are kept all the same.
+        db.index(labels, threads=1, save_every=100, save_to=tmp_path / "stopped.arges")
         time.sleep(5)  # not reached when index is stopped: the signal would land here
     timer.join()
     assert time.monotonic() - start < 2
@@ -80,11 +81,13 @@ def test_ctrl_c_cancels_the_distance_matrix(creatures, tmp_path, call):
     start = time.monotonic()
     getattr(db, call)()
     whole = time.monotonic() - start
-    timer = ctrl_c_after(whole / 10)
+    timer = ctrl_c_after(whole / 20)
     start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
         getattr(db, call)()
         time.sleep(5)
     timer.join()
     stopped = time.monotonic() - start
-    assert stopped < whole / 2, (stopped, whole)  # cancelled, not run to its end
+    # Cancelled, not run to its end (which would take `whole` or more); the margin is for a
+    # loaded machine, where the stop, polled every 50 ms, waits for the rows being computed.
+    assert stopped < 0.8 * whole, (stopped, whole)

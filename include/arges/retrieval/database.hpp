@@ -102,6 +102,9 @@ struct build_options {
   std::function<void(std::size_t, std::size_t)> on_progress{};
   // Called after each batch of `save_every` meshes, on the calling thread.
   std::function<void()> on_batch{};
+  // Asked before each mesh, from worker threads (must be thread-safe): true starts no more
+  // meshes; those finished are kept (and `on_batch` called), and the build returns `stopped`.
+  std::function<bool()> stop{};
 };
 
 /// What one `add_meshes` call did.
@@ -111,6 +114,7 @@ struct build_report {
   std::size_t indexed = 0;                  // newly indexed
   std::vector<skipped_mesh> skipped;        // newly skipped, in the order of the input
   std::vector<skipped_mesh> skipped_before; // given again, skipped by an earlier run
+  bool stopped = false;                     // `build_options::stop` ended it early
 };
 
 /// A retrieval database over the attribute policy `Policy` and the segmentation policy
@@ -203,13 +207,20 @@ class database {
       arg_type graph;
       std::string error;
       bool ok = false;
+      bool run = false;  // not started: the build was stopped
     };
+    std::atomic<bool> stopping{false};
     for (std::size_t start = 0; start < todo.size(); start += batch) {
       const std::size_t stop = std::min(todo.size(), start + batch);
       std::vector<outcome> results(stop - start);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(start, stop, 1), [&](const auto& r) {
         for (std::size_t k = r.begin(); k != r.end(); ++k) {
           auto& o = results[k - start];
+          if (stopping || (options.stop && options.stop())) {
+            stopping = true;
+            continue;
+          }
+          o.run = true;
           try {
             o.graph = object_arg(read(items[todo[k]].path), segmentation_, policy_);
             o.ok = true;
@@ -224,6 +235,7 @@ class database {
         const std::size_t i = todo[k];
         const std::uint64_t ordinal = ordinals.empty() ? i : ordinals[i];
         auto& o = results[k - start];
+        if (!o.run) continue;
         if (o.ok) {
           add({items[i].name, items[i].label, ordinal, std::move(o.graph)});
           ++report.indexed;
@@ -234,6 +246,10 @@ class database {
         }
       }
       if (options.on_batch) options.on_batch();
+      if (stopping) {
+        report.stopped = true;
+        break;
+      }
     }
     return report;
   }
