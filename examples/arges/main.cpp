@@ -38,7 +38,8 @@ not gets a message naming the file, the defect and where.
 Exit status, of every command: 0 ok, 1 error in the input or the work (a file that cannot be
 read or written, a bad mesh or database), 2 usage error (an unknown command or option, a
 missing or bad value; printed with the command's usage line), 3 done, but some meshes skipped
-(index, seg-eval).
+(index, seg-eval), 130 stopped by Ctrl-C or SIGTERM (index: the meshes finished are saved, the
+same command continues).
 )";
 
 }  // namespace
