@@ -208,14 +208,7 @@ inline int run_match(int argc, char** argv) {
                                         svg.has_value());
         }
         side s{found->name, found->graph, {}};
-        if (svg) {
-          std::string why;
-          if (const auto path = finder.find(name, why))
-            s.object = draw_object(*path, db.segmentation(), reading.strict, reading.repair,
-                                   found->graph.node_count(), match_picture_cells);
-          else
-            s.object.problem = why;
-        }
+        if (svg) s.object = draw_entry(db, *found, finder, reading, match_picture_cells);
         return s;
       };
       return detail::report_match(db.policy(), amplifier, detail::method_name(h), side_of(pos[0]),

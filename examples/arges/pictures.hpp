@@ -143,6 +143,20 @@ struct mesh_reading {
   }
 };
 
+/// The object `e` of `db` drawn from its mesh, found by `finder` and read as `reading` says,
+/// simplified to `cells`; or why not.
+template <class Database>
+drawn_object draw_entry(const Database& db, const typename Database::entry& e,
+                        const mesh_finder& finder, const mesh_reading& reading, int cells) {
+  std::string why;
+  if (const auto path = finder.find(e.name, why))
+    return draw_object(*path, db.segmentation(), reading.strict, reading.repair,
+                       e.graph.node_count(), cells);
+  drawn_object d;
+  d.problem = why;
+  return d;
+}
+
 /// The cells of the answers `answers` (indices into `db`, best first) to the query graph `g`:
 /// each object drawn from its mesh (found by `finder`, read as `reading` says), its parts
 /// coloured by their correspondence with the query's under the ground distance `d`. The
@@ -162,12 +176,7 @@ std::vector<page_cell> answer_cells(const Database& db, const mesh_finder& finde
     c.distance = answers[i].distance;
     c.pairs = correspond(g, e.graph, d, arg_distance(g, e.graph, d));
     c.styles = match_styles(*c.pairs, g.node_count(), e.graph.node_count()).second;
-    std::string why;
-    if (const auto path = finder.find(e.name, why))
-      c.object = draw_object(*path, db.segmentation(), reading.strict, reading.repair,
-                             e.graph.node_count(), page_cells);
-    else
-      c.object.problem = why;
+    c.object = draw_entry(db, e, finder, reading, page_cells);
   });
   return cells;
 }

@@ -289,12 +289,7 @@ std::string worst_queries_html(const Database& db, const Eigen::MatrixXd& d,
     query.heading = "query";
     query.name = db[q].name;
     query.label = label;
-    std::string why;
-    if (const auto path = finder.find(db[q].name, why))
-      query.object = draw_object(*path, db.segmentation(), reading.strict, reading.repair,
-                                 db[q].graph.node_count(), page_cells);
-    else
-      query.object.problem = why;
+    query.object = draw_entry(db, db[q], finder, reading, page_cells);
     std::vector<page_cell> cells{std::move(query)};
     for (auto& c : answer_cells(db, finder, db[q].graph, answers, ground, reading))
       cells.push_back(std::move(c));
