@@ -65,12 +65,9 @@ struct match_side {
 // Prints the pairs of `c` as a table.
 inline void print_pairs(const correspondence& c) {
   std::cout << "  part A  part B    flow  ground distance   share\n";
-  const auto name = [](index_t n) {
-    return n == part_pair::unmatched ? std::string("-") : n == 0 ? std::string("core")
-                                                                  : std::to_string(n);
-  };
   const auto row = [&](const part_pair& p) {
-    std::cout << std::setw(8) << name(p.a) << std::setw(8) << name(p.b) << std::fixed
+    std::cout << std::setw(8) << part_name(p.a, "-") << std::setw(8) << part_name(p.b, "-")
+              << std::fixed
               << std::setprecision(4) << std::setw(8) << p.flow << std::setw(17) << p.cost
               << std::setprecision(1) << std::setw(7) << 100 * p.share << "%\n";
   };

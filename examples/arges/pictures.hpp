@@ -189,11 +189,6 @@ inline std::string html_number(double x, int digits) {
   return buf;
 }
 
-// The part name in a pair table: core, a number, or none.
-inline std::string part_name(index_t n) {
-  return n == part_pair::unmatched ? "&mdash;" : n == 0 ? "core" : std::to_string(n);
-}
-
 inline std::string swatch(const part_style& s) {
   return "<span class=\"sw" + std::string(s.hatched ? " hatched" : "") +
          "\" style=\"background-color:" + css_colour(s.rgb) + "\"></span>";
@@ -261,11 +256,11 @@ inline void write_cell(std::ostream& out, const page_cell& c, const std::string&
       const part_style left = p.a == part_pair::unmatched ? none : segmentation_style(p.a);
       const part_style& right =
           p.b == part_pair::unmatched || b >= c.styles.size() ? none : c.styles[b];
-      out << "<tr title=\"query part " << detail::part_name(p.a) << " to part "
-          << detail::part_name(p.b) << ": flow " << detail::html_number(p.flow, 3)
+      out << "<tr title=\"query part " << part_name(p.a, "&mdash;") << " to part "
+          << part_name(p.b, "&mdash;") << ": flow " << detail::html_number(p.flow, 3)
           << ", ground distance " << detail::html_number(p.cost, 4) << "\"><td>"
-          << detail::swatch(left) << ' ' << detail::part_name(p.a) << "</td><td>"
-          << detail::swatch(right) << ' ' << detail::part_name(p.b) << "</td><td>"
+          << detail::swatch(left) << ' ' << part_name(p.a, "&mdash;") << "</td><td>"
+          << detail::swatch(right) << ' ' << part_name(p.b, "&mdash;") << "</td><td>"
           << detail::html_number(p.cost, 4) << "</td><td>"
           << detail::html_number(100 * p.share, 1) << "%</td></tr>\n";
     };

@@ -860,14 +860,14 @@ inline int run_eval(int argc, char** argv) {
       for (const auto& r : results) row(classes.empty() ? "All" : "Selected", r, r.ev.queries,
                                         r.ev.all);
     }
+    std::vector<precision_recall_curve> method_curves;  // one per DB: the page's and --pr's
+    for (const auto& r : results) method_curves.emplace_back(r.method, r.ev.pr_curve);
     if (html) {
       const auto t0 = std::chrono::steady_clock::now();
       std::ostringstream page;
       write_page_head(page, "Retrieval: " + detail::joined(files));
-      std::vector<precision_recall_curve> curves;
-      for (const auto& r : results) curves.emplace_back(r.method, r.ev.pr_curve);
       page << "<h2>Precision and recall</h2>\n";
-      write_precision_recall_svg(page, curves, "precision-recall");
+      write_precision_recall_svg(page, method_curves, "precision-recall");
       for (std::size_t i = 0; i < results.size(); ++i) {
         const auto& r = results[i];
         page << "<h2>" << xml_text(r.method) << "</h2>\n<p class=\"note\">" << xml_text(r.file)
@@ -886,7 +886,7 @@ inline int run_eval(int argc, char** argv) {
         for (const auto& [c, curve] : results.front().ev.class_pr_curves)
           curves.emplace_back(c, curve);
       else
-        for (const auto& r : results) curves.emplace_back(r.method, r.ev.pr_curve);
+        curves = method_curves;
       detail::write_pr_svg(*pr, curves,
                            pr_classes ? "precision-recall, " + results.front().method
                                       : "precision-recall");

@@ -86,10 +86,6 @@ inline void write_match_svg(std::ostream& out, const picture_mesh& a, const pict
   columns(legend_top + 4, "A \xe2\x86\x92 B", "ground distance", buf, "bold");
   int y = legend_top + 22;
   const auto row = [&](const part_pair& p, const part_style& s) {
-    const auto name = [](index_t n) {
-      return n == part_pair::unmatched ? std::string("(none)")
-                                       : n == 0 ? std::string("core") : std::to_string(n);
-    };
     out << "<rect x=\"10\" y=\"" << y - 11 << "\" width=\"14\" height=\"14\" fill=\""
         << css_colour(s.rgb) << "\" stroke=\"#333\" stroke-width=\"0.5\"/>";
     if (s.hatched)
@@ -98,7 +94,8 @@ inline void write_match_svg(std::ostream& out, const picture_mesh& a, const pict
     char cost[32], share[32];
     std::snprintf(cost, sizeof cost, "%.4f", p.cost);
     std::snprintf(share, sizeof share, "%.1f%%", 100 * p.share);
-    columns(y, name(p.a) + " \xe2\x86\x92 " + name(p.b), cost, share, "normal");
+    columns(y, part_name(p.a, "(none)") + " \xe2\x86\x92 " + part_name(p.b, "(none)"), cost,
+            share, "normal");
     y += 18;
   };
   for (const part_pair& p : c.matched) row(p, sa[static_cast<std::size_t>(p.a)]);

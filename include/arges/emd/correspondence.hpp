@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "arges/emd/arg_ground_distance.hpp"
@@ -33,6 +35,12 @@ struct part_pair {
   double cost = 0;   // their ground distance (eq. 4)
   double share = 0;  // flow x cost over the match's total cost
 };
+
+/// How a table or a picture names node `n` of a pair: "core", its number, or `none` for a
+/// delete node (`part_pair::unmatched`).
+inline std::string part_name(index_t n, std::string_view none) {
+  return n == part_pair::unmatched ? std::string(none) : n == 0 ? "core" : std::to_string(n);
+}
 
 /// The pairs of a match: `matched` (a part of each graph, the cores first, then by `a`),
 /// `deleted` (a part of one graph matched to a delete node of the other: `a` or `b` is
