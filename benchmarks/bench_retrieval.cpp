@@ -2,11 +2,13 @@
 // and 100k generated ARGs, and the all-pairs distance matrix of 380 objects (the PSB's size).
 // ARGs have 1 + 0..8 parts (PSB: 1 + 2..6 typically), attributes uniform, from a fixed seed,
 // of two kinds: MPEG-7's types (4 unary and 3 binary values, L2) and those of the tool's
-// default, crsp+profile (778 unary values, no binary, L1; graph/crsp_profile.hpp).
+// default, crsp+profile (778 unary values, no binary, L1; graph/crsp_profile.hpp), with its
+// sketches' blocks, so that a query is pruned as the default's (retrieval/sketch_index.hpp).
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include <arges/retrieval/database.hpp>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -43,6 +45,15 @@ struct generated_default_attributes {
   binary_type binary(const arges::part_geometry&, const arges::part_geometry&,
                      const arges::object_geometry&) const {
     return {};
+  }
+  // crsp+profile's blocks: one per degree over all shells and both frames, then one per
+  // profile value. On these independent uniform values the bounds are loose: the worst case of
+  // the pruned query (bench_cgal_retrieval has the PSB's attributes).
+  std::vector<std::uint32_t> sketch_blocks() const {
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t i = 0; i < 2 * 24 * 16; ++i) out.push_back(i % 16);
+    for (std::uint32_t i = 0; i < 10; ++i) out.push_back(16 + i);
+    return out;
   }
 };
 
@@ -94,8 +105,16 @@ void run_query(benchmark::State& state, Random random) {
   const DB db = make_db<DB>(static_cast<std::size_t>(state.range(0)), random);
   std::mt19937 g(7);
   const auto q = random(g);
-  for (auto _ : state) benchmark::DoNotOptimize(db.query(q, 10));
+  std::size_t matched = 0;
+  for (auto _ : state) {
+    arges::query_stats stats;
+    benchmark::DoNotOptimize(db.query(q, 10, &stats));
+    matched += stats.matched;
+  }
   state.SetItemsProcessed(state.iterations() * state.range(0));
+  // The share of the objects matched in full (the others ruled out by their sketches' bounds).
+  state.counters["matched"] = static_cast<double>(matched) /
+                              static_cast<double>(state.iterations() * state.range(0));
 }
 
 void query(benchmark::State& state) { run_query<generated_db>(state, random_arg); }

@@ -31,9 +31,25 @@ head -1 c5.ply | grep -q ply || fail "segment --ply wrote no PLY"
 grep -q "0 indexed" again.txt || fail "index again recomputed: $(cat again.txt)"
 "$arges" query db.arges c2_1.off -k 3 --json >query.json || fail "query"
 grep -q '"c2_1.off"' query.json || fail "query: the object itself is not in its ranking"
+# The default attributes prune: at least the k answers are matched, at most the 6 objects.
+matched=$(grep -o '"matched": [0-9]*' query.json | tr -dc 0-9)
+[[ -n $matched && $matched -ge 3 && $matched -le 6 ]] || fail "query: matched '$matched'"
 "$arges" eval db.arges --json --pr pr.svg >eval.json || fail "eval"
 grep -q '"queries": 6' eval.json || fail "eval: not 6 queries: $(cat eval.json)"
 grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
+# Fusion with a global descriptor: weight 0 ranks as the parts alone; a huge one as the global
+# DB alone (so its objects were paired by name); --half odd keeps 2 of the 3 of each class.
+"$arges" index labels.tsv -o glob.arges --method whole --attributes crsp >/dev/null 2>&1 ||
+  fail "index --method whole"
+scores() { grep -o '"all": {[^}]*}' "$1"; }
+"$arges" eval glob.arges --json >glob.json || fail "eval glob"
+"$arges" eval db.arges --fuse glob.arges --fuse-weight 0 --json >fuse0.json || fail "eval --fuse"
+"$arges" eval db.arges --fuse glob.arges --fuse-weight 1e6 --json >fuse1.json || fail "eval --fuse 1e6"
+[[ "$(scores fuse0.json)" == "$(scores eval.json)" ]] || fail "eval --fuse-weight 0: $(scores fuse0.json)"
+[[ "$(scores fuse1.json)" == "$(scores glob.json)" ]] || fail "eval --fuse-weight 1e6: $(scores fuse1.json)"
+grep -q '"method": "[^"]*+G"' fuse1.json || fail "eval --fuse: method not marked +G"
+"$arges" eval db.arges --half odd --json >half.json || fail "eval --half odd"
+grep -q '"queries": 4' half.json || fail "eval --half odd: not 4 queries: $(cat half.json)"
 
 # Two shards merged are the single run's database, byte for byte (labels order kept).
 "$arges" index labels.tsv -o s0.arges --shard 0/2 >/dev/null 2>&1 || fail "index --shard 0/2"
@@ -305,6 +321,10 @@ for command in $commands; do
       expect 2 eval db.arges --labels labels.tsv
       expect 2 eval db.arges --pr
       expect 2 eval db.arges --classes ,
+      expect 2 eval db.arges --half third
+      expect 2 eval db.arges --fuse-weight 0.5
+      expect 2 eval db.arges --fuse glob.arges --fuse-weight -1
+      expect 1 eval db.arges --fuse no-such.arges
       expect 1 eval no-such.arges ;;
     creature)
       expect 2 creature new.off --limbs

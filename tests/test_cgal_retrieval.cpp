@@ -13,6 +13,7 @@
 #include <arges/graph/mpeg7.hpp>
 #include <arges/retrieval/database.hpp>
 #include <arges/retrieval/database_file.hpp>
+#include <arges/retrieval/fusion.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <arges/retrieval/measures.hpp>
 #include <arges/segmentation/whole_object.hpp>
@@ -743,4 +744,128 @@ TEST_CASE("a PSB subset of three articulated and two rigid classes: retrieval fa
   CHECK(c.all.ft >= chance + 0.3);
   CHECK(m.all.nn >= 0.5);
   CHECK(m.all.ft >= chance + 0.15);
+}
+
+namespace {
+
+// A policy of long attributes in blocks (no geometry: ARGs are generated), whose queries the
+// database prunes by the sketches' bounds (emd/block_sketch.hpp, retrieval/sketch_index.hpp).
+struct blocky_attributes {
+  static constexpr std::size_t blocks = 12, size = 16;
+  using unary_type = std::vector<double>;
+  using binary_type = no_binary;
+  using norm_type = norm::l1;
+  static constexpr std::string_view name = "blocky";
+  std::string parameters() const { return ""; }
+  unary_type delete_unary() const { return unary_type(blocks * size, 0.0); }
+  unary_type unary(const part_geometry&, const object_geometry&) const { return {}; }
+  binary_type binary(const part_geometry&, const part_geometry&, const object_geometry&) const {
+    return {};
+  }
+  std::vector<std::uint32_t> sketch_blocks() const {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < blocks * size; ++i) out.push_back(static_cast<std::uint32_t>(i / size));
+    return out;
+  }
+};
+static_assert(sketched_policy<blocky_attributes>);
+
+// The ground distance of eqs. 4-5 as a plain functor: the database cannot bound it, so it
+// matches every object.
+struct unbounded_l1 {
+  arg_ground_distance<amplify::power, norm::l1> d;
+  double core_cost(const std::vector<double>& u, const std::vector<double>& v) const {
+    return d.core_cost(u, v);
+  }
+  double protrusion_cost(const std::vector<double>& u, const no_binary& b,
+                         const std::vector<double>& v, const no_binary& c) const {
+    return d.protrusion_cost(u, b, v, c);
+  }
+  double delete_cost(const std::vector<double>& u) const { return d.delete_cost(u); }
+};
+
+}  // namespace
+
+TEST_CASE("a query pruned by the sketches gives the full scan's answers, bit for bit") {
+  using db_type = database<blocky_attributes, whole_object>;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::lognormal_distribution<double> noise(0, 0.15);
+  std::uniform_int_distribution<int> parts(0, 6);
+  // 40 prototypes, 50 noisy copies of each: classes of near objects, as a large collection has.
+  std::vector<db_type::arg_type> prototypes(40);
+  for (auto& g : prototypes) {
+    const int n = 1 + parts(rng);
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> u;
+      for (std::size_t b = 0; b < blocky_attributes::blocks; ++b) {
+        const double level = 10 * u01(rng);
+        for (std::size_t k = 0; k < blocky_attributes::size; ++k) u.push_back(level * u01(rng));
+      }
+      g.unary.push_back(std::move(u));
+      g.binary.push_back({});
+    }
+  }
+  const auto copy = [&](const db_type::arg_type& g) {
+    auto out = g;
+    for (auto& u : out.unary)
+      for (double& x : u) x *= noise(rng);
+    return out;
+  };
+  db_type db;
+  for (std::size_t j = 0; j < 2000; ++j)
+    db.add({std::to_string(j), std::to_string(j % 40), j, copy(prototypes[j % 40])});
+  const auto d = policy_ground_distance(db.policy());
+  const unbounded_l1 full{d};
+  std::size_t matched = 0, asked = 0;
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(threads));
+    for (std::size_t q = 0; q < 12; ++q) {
+      const auto g = copy(prototypes[q * 7 % 40]);
+      // 300: more answers than the first objects matched (128), so t must be right.
+      for (std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{60}, std::size_t{300}}) {
+        CAPTURE(threads);
+        CAPTURE(q);
+        CAPTURE(k);
+        query_stats pruned_stats, full_stats;
+        const auto pruned = db.query(g, k, d, &pruned_stats);
+        const auto all = db.query(g, k, full, &full_stats);
+        CHECK(full_stats.matched == db.size());
+        REQUIRE(pruned.size() == k);
+        REQUIRE(all.size() == k);
+        for (std::size_t i = 0; i < k; ++i) {
+          CHECK(pruned[i].index == all[i].index);
+          CHECK(pruned[i].distance == all[i].distance);
+        }
+        matched += pruned_stats.matched;
+        asked += pruned_stats.objects;
+      }
+    }
+  }
+  // The bounds rule most objects out unmatched.
+  MESSAGE("matched in full: ", matched, " of ", asked);
+  CHECK(matched < asked / 4);
+  // k >= size: everything, in order; k = 0: nothing.
+  CHECK(db.query(prototypes[0], db.size(), d).size() == db.size());
+  CHECK(db.query(prototypes[0], 0, d).empty());
+}
+
+TEST_CASE("fuse_distances: each distance in units of its mean, the weight the global one's share") {
+  Eigen::MatrixXd p(3, 3), g(3, 3);
+  p << 0, 1, 2, 1, 0, 3, 2, 3, 0;  // mean 2
+  g << 0, 40, 10, 40, 0, 10, 10, 10, 0;  // mean 20
+  const Eigen::MatrixXd d = fuse_distances(p, g, 0.5);
+  CHECK(d(0, 1) == doctest::Approx(1 / 2.0 + 0.5 * 40 / 20.0));
+  CHECK(d(0, 2) == doctest::Approx(2 / 2.0 + 0.5 * 10 / 20.0));
+  CHECK(d(1, 1) == 0);
+  // Units of their own means: scaling either matrix changes nothing.
+  CHECK((fuse_distances(7 * p, 0.01 * g, 0.5) - d).cwiseAbs().maxCoeff() < 1e-12);
+  // Weight 0: the parts alone, in units of their mean; the ranking of row 0 flips with weight.
+  CHECK((fuse_distances(p, g, 0) - p / 2).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(fuse_distances(p, g, 0)(0, 1) < fuse_distances(p, g, 0)(0, 2));
+  CHECK(fuse_distances(p, g, 100)(0, 1) > fuse_distances(p, g, 100)(0, 2));
+  CHECK_THROWS_AS(fuse_distances(p, g, -1), invalid_argument);
+  CHECK_THROWS_AS(fuse_distances(p, Eigen::MatrixXd::Zero(3, 3), 1), invalid_argument);
+  CHECK_THROWS_AS(fuse_distances(p, Eigen::MatrixXd::Zero(2, 2), 1), invalid_argument);
 }

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <array>
 #include <arges/emd/arg_ground_distance.hpp>
+#include <arges/emd/block_sketch.hpp>
 #include <arges/emd/emd.hpp>
 #include <arges/emd/ground_distance.hpp>
+#include <arges/retrieval/sketch_index.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -799,4 +801,93 @@ TEST_CASE("arg_distance under a user's ground distance: eqs. 4-5 rewritten, and 
     CHECK(structured == doctest::Approx(padded).epsilon(1e-12));
     CHECK(arg_distance(h, g, capped, fast).distance == doctest::Approx(padded).epsilon(1e-12));
   }
+}
+
+namespace {
+
+// Attributes like CRSP's: n blocks of values that move together (a common factor per block
+// and node), so that the sketches' bound is close; `spread` adds independent noise.
+arg<std::vector<double>, std::array<double, 2>> blocky_arg(std::mt19937_64& rng, std::size_t nodes,
+                                                          std::size_t blocks, std::size_t size,
+                                                          double spread) {
+  std::uniform_real_distribution<double> u01(0, 1);
+  arg<std::vector<double>, std::array<double, 2>> g;
+  for (std::size_t i = 0; i < nodes; ++i) {
+    std::vector<double> u;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const double level = u01(rng);
+      for (std::size_t k = 0; k < size; ++k) u.push_back(level * (1 + spread * u01(rng)));
+    }
+    g.unary.push_back(std::move(u));
+    g.binary.push_back(i == 0 ? std::array<double, 2>{} : std::array<double, 2>{u01(rng), u01(rng)});
+  }
+  return g;
+}
+
+template <class Norm>
+void check_sketch_bounds(double spread) {
+  std::mt19937_64 rng(11);
+  constexpr std::size_t blocks = 9, size = 7;  // 63 values: a sketch of 9, padded to 16
+  std::vector<std::uint32_t> block_of;
+  for (std::size_t b = 0; b < blocks; ++b) block_of.insert(block_of.end(), size, static_cast<std::uint32_t>(b));
+  const block_sketch<Norm> sketch(block_of);
+  CHECK(sketch.values() == blocks * size);
+  CHECK(sketch.blocks() == blocks);
+  std::uniform_int_distribution<std::size_t> nodes(1, 9);
+  arg_ground_distance<amplify::coefficient, Norm> d;
+  d.delete_unary.assign(blocks * size, 0.25);
+  std::vector<arg<std::vector<double>, std::array<double, 2>>> objects;
+  sketch_index<Norm> index(sketch, 2);
+  for (int i = 0; i < 200; ++i) {
+    objects.push_back(blocky_arg(rng, nodes(rng), blocks, size, spread));
+    index.insert(index.size(), objects.back(), d.delete_unary);
+  }
+  double ratio = 0;
+  for (int t = 0; t < 5; ++t) {
+    const auto g = blocky_arg(rng, nodes(rng), blocks, size, spread);
+    std::vector<double> lb(objects.size());
+    index.bounds(g, d, lb);
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const double exact = arg_distance(g, objects[i], d).distance;
+      CAPTURE(i);
+      REQUIRE(lb[i] <= exact);
+      REQUIRE(lb[i] >= 0);
+      ratio += lb[i] / exact;
+    }
+  }
+  ratio /= 5.0 * static_cast<double>(objects.size());
+  MESSAGE("mean bound / distance: ", ratio);
+  if (spread == 0) CHECK(ratio > 0.95);  // blocks of one value each: close to the distance
+  else CHECK(ratio > 0.5);
+}
+
+}  // namespace
+
+TEST_CASE("block sketches: the bound of each norm is at most the norm, equal on one block") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::vector<std::uint32_t> blocks{0, 0, 1, 2, 1, 2, 2};
+  const block_sketch<norm::l1> l1(blocks);
+  const block_sketch<norm::l2> l2(blocks);
+  for (int t = 0; t < 1000; ++t) {
+    std::vector<double> x(7), y(7);
+    for (auto& v : x) v = u(rng);
+    for (auto& v : y) v = u(rng);
+    CHECK(norm::l1{}(l1(x), l1(y)) <= norm::l1{}(x, y) + 1e-15);
+    CHECK(norm::l2{}(l2(x), l2(y)) <= norm::l2{}(x, y) + 1e-15);
+    // Values that differ with one sign inside each block: the bound is the norm (L1).
+    std::vector<double> z = x;
+    for (auto& v : z) v += 0.5;
+    CHECK(norm::l1{}(l1(x), l1(z)) == doctest::Approx(norm::l1{}(x, z)).epsilon(1e-12));
+  }
+  CHECK(l2(std::vector<double>{3, 4, 0, 0, 0, 0, 0})[0] == doctest::Approx(7 / std::sqrt(2.0)));
+  CHECK_THROWS_AS(block_sketch<norm::l1>(std::vector<std::uint32_t>{0, 2}), invalid_argument);
+  CHECK_THROWS_AS(l1(std::vector<double>(6)), invalid_argument);
+}
+
+TEST_CASE("sketch_index: every bound is at most the ARG distance, and close on blocks that agree") {
+  SUBCASE("L1, coefficient amplifier, blocks of equal values") { check_sketch_bounds<norm::l1>(0); }
+  SUBCASE("L1, blocks with noise") { check_sketch_bounds<norm::l1>(0.5); }
+  SUBCASE("L2, blocks of equal values") { check_sketch_bounds<norm::l2>(0); }
+  SUBCASE("L2, blocks with noise") { check_sketch_bounds<norm::l2>(0.5); }
 }

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -42,6 +43,7 @@
 #include "arges/parameters.hpp"
 #include "arges/retrieval/database.hpp"
 #include "arges/retrieval/database_file.hpp"
+#include "arges/retrieval/fusion.hpp"
 #include "arges/retrieval/labels.hpp"
 #include "arges/retrieval/measures.hpp"
 #include "arges/graph/crsp.hpp"
@@ -277,13 +279,7 @@ std::string worst_queries_html(const Database& db, const Eigen::MatrixXd& d,
     std::vector<match> answers;
     for (std::size_t j = 0; j < db.size(); ++j)
       if (j != q) answers.push_back({j, d(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(j))});
-    const auto n = std::min(answers_shown, answers.size());
-    std::partial_sort(answers.begin(), answers.begin() + static_cast<std::ptrdiff_t>(n),
-                      answers.end(), [](const match& a, const match& b) {
-                        return a.distance < b.distance ||
-                               (a.distance == b.distance && a.index < b.index);
-                      });
-    answers.resize(n);
+    keep_nearest(answers, answers_shown);
     const auto& scores = ev.per_query[q]->scores;
     page_cell query;
     query.heading = "query";
@@ -583,10 +579,14 @@ inline int run_query(int argc, char** argv) {
       "\n"
       "Segments MESH (OFF, OBJ, PLY or STL) as DB's objects were segmented, builds its graph\n"
       "with DB's attributes and prints the k objects of DB nearest to it by the Earth Mover's\n"
-      "Distance, best first: rank, distance, class, name.\n"
+      "Distance, best first: rank, distance, class, name. With CRSP attributes (the default's)\n"
+      "most objects are ruled out by a lower bound of their distance and never matched in\n"
+      "full; the answers are those of matching all.\n"
       "  -k K              answers wanted (default 10)\n"
       "  --json            {\"query\": MESH, \"parts\": P, \"results\": [{\"rank\": 1,\n"
-      "                    \"name\": N, \"class\": C, \"distance\": D}, ...], \"time_ms\": T}\n"
+      "                    \"name\": N, \"class\": C, \"distance\": D}, ...], \"matched\": M,\n"
+      "                    \"time_ms\": {\"graph\": T, \"query\": T}} (M: the objects matched\n"
+      "                    in full)\n"
       "  --html OUT.html   a page of pictures, one file that needs nothing else: the query\n"
       "                    coloured by part, each answer with its rank, distance, class and\n"
       "                    name, its parts in the colour of the query part each corresponds\n"
@@ -636,7 +636,8 @@ inline int run_query(int argc, char** argv) {
       return detail::with_amplifier(amplifier, [&]<class A>(A) {
         const auto t1 = std::chrono::steady_clock::now();
         const auto d = policy_ground_distance<A>(db.policy());
-        const auto answers = db.query(g, k, d);
+        query_stats stats;
+        const auto answers = db.query(g, k, d, &stats);
         const double query_ms = 1000 * detail::seconds_since(t1);
         if (html) {
           const auto t2 = std::chrono::steady_clock::now();
@@ -671,7 +672,8 @@ inline int run_query(int argc, char** argv) {
                       << ", \"class\": " << detail::json_string(e.label)
                       << ", \"distance\": " << std::setprecision(9) << answers[i].distance << "}";
           }
-          std::cout << "], \"time_ms\": {\"graph\": " << std::setprecision(4) << build_ms
+          std::cout << "], \"matched\": " << stats.matched
+                    << ", \"time_ms\": {\"graph\": " << std::setprecision(4) << build_ms
                     << ", \"query\": " << query_ms << "}}\n";
           return 0;
         }
@@ -686,22 +688,55 @@ inline int run_query(int argc, char** argv) {
                     << std::setw(16) << e.label << "  " << e.name << std::right << '\n';
         }
         std::cerr << std::fixed << std::setprecision(1) << "graph " << build_ms << " ms, query "
-                  << std::setprecision(3) << query_ms << " ms\n";
+                  << std::setprecision(3) << query_ms << " ms (" << stats.matched << " of "
+                  << stats.objects << " objects matched in full, the others ruled out by their "
+                  << "sketches' bounds)\n";
         return 0;
       });
     });
   });
 }
 
+namespace detail {
+/// The distance matrix of the objects called `names` (in that order) in the database `file`,
+/// for `eval --fuse`. Throws `format_error` naming a missing object.
+inline Eigen::MatrixXd global_matrix(const std::string& file, const std::vector<std::string>& names,
+                                     const std::string& amplifier) {
+  const database_header h = read_database_header(file);
+  Eigen::MatrixXd out;
+  with_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
+    const database<P, S> loaded = load_database<P, S>(file, policy, segmentation);
+    std::map<std::string, const typename database<P, S>::entry*> by_name;
+    for (const auto& e : loaded.entries()) by_name.emplace(e.name, &e);
+    database<P, S> db(policy, segmentation);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto it = by_name.find(names[i]);
+      if (it == by_name.end())
+        throw format_error(file + ": no object \"" + names[i] + "\" to fuse with");
+      auto e = *it->second;
+      e.ordinal = i;  // the order of `names`
+      db.add(std::move(e));
+    }
+    return with_amplifier(amplifier, [&]<class A>(A) {
+      out = db.distance_matrix(policy_ground_distance<A>(db.policy()));
+      return 0;
+    });
+  });
+  return out;
+}
+}  // namespace detail
+
 inline constexpr const char* eval_usage =
-    "arges eval DB... [--classes C1,C2,...] [--json] [--pr OUT.svg] [--pr-classes] "
-    "[--html OUT.html [--labels LABELS]] [--amplifier power|coefficient] [--threads N]";
+    "arges eval DB... [--classes C1,C2,...] [--half odd|even] [--fuse GLOBAL [--fuse-weight W]] "
+    "[--json] [--pr OUT.svg] [--pr-classes] [--html OUT.html [--labels LABELS]] "
+    "[--amplifier power|coefficient] [--threads N]";
 
 /// `arges eval`: the Princeton Shape Benchmark measures of databases side by side (the layout
 /// of the paper's Table 1: per class, one row per method).
 inline int run_eval(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges eval DB... [--classes C1,C2,...] [--json] [--pr OUT.svg] [--pr-classes]\n"
+      "usage: arges eval DB... [--classes C1,C2,...] [--half odd|even]\n"
+      "                  [--fuse GLOBAL [--fuse-weight W]] [--json] [--pr OUT.svg] [--pr-classes]\n"
       "                  [--html OUT.html [--labels LABELS]] [--amplifier power|coefficient]\n"
       "                  [--threads N]\n"
       "\n"
@@ -713,6 +748,12 @@ inline int run_eval(int argc, char** argv) {
       "object are not queries.\n"
       "  --classes LIST    evaluate the sub-collection of these classes only (comma-separated),\n"
       "                    e.g. the articulated ones; every class must be in every DB\n"
+      "  --half H          the objects of odd (1st, 3rd, ...) or even position within their\n"
+      "                    class only: the two halves of a two-fold cross-validation\n"
+      "  --fuse GLOBAL     ranks by each DB's distance fused with GLOBAL's, a DB of the same\n"
+      "                    objects with one descriptor each (arges index --method whole\n"
+      "                    --attributes crsp): d / mean(d) + W g / mean(g) (retrieval/fusion.hpp)\n"
+      "  --fuse-weight W   the global distance's share (default 0.2: README, cross-validated)\n"
       "  --json            {\"method\": M, \"all\": {\"NN\": X, \"FT\": X, \"ST\": X, \"E\": X,\n"
       "                    \"DCG\": X}, \"classes\": {NAME: {...}}, \"queries\": N,\n"
       "                    \"matrix_seconds\": T} (several DBs: an object keyed by file name)\n"
@@ -735,9 +776,14 @@ inline int run_eval(int argc, char** argv) {
     std::size_t threads = 0;
     std::string amplifier = "power";
     std::optional<std::filesystem::path> html, labels;
+    std::optional<std::string> half, fuse;
+    std::optional<double> fuse_weight;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "--json") json = true;
+      else if (a == "--half") half = args.value(a);
+      else if (a == "--fuse") fuse = args.value(a);
+      else if (a == "--fuse-weight") fuse_weight = cli::number<double>(a, args.value(a), 0.0);
       else if (a == "--html") html = args.value(a);
       else if (a == "--labels") labels = args.value(a);
       else if (a == "--pr") pr = args.value(a);
@@ -750,6 +796,11 @@ inline int run_eval(int argc, char** argv) {
     }
     if (files.empty()) throw detail::usage_error("no database");
     if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
+    if (half && *half != "odd" && *half != "even")
+      throw detail::usage_error("--half wants odd or even, not " + *half);
+    if (fuse_weight && !fuse) throw detail::usage_error("--fuse-weight is for --fuse");
+    if (fuse && html) throw detail::usage_error("--html pictures the parts' ranking, not --fuse's");
+    const double weight = fuse_weight.value_or(0.2);
     const auto limit = detail::thread_limit(threads);
 
     struct method_result {
@@ -769,16 +820,29 @@ inline int run_eval(int argc, char** argv) {
           if (std::ranges::none_of(loaded.entries(), [&](const auto& e) { return e.label == c; }))
             throw format_error(file + ": no object of the class \"" + c + "\"");
         database<P, S> db(policy, segmentation);
-        for (const auto& e : loaded.entries())
+        std::map<std::string, std::size_t> position;  // within the class, from 0
+        for (const auto& e : loaded.entries()) {
+          const std::size_t at = position[e.label]++;
+          if (half && (at % 2 == 0) != (*half == "odd")) continue;
           if (classes.empty() || std::ranges::find(classes, e.label) != classes.end()) db.add(e);
+        }
         return detail::with_amplifier(amplifier, [&]<class A>(A) {
           const auto t0 = std::chrono::steady_clock::now();
-          const Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
+          Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
           method_result r;
           r.file = file;
           r.method = detail::method_name(h);
           r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
                          " parts, " + amplifier + " amplifier";
+          if (fuse) {
+            std::vector<std::string> names;
+            for (const auto& e : db.entries()) names.push_back(e.name);
+            d = fuse_distances(d, detail::global_matrix(*fuse, names, amplifier), weight);
+            std::ostringstream w;
+            w << weight;
+            r.method += "+G";
+            r.indexed_as += ", fused with " + *fuse + " (weight " + w.str() + ")";
+          }
           r.matrix_seconds = detail::seconds_since(t0);
           r.skipped = loaded.skipped().size();
           r.ev = evaluate_retrieval(d, db.labels());

@@ -14,6 +14,8 @@
 // Tier on all 19 classes; README, "Part attributes that do not change with pose").
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,6 +68,16 @@ struct crsp_profile {
 
   unary_type delete_unary() const {
     return unary_type(shape.descriptor_size() + profile.descriptor_size(), 0.0);
+  }
+
+  /// crsp's blocks of a query's lower bound (emd/block_sketch.hpp), then one block per value
+  /// of the profile: there are few of them, and weighted they count as much as CRSP's.
+  std::vector<std::uint32_t> sketch_blocks() const {
+    std::vector<std::uint32_t> out = shape.sketch_blocks();
+    std::uint32_t next = 0;
+    for (auto b : out) next = std::max(next, b + 1);
+    for (std::size_t i = 0; i < profile.descriptor_size(); ++i) out.push_back(next++);
+    return out;
   }
 
   unary_type unary(const part_geometry& part, const object_geometry& object) const {

@@ -39,12 +39,15 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <span>
 #include <string>
@@ -54,11 +57,13 @@
 #include <vector>
 
 #include "arges/emd/arg_ground_distance.hpp"
+#include "arges/emd/block_sketch.hpp"
 #include "arges/emd/policy_ground_distance.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/build_arg.hpp"
 #include "arges/mesh/topology.hpp"
 #include "arges/retrieval/labels.hpp"
+#include "arges/retrieval/sketch_index.hpp"
 #include "arges/segmentation/segment.hpp"
 #include "arges/segmentation/segmenter.hpp"
 
@@ -95,6 +100,31 @@ struct match {
   double distance = 0;
 };
 
+/// Keeps the first `k` of `m` (all when k >= m.size()), best first: by distance, ties by index.
+inline void keep_nearest(std::vector<match>& m, std::size_t k) {
+  k = std::min(k, m.size());
+  std::partial_sort(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(k), m.end(),
+                    [](const match& a, const match& b) {
+                      return a.distance < b.distance ||
+                             (a.distance == b.distance && a.index < b.index);
+                    });
+  m.resize(k);
+}
+
+/// What one query did: the objects it matched in full (the others were ruled out by the
+/// lower bound of their sketches, emd/block_sketch.hpp).
+struct query_stats {
+  std::size_t objects = 0;  // in the database
+  std::size_t matched = 0;  // whose full distance was computed
+};
+
+namespace detail {
+template <class D, class Norm>
+inline constexpr bool sketch_bounds = false;
+template <class A, class Norm>
+inline constexpr bool sketch_bounds<arg_ground_distance<A, Norm>, Norm> = true;
+}  // namespace detail
+
 /// Options of `database::add_meshes`.
 struct build_options {
   std::size_t save_every = 32;  // meshes between two calls of `on_batch` (a resumable save)
@@ -121,6 +151,10 @@ struct build_report {
 /// `Segmentation` (see the header comment).
 template <attribute_policy Policy, segmentation_policy Segmentation = default_segmentation>
 class database {
+  static_assert(!declares_sketch_blocks<Policy> || sketched_policy<Policy>,
+                "the policy's sketch_blocks() must return std::vector<std::uint32_t> "
+                "(sketched_policy, emd/block_sketch.hpp)");
+
  public:
   using policy_type = Policy;
   using segmentation_type = Segmentation;
@@ -161,6 +195,14 @@ class database {
   void add(entry e) {
     claim(e.name);
     const auto at = std::upper_bound(entries_.begin(), entries_.end(), e, entry_before);
+    if constexpr (prunes) {
+      if (sketches_.sketch().values() == 0)
+        sketches_ = sketch_type(block_sketch<sketch_norm>(policy_.sketch_blocks()),
+                                binary_values);
+      const auto del = policy_.delete_unary();
+      sketches_.insert(static_cast<std::size_t>(at - entries_.begin()), e.graph,
+                       detail::attribute_values(del));
+    }
     entries_.insert(at, std::move(e));
   }
 
@@ -256,32 +298,35 @@ class database {
 
   /// The `k` objects nearest to `g` (all when k >= size()), best first, ties by index, under the
   /// ground distance `d` (an `arg_node_distance`; default: `policy_ground_distance(policy())`).
-  /// Parallel scan.
+  /// Parallel scan. When the policy gives `sketch_blocks()` (`sketched_policy`: CRSP and the
+  /// default crsp+profile) and `d` is the paper's ground distance with the policy's norm, the
+  /// scan first bounds every distance from below by the objects' sketches
+  /// (emd/block_sketch.hpp) and matches in full only the objects whose bound does not exceed
+  /// the k-th best distance found so far, in increasing order of their bounds: the same answers,
+  /// to the bit, as matching all. `stats`, if given, receives how many were matched.
   template <class D>
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
-  std::vector<match> query(const arg_type& g, std::size_t k, const D& d) const {
-    std::vector<double> dist(entries_.size());
-    tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, entries_.size(), 256),
-                      [&](const auto& r) {
-                        auto& ws = workspaces.local();
-                        for (std::size_t i = r.begin(); i != r.end(); ++i)
-                          dist[i] = arg_distance(g, entries_[i].graph, d, ws).distance;
-                      });
+  std::vector<match> query(const arg_type& g, std::size_t k, const D& d,
+                           query_stats* stats = nullptr) const {
+    k = std::min(k, entries_.size());
+    if (stats) *stats = {entries_.size(), entries_.size()};
+    if constexpr (prunes && detail::sketch_bounds<D, sketch_norm>) {
+      // The sketches hold their delete norms against the policy's u_delete.
+      const auto del = policy_.delete_unary();
+      const auto ours = detail::attribute_values(del);
+      const auto theirs = d.delete_values(ours.size());
+      if (k > 0 && k < entries_.size() && std::ranges::equal(ours, theirs))
+        return pruned_query(g, k, d, stats);
+    }
     std::vector<match> all(entries_.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = {i, dist[i]};
-    const auto better = [](const match& a, const match& b) {
-      return a.distance < b.distance || (a.distance == b.distance && a.index < b.index);
-    };
-    k = std::min(k, all.size());
-    std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(),
-                      better);
-    all.resize(k);
+    for (std::size_t i = 0; i < all.size(); ++i) all[i].index = i;
+    matches(g, d, all);
+    keep_nearest(all, k);
     return all;
   }
 
-  std::vector<match> query(const arg_type& g, std::size_t k) const {
-    return query(g, k, policy_ground_distance(policy_));
+  std::vector<match> query(const arg_type& g, std::size_t k, query_stats* stats = nullptr) const {
+    return query(g, k, policy_ground_distance(policy_), stats);
   }
 
   /// The n x n matrix of EMDs between all objects (n = size()), symmetric with a zero diagonal:
@@ -320,6 +365,78 @@ class database {
   }
 
  private:
+  using sketch_norm = policy_norm_t<Policy>;
+  static constexpr bool prunes =
+      sketched_policy<Policy> && (std::same_as<sketch_norm, norm::l1> ||
+                                  std::same_as<sketch_norm, norm::l2>);
+  // The sketches' index (a placeholder, empty, when the policy has none); the binary values it
+  // compares: all of a fixed-size type, none of a vector (of unknown size: leaving them out
+  // lowers the bounds, which stay bounds).
+  using sketch_type = sketch_index<std::conditional_t<prunes, sketch_norm, norm::l1>>;
+  static constexpr std::size_t binary_values = [] {
+    using B = typename Policy::binary_type;
+    if constexpr (detail::is_double_array<B>) return std::tuple_size_v<B>;
+    return std::size_t{0};
+  }();
+
+  // The full distance from `g` to the object of each `m[i].index`, i >= from, in parallel.
+  template <class D>
+  void matches(const arg_type& g, const D& d, std::vector<match>& m, std::size_t from = 0) const {
+    tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(from, m.size(), 64), [&](const auto& r) {
+      auto& ws = workspaces.local();
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+        m[i].distance = arg_distance(g, entries_[m[i].index].graph, d, ws).distance;
+    });
+  }
+
+  // query() with the sketches' lower bounds (see there); 0 < k < size().
+  template <class D>
+  std::vector<match> pruned_query(const arg_type& g, std::size_t k, const D& d,
+                                  query_stats* stats) const {
+    const std::size_t n = entries_.size();
+    // t: the k-th best distance matched so far. A bound above it rules its object out; the
+    // margin covers the rounding of sums taken in another order than the full norm's.
+    double t = std::numeric_limits<double>::infinity();
+    std::vector<double> bound(n);
+    const auto ruled_out = [&](std::size_t i) {
+      return bound[i] > t + 1e-9 * std::max(1.0, std::abs(t));
+    };
+    std::vector<match> found;  // matched in full
+    const auto match_more = [&](std::span<const std::size_t> objects) {
+      const std::size_t from = found.size();
+      for (std::size_t i : objects) found.push_back({i, 0});
+      matches(g, d, found, from);
+      std::vector<match> best = found;
+      keep_nearest(best, k);
+      if (best.size() == k) t = best.back().distance;
+    };
+    const auto by_bound = [&](std::size_t a, std::size_t b) {
+      return bound[a] < bound[b] || (bound[a] == bound[b] && a < b);
+    };
+    // Objects matched at a time (in parallel): a few per core in a large database, fewer in a
+    // small one, where each round's t rules out more of the rest.
+    const std::size_t chunk = std::clamp<std::size_t>(n / 256, 16, 128);
+    sketches_.bounds(g, d, bound);
+    // The first objects by bound set t; then the others whose bound is within t, in order of
+    // their bounds, a chunk at a time, as t falls.
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    const std::size_t first = std::min(n, std::max(k, chunk));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(first - 1),
+                     order.end(), by_bound);
+    match_more({order.data(), first});
+    std::vector<std::size_t> left;
+    for (std::size_t j = first; j < order.size(); ++j)
+      if (!ruled_out(order[j])) left.push_back(order[j]);
+    std::sort(left.begin(), left.end(), by_bound);
+    for (std::size_t at = 0; at < left.size() && !ruled_out(left[at]); at += chunk)
+      match_more({left.data() + at, std::min(chunk, left.size() - at)});
+    if (stats) stats->matched = found.size();
+    keep_nearest(found, k);
+    return found;
+  }
+
   static bool entry_before(const entry& a, const entry& b) {
     return a.ordinal < b.ordinal || (a.ordinal == b.ordinal && a.name < b.name);
   }
@@ -334,6 +451,7 @@ class database {
   Policy policy_;
   Segmentation segmentation_;
   std::vector<entry> entries_;
+  sketch_type sketches_;  // the objects' sketches, in entries_' order (when the policy prunes)
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
   std::string repair_parameters_;
