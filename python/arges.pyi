@@ -76,6 +76,10 @@ def evaluate_retrieval(distances: npt.NDArray[np.float64], labels: Sequence[str]
                        e_measure_depth: int = 32, recall_levels: int = 20) -> dict[str, Any]:
     """NN, FT, ST, E, DCG (percent) of a distance matrix, for all and per class."""
 
+def fuse_distances(parts: npt.NDArray[np.float64], whole: npt.NDArray[np.float64],
+                   weight: float = 0.2) -> npt.NDArray[np.float64]:
+    """parts / mean(parts) + weight * whole / mean(whole), means over pairs of objects."""
+
 def read_seg(path: Path) -> npt.NDArray[np.int32]:
     """The per-face labels of a .seg file."""
 

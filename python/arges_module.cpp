@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "arges/cgal/creature.hpp"
+#include "arges/retrieval/fusion.hpp"
 #include "arges/segmentation/scores.hpp"
 #include "arges/segmentation/seg_file.hpp"
 #include "arrays.hpp"
@@ -660,6 +661,21 @@ The retrieval scores of a square float64 distance matrix (row q: the distances f
 over the class labels: {"all": {"NN", "FT", "ST", "E", "DCG"}, "classes": {name: {...}},
 "class_queries", "queries", "excluded", "pr_curve": [(recall, precision), ...]}, scores in
 percent as the paper's Table 1 and `arges eval --json` print them.)");
+
+  m.def(
+      "fuse_distances",
+      [](const py::handle& parts, const py::handle& whole, double weight) {
+        return to_numpy(arges::fuse_distances(matrix_from(parts, "parts"),
+                                              matrix_from(whole, "whole"), weight));
+      },
+      "parts"_a, "whole"_a, "weight"_a = 0.2,
+      R"(fuse_distances(parts, whole, weight=0.2) -> numpy float64 (n, n)
+
+The part distance fused with a global descriptor's, as `arges eval --fuse` ranks:
+parts / mean(parts) + weight * whole / mean(whole), each mean over the pairs of different
+objects (retrieval/fusion.hpp). `whole`: e.g. the distance matrix of a Database("crsp",
+"whole") of the same objects in the same order. Raises ValueError for matrices not square of
+one size, a negative weight or a mean that is not positive.)");
 
   m.def(
       "read_seg", [](const std::filesystem::path& p) { return to_numpy(arges::read_seg(p)); },

@@ -129,6 +129,19 @@ def test_distance_matrix_and_evaluate_retrieval(py_db):
         arges.evaluate_retrieval(perfect.astype(np.float32), ["a", "a", "b", "b"])
 
 
+def test_fuse_distances():
+    parts = np.array([[0, 1, 2], [1, 0, 3], [2, 3, 0]], np.float64)       # mean 2
+    glob = np.array([[0, 40, 10], [40, 0, 10], [10, 10, 0]], np.float64)  # mean 20
+    fused = arges.fuse_distances(parts, glob, 0.5)
+    assert np.allclose(fused, parts / 2 + 0.5 * glob / 20)
+    assert np.allclose(arges.fuse_distances(3 * parts, 0.1 * glob, 0.5), fused)
+    assert np.allclose(arges.fuse_distances(parts, glob, 0), parts / 2)
+    with pytest.raises(ValueError, match="weight"):
+        arges.fuse_distances(parts, glob, -1)
+    with pytest.raises(ValueError, match="square"):
+        arges.fuse_distances(parts, np.ascontiguousarray(glob[:2, :2]), 1)
+
+
 def test_options_and_policies_of_a_new_database(tool, creatures, tmp_path):
     """A database of other policies and options, built from a list of paths, equal to the
     tool's on the same labels file and options."""
