@@ -28,9 +28,12 @@
 // Distances: the EMD of eq. 3 with the ground distance of eqs. 4-5 (emd/arg_ground_distance.hpp),
 // its delete-node attributes from the policy, its norm L2 (MPEG-7) or L1 (CRSP, the policy named
 // "crsp"), or the policy's own `norm_type` when it declares one; solved by `assignment`, exact
-// for the paper's uniform weights. Queries and the distance matrix run in parallel with one EMD
-// workspace per thread; each distance is computed by the same code whatever the thread, so the
-// results are deterministic, and ties rank by object index.
+// for the paper's uniform weights. A query of a policy with `sketch_blocks()` (CRSP, the default
+// crsp+profile) matches in full only the objects that lower bounds from their sketches cannot
+// rule out (retrieval/sketch_index.hpp), with the answers of matching all. Queries and the
+// distance matrix run in parallel with one EMD workspace per thread; each distance is computed
+// by the same code whatever the thread, so the results are deterministic, and ties rank by
+// object index.
 #pragma once
 
 #include <tbb/blocked_range.h>
@@ -309,13 +312,14 @@ class database {
   std::vector<match> query(const arg_type& g, std::size_t k, const D& d,
                            query_stats* stats = nullptr) const {
     k = std::min(k, entries_.size());
-    if (stats) *stats = {entries_.size(), entries_.size()};
+    if (stats) *stats = {entries_.size(), k == 0 ? 0 : entries_.size()};
+    if (k == 0) return {};
     if constexpr (prunes && detail::sketch_bounds<D, sketch_norm>) {
       // The sketches hold their delete norms against the policy's u_delete.
       const auto del = policy_.delete_unary();
       const auto ours = detail::attribute_values(del);
       const auto theirs = d.delete_values(ours.size());
-      if (k > 0 && k < entries_.size() && std::ranges::equal(ours, theirs))
+      if (k < entries_.size() && std::ranges::equal(ours, theirs))
         return pruned_query(g, k, d, stats);
     }
     std::vector<match> all(entries_.size());
