@@ -8,14 +8,14 @@
 //
 // Per object, one array of floats: per node its sketch (padded with zeros to a multiple of 8
 // values, so the norms run on whole vectors of 8 lanes), its binary attributes, the sum of
-// their magnitudes, and the norm of its sketch against u_delete's. In floats the sketches of
-// the PSB's default take 21% of their doubles' room and 5% of the full attributes' (a query
-// streams them all). Every bound is then taken as the paper's ground distance takes the full
-// one (emd/arg_ground_distance.hpp: cores with cores, protrusions with protrusions or
-// deleted, bounds of the rectangular assignment), each norm lowered by the largest error its float sums
-// can make: (values / 8 + 4) 2^-24 of the magnitudes it sums (8 lanes of float sums, the
-// roundings of the values and of their differences), so the bound stays a bound of the exact
-// distance.
+// their magnitudes, and the norm of its sketch against u_delete's: with the default's
+// attributes 34 floats (136 bytes) a node against 778 doubles (6,224 bytes): what a query
+// streams for every object. Every bound is then taken as the paper's ground distance takes the
+// full one (emd/arg_ground_distance.hpp: cores with cores, protrusions with protrusions or
+// deleted, bounds of the rectangular assignment), each norm lowered by the largest error its
+// float sums can make: (values / 8 + 4) 2^-24 of the magnitudes it sums (8 lanes of float
+// sums, the roundings of the values and of their differences), so the bound stays a bound of
+// the exact distance.
 #pragma once
 
 #include <tbb/blocked_range.h>
