@@ -41,13 +41,18 @@ grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
 # DB alone (so its objects were paired by name); --half odd keeps 2 of the 3 of each class.
 "$arges" index labels.tsv -o glob.arges --method whole --attributes crsp >/dev/null 2>&1 ||
   fail "index --method whole"
-scores() { grep -o '"all": {[^}]*}' "$1"; }
+# Each DB gives two rows: itself, then fused (keyed DB+GLOBAL).
+scores() { grep -o "\"$2\": {\"method\": \"[^\"]*\", \"all\": {[^}]*}" "$1" | grep -o '"all": {[^}]*}'; }
 "$arges" eval glob.arges --json >glob.json || fail "eval glob"
 "$arges" eval db.arges --fuse glob.arges --fuse-weight 0 --json >fuse0.json || fail "eval --fuse"
 "$arges" eval db.arges --fuse glob.arges --fuse-weight 1e6 --json >fuse1.json || fail "eval --fuse 1e6"
-[[ "$(scores fuse0.json)" == "$(scores eval.json)" ]] || fail "eval --fuse-weight 0: $(scores fuse0.json)"
-[[ "$(scores fuse1.json)" == "$(scores glob.json)" ]] || fail "eval --fuse-weight 1e6: $(scores fuse1.json)"
-grep -q '"method": "[^"]*+G"' fuse1.json || fail "eval --fuse: method not marked +G"
+all() { grep -o '"all": {[^}]*}' "$1"; }
+[[ "$(scores fuse0.json db.arges)" == "$(all eval.json)" ]] || fail "eval --fuse: the DB's own row"
+[[ "$(scores fuse0.json db.arges+glob.arges)" == "$(all eval.json)" ]] ||
+  fail "eval --fuse-weight 0: $(cat fuse0.json)"
+[[ "$(scores fuse1.json db.arges+glob.arges)" == "$(all glob.json)" ]] ||
+  fail "eval --fuse-weight 1e6: $(cat fuse1.json)"
+grep -q '"db.arges+glob.arges": {"method": "[^"]*+G"' fuse1.json || fail "eval --fuse: not +G"
 "$arges" eval db.arges --half odd --json >half.json || fail "eval --half odd"
 grep -q '"queries": 4' half.json || fail "eval --half odd: not 4 queries: $(cat half.json)"
 

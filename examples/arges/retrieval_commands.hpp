@@ -750,9 +750,10 @@ inline int run_eval(int argc, char** argv) {
       "                    e.g. the articulated ones; every class must be in every DB\n"
       "  --half H          the objects of odd (1st, 3rd, ...) or even position within their\n"
       "                    class only: the two halves of a two-fold cross-validation\n"
-      "  --fuse GLOBAL     ranks by each DB's distance fused with GLOBAL's, a DB of the same\n"
-      "                    objects with one descriptor each (arges index --method whole\n"
-      "                    --attributes crsp): d / mean(d) + W g / mean(g) (retrieval/fusion.hpp)\n"
+      "  --fuse GLOBAL     a second row per DB, METHOD+G: its distance fused with GLOBAL's, a\n"
+      "                    DB of the same objects with one descriptor each (arges index --method\n"
+      "                    whole --attributes crsp): d / mean(d) + W g / mean(g)\n"
+      "                    (retrieval/fusion.hpp); keyed DB+GLOBAL in --json\n"
       "  --fuse-weight W   the global distance's share (default 0.2: README, cross-validated)\n"
       "  --json            {\"method\": M, \"all\": {\"NN\": X, \"FT\": X, \"ST\": X, \"E\": X,\n"
       "                    \"DCG\": X}, \"classes\": {NAME: {...}}, \"queries\": N,\n"
@@ -799,7 +800,6 @@ inline int run_eval(int argc, char** argv) {
     if (half && *half != "odd" && *half != "even")
       throw detail::usage_error("--half wants odd or even, not " + *half);
     if (fuse_weight && !fuse) throw detail::usage_error("--fuse-weight is for --fuse");
-    if (fuse && html) throw detail::usage_error("--html pictures the parts' ranking, not --fuse's");
     const double weight = fuse_weight.value_or(0.2);
     const auto limit = detail::thread_limit(threads);
 
@@ -828,21 +828,12 @@ inline int run_eval(int argc, char** argv) {
         }
         return detail::with_amplifier(amplifier, [&]<class A>(A) {
           const auto t0 = std::chrono::steady_clock::now();
-          Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
+          const Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
           method_result r;
           r.file = file;
           r.method = detail::method_name(h);
           r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
                          " parts, " + amplifier + " amplifier";
-          if (fuse) {
-            std::vector<std::string> names;
-            for (const auto& e : db.entries()) names.push_back(e.name);
-            d = fuse_distances(d, detail::global_matrix(*fuse, names, amplifier), weight);
-            std::ostringstream w;
-            w << weight;
-            r.method += "+G";
-            r.indexed_as += ", fused with " + *fuse + " (weight " + w.str() + ")";
-          }
           r.matrix_seconds = detail::seconds_since(t0);
           r.skipped = loaded.skipped().size();
           r.ev = evaluate_retrieval(d, db.labels());
@@ -853,7 +844,25 @@ inline int run_eval(int argc, char** argv) {
                 db, d, r.ev, mesh_finder(labels ? *labels : loaded.labels_file()),
                 policy_ground_distance<A>(db.policy()),
                 mesh_reading::recorded(loaded.repair_parameters()));
-          results.push_back(std::move(r));
+          if (fuse) {
+            // A second row: the same DB fused with GLOBAL (keyed "DB+GLOBAL" in --json).
+            const auto t1 = std::chrono::steady_clock::now();
+            std::vector<std::string> names;
+            for (const auto& e : db.entries()) names.push_back(e.name);
+            const Eigen::MatrixXd g = detail::global_matrix(*fuse, names, amplifier);
+            method_result f = r;
+            f.file = file + "+" + *fuse;
+            f.method += "+G";
+            std::ostringstream w;
+            w << weight;
+            f.indexed_as += ", fused with " + *fuse + " (weight " + w.str() + ")";
+            f.ev = evaluate_retrieval(fuse_distances(d, g, weight), db.labels());
+            f.matrix_seconds = r.matrix_seconds + detail::seconds_since(t1);
+            results.push_back(std::move(r));
+            results.push_back(std::move(f));
+          } else {
+            results.push_back(std::move(r));
+          }
           return 0;
         });
       });
