@@ -53,6 +53,10 @@ all() { grep -o '"all": {[^}]*}' "$1"; }
 [[ "$(scores fuse1.json db.arges+glob.arges)" == "$(all glob.json)" ]] ||
   fail "eval --fuse-weight 1e6: $(cat fuse1.json)"
 grep -q '"db.arges+glob.arges": {"method": "[^"]*+G"' fuse1.json || fail "eval --fuse: not +G"
+# With --html, each row has its own worst queries: the fused row's by the fused ranking.
+"$arges" eval db.arges --fuse glob.arges --html fused.html >/dev/null 2>&1 || fail "eval --fuse --html"
+[[ $(grep -o '<h3>The worst query' fused.html | wc -l) -eq 2 ]] ||
+  fail "eval --fuse --html: not a section of worst queries per row"
 "$arges" eval db.arges --half odd --json >half.json || fail "eval --half odd"
 grep -q '"queries": 4' half.json || fail "eval --half odd: not 4 queries: $(cat half.json)"
 

@@ -837,10 +837,10 @@ void check_sketch_bounds(double spread) {
   arg_ground_distance<amplify::coefficient, Norm> d;
   d.delete_unary.assign(blocks * size, 0.25);
   std::vector<arg<std::vector<double>, std::array<double, 2>>> objects;
-  sketch_index<Norm> index(sketch, 2);
+  sketch_index<Norm> index(sketch, d.delete_unary, 2);
   for (int i = 0; i < 200; ++i) {
     objects.push_back(blocky_arg(rng, nodes(rng), blocks, size, spread));
-    index.insert(index.size(), objects.back(), d.delete_unary);
+    index.insert(index.size(), objects.back());
   }
   double ratio = 0;
   for (int t = 0; t < 5; ++t) {

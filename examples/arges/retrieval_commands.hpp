@@ -839,11 +839,13 @@ inline int run_eval(int argc, char** argv) {
           r.ev = evaluate_retrieval(d, db.labels());
           std::cerr << file << ": distance matrix of " << db.size() << " objects in " << std::fixed
                     << std::setprecision(2) << r.matrix_seconds << " s\n";
-          if (html)
-            r.worst_queries = detail::worst_queries_html(
-                db, d, r.ev, mesh_finder(labels ? *labels : loaded.labels_file()),
+          const auto worst_queries = [&](const Eigen::MatrixXd& m, const retrieval_evaluation& ev) {
+            return detail::worst_queries_html(
+                db, m, ev, mesh_finder(labels ? *labels : loaded.labels_file()),
                 policy_ground_distance<A>(db.policy()),
                 mesh_reading::recorded(loaded.repair_parameters()));
+          };
+          if (html) r.worst_queries = worst_queries(d, r.ev);
           if (fuse) {
             // A second row: the same DB fused with GLOBAL (keyed "DB+GLOBAL" in --json).
             const auto t1 = std::chrono::steady_clock::now();
@@ -856,8 +858,11 @@ inline int run_eval(int argc, char** argv) {
             std::ostringstream w;
             w << weight;
             f.indexed_as += ", fused with " + *fuse + " (weight " + w.str() + ")";
-            f.ev = evaluate_retrieval(fuse_distances(d, g, weight), db.labels());
+            const Eigen::MatrixXd fused = fuse_distances(d, g, weight);
+            f.ev = evaluate_retrieval(fused, db.labels());
             f.matrix_seconds = r.matrix_seconds + detail::seconds_since(t1);
+            // Its worst queries by the fused ranking (the pictures still pair the parts).
+            if (html) f.worst_queries = worst_queries(fused, f.ev);
             results.push_back(std::move(r));
             results.push_back(std::move(f));
           } else {

@@ -173,7 +173,9 @@ class database {
   };
 
   explicit database(Policy policy = {}, Segmentation segmentation = {})
-      : policy_(std::move(policy)), segmentation_(std::move(segmentation)) {}
+      : policy_(std::move(policy)),
+        segmentation_(std::move(segmentation)),
+        sketches_(make_sketches(policy_)) {}
 
   const Policy& policy() const { return policy_; }
   const Segmentation& segmentation() const { return segmentation_; }
@@ -198,14 +200,8 @@ class database {
   void add(entry e) {
     claim(e.name);
     const auto at = std::upper_bound(entries_.begin(), entries_.end(), e, entry_before);
-    if constexpr (prunes) {
-      if (sketches_.sketch().values() == 0)
-        sketches_ = sketch_type(block_sketch<sketch_norm>(policy_.sketch_blocks()),
-                                binary_values);
-      const auto del = policy_.delete_unary();
-      sketches_.insert(static_cast<std::size_t>(at - entries_.begin()), e.graph,
-                       detail::attribute_values(del));
-    }
+    if constexpr (prunes)
+      sketches_.insert(static_cast<std::size_t>(at - entries_.begin()), e.graph);
     entries_.insert(at, std::move(e));
   }
 
@@ -382,6 +378,15 @@ class database {
     if constexpr (detail::is_double_array<B>) return std::tuple_size_v<B>;
     return std::size_t{0};
   }();
+  static sketch_type make_sketches(const Policy& policy) {
+    if constexpr (prunes) {
+      const auto del = policy.delete_unary();
+      return sketch_type(block_sketch<sketch_norm>(policy.sketch_blocks()),
+                         detail::attribute_values(del), binary_values);
+    } else {
+      return {};
+    }
+  }
 
   // The full distance from `g` to the object of each `m[i].index`, i >= from, in parallel.
   template <class D>

@@ -1,7 +1,8 @@
 // arges/retrieval/sketch_index.hpp: the sketches of a database's objects (emd/block_sketch.hpp)
 // in a compact form, and the lower bound of a query's distance to each of them.
 //
-//   arges::sketch_index<arges::norm::l1> index(arges::block_sketch<arges::norm::l1>(blocks));
+//   arges::sketch_index<arges::norm::l1> index(arges::block_sketch<arges::norm::l1>(blocks),
+//                                              policy.delete_unary());
 //   index.insert(index.size(), g);                     // in the database's order
 //   std::vector<double> lb(index.size());
 //   index.bounds(query, d, lb);                        // lb[i] <= arg_distance(query, object i, d)
@@ -46,10 +47,15 @@ class sketch_index {
 
  public:
   sketch_index() = default;
+  /// `delete_unary`: u_delete of the ground distances it will bound (empty: the zero vector);
   /// `binary_values`: the binary attributes a node holds that the bound compares (those
   /// beyond are left out, which lowers the bound and keeps it one).
-  explicit sketch_index(block_sketch<Norm> sketch, std::size_t binary_values = 0)
+  explicit sketch_index(block_sketch<Norm> sketch, std::span<const double> delete_unary = {},
+                        std::size_t binary_values = 0)
       : sketch_(std::move(sketch)),
+        delete_(sketch_(delete_unary.empty()
+                            ? std::vector<double>(sketch_.values(), 0.0)
+                            : std::vector<double>(delete_unary.begin(), delete_unary.end()))),
         width_((sketch_.blocks() + lanes - 1) / lanes * lanes),
         binary_(binary_values),
         slack_((static_cast<double>(width_ + binary_) / lanes + 4) * 0x1p-24) {}
@@ -57,20 +63,18 @@ class sketch_index {
   const block_sketch<Norm>& sketch() const { return sketch_; }
   std::size_t size() const { return objects_.size(); }
 
-  /// Stores the sketch of `g` as object `at` (0 <= at <= size()). `delete_unary`: u_delete of
-  /// the ground distances it will bound (empty: the zero vector).
+  /// Stores the sketch of `g` as object `at` (0 <= at <= size()).
   template <class U, class B>
-  void insert(std::size_t at, const arg<U, B>& g, std::span<const double> delete_unary = {}) {
-    objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(at), pack(g, delete_unary));
+  void insert(std::size_t at, const arg<U, B>& g) {
+    objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(at), pack(g));
   }
 
   /// lb[i] <= arg_distance(g, object i, d) for every object, in parallel. `d` must have the
-  /// u_delete the objects were inserted with.
+  /// u_delete the index was made with.
   template <class U, class B, class Amplifier>
   void bounds(const arg<U, B>& g, const arg_ground_distance<Amplifier, Norm>& d,
               std::span<double> lb) const {
-    const auto du = d.delete_values(sketch_.values());
-    const packed q = pack(g, std::span<const double>(du.data(), du.size()));
+    const packed q = pack(g);
     tbb::enumerable_thread_specific<std::vector<double>> scratches;  // the costs
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, objects_.size(), 256),
                       [&](const auto& r) {
@@ -89,10 +93,8 @@ class sketch_index {
   std::size_t stride() const { return width_ + binary_ + 2; }
 
   template <class U, class B>
-  packed pack(const arg<U, B>& g, std::span<const double> delete_unary) const {
-    const auto del = sketch_(delete_unary.empty()
-                                 ? std::vector<double>(sketch_.values(), 0.0)
-                                 : std::vector<double>(delete_unary.begin(), delete_unary.end()));
+  packed pack(const arg<U, B>& g) const {
+    const std::vector<double>& del = delete_;
     packed p;
     p.nodes = g.node_count();
     p.values.assign(p.nodes * stride(), 0.0f);
@@ -163,11 +165,9 @@ class sketch_index {
     //   by rows: sum_j deleted_j + sum_i min_j (matched_ij - deleted_j).
     // Bounds that need no solve; with the amplified costs near their saturation, as the PSB's
     // are, the solve's own bound ruled out no more objects and took a fifth of the time.
-    // (Leaving a bound once its sum by columns passes the k-th best distance, known from a
-    // sample, saved nothing there either: the costs saturate, so the sum passes it late.)
     const double n = static_cast<double>(q + 1);
     costs.resize(p * q + q);
-    double* matched = costs.data();  // column by column: (i, j) at j p + i
+    double* matched = costs.data();  // (i, j) at j p + i
     double* deleted = matched + p * q;
     double by_columns = core, by_rows = core;
     for (std::size_t j = 0; j < q; ++j) {
@@ -196,6 +196,7 @@ class sketch_index {
   }
 
   block_sketch<Norm> sketch_;
+  std::vector<double> delete_;  // the sketch of u_delete
   std::size_t width_ = 0;   // sketch values a node, padded to whole vectors
   std::size_t binary_ = 0;  // binary values a node
   double slack_ = 0;        // the float sums' largest relative error (header comment)
