@@ -1,6 +1,7 @@
 // benchmarks/bench_cgal_retrieval.cpp: one query against 100k objects with the tool's default
 // attributes (crsp+profile, 778 values a node) drawn around real ARGs: those of a database of
-// the PSB built with the defaults, named by ARGES_PSB_DB (`arges index labels.tsv -o psb.arges`).
+// the PSB built with the defaults, named by ARGES_PSB_DB (`arges index labels.tsv -o psb.arges`),
+// and fused as it is (the default: the global distance at weight 0.2, its scales the PSB's).
 //
 // Object j is the PSB's object j mod 380 with every attribute value multiplied by exp(s z),
 // z standard normal, s the first argument in percent, from a fixed seed; a query is another
@@ -38,15 +39,17 @@ const db_type* psb() {
 db_type::arg_type noisy(const db_type::arg_type& g, double s, std::mt19937& r) {
   std::normal_distribution<double> z;
   auto out = g;
-  for (auto& u : out.unary)
-    for (double& x : u) x *= std::exp(s * z(r));
+  for (auto* values : {&out.unary, &out.whole})
+    for (auto& u : *values)
+      for (double& x : u) x *= std::exp(s * z(r));
   return out;
 }
 
 // 100k noisy copies of the PSB's objects, per noise level.
 const db_type& collection(int noise) {
   static std::map<int, db_type> made;
-  auto [at, fresh] = made.try_emplace(noise, psb()->policy(), psb()->segmentation());
+  auto [at, fresh] =
+      made.try_emplace(noise, psb()->policy(), psb()->segmentation(), psb()->fusion());
   if (fresh) {
     std::mt19937 r(42);
     const auto& base = psb()->entries();

@@ -265,7 +265,8 @@ py::dict evaluate_matrix(const py::handle& d, const std::vector<std::string>& la
 class py_database {
  public:
   py_database(const std::string& attributes, const std::string& method,
-              const py::object& attribute_options, bool strict, const py::kwargs& options) {
+              const py::object& attribute_options, const py::object& global_weight, bool strict,
+              const py::kwargs& options) {
     // What `arges index` does for a new database: the segmentation options (of the chosen
     // method only), then the repair options, and the attribute options on the defaults.
     cli::arguments args(option_tokens(options));
@@ -289,6 +290,11 @@ class py_database {
     cli::refuse_foreign_options({method}, true, typed);
     h.segmentation_parameters = tool::detail::parameters_named(method, offered);
     h.repair_parameters = strict ? "strict" : repair.parameters();
+    const double weight = global_weight.is_none() ? tool::detail::default_weight_of(method)
+                                                  : global_weight.cast<double>();
+    if (method == whole_object::name && weight > 0)
+      throw invalid_argument("global_weight is for a method with parts, not whole");
+    h.fusion_parameters = global_fusion::checked({weight}).parameters();
     db_ = make_database(h);
   }
   explicit py_database(std::unique_ptr<any_database> db) : db_(std::move(db)) {}
@@ -718,15 +724,18 @@ one size, a negative weight or a mean that is not positive.)");
   py::class_<py_database>(m, "Database",
                           "A retrieval database: objects with a class and an ARG, indexed and "
                           "queried as by `arges index` and `arges query`; its files are theirs.")
-      .def(py::init<const std::string&, const std::string&, const py::object&, bool,
-                    const py::kwargs&>(),
+      .def(py::init<const std::string&, const std::string&, const py::object&,
+                    const py::object&, bool, const py::kwargs&>(),
            py::kw_only(), "attributes"_a = "crsp+profile", "method"_a = "merge_tree",
-           "attribute_options"_a = py::none(), "strict"_a = false,
+           "attribute_options"_a = py::none(), "global_weight"_a = py::none(),
+           "strict"_a = false,
            R"(Database(*, attributes="crsp+profile", method="merge_tree", attribute_options=None,
-         strict=False, **options)
+         global_weight=None, strict=False, **options)
 
 An empty database, as a new `arges index -o DB` makes it: attributes and method as in
 arg() and segment(); attribute_options a dict or the tool's text ("spheres=16 bandwidth=8");
+global_weight the share of the global distance fused with the parts' (arges index
+--global-weight; None: 0.2 with merge_tree, 0 otherwise);
 options: the segmentation options of `method` (segment()) and the repair options
 max_hole_perimeter, max_hole_area; strict=True: meshes are validated, not repaired.)")
       .def_static("open", &py_database::open, "path"_a,
@@ -818,6 +827,16 @@ The GIL is released; Ctrl-C cancels it.)")
           "labels_file", [](const py_database& d) { return d.db().header().labels_file; },
           "The labels file the objects were indexed from (absolute; empty when indexed from "
           "lists), as the file records it")
+      .def_property_readonly(
+          "fusion",
+          [](const py_database& d) {
+            const arges::global_fusion f = arges::tool::detail::fusion_of(d.db().header());
+            return py::dict("weight"_a = f.weight, "part_scale"_a = f.part_scale,
+                            "whole_scale"_a = f.whole_scale);
+          },
+          "How the parts' distance is fused with the global one (retrieval/fusion.hpp): "
+          "{\"weight\": W, \"part_scale\": P, \"whole_scale\": G}, a distance d / P + W g / G; "
+          "weight 0: the parts alone, and arges.distance() of two graphs is the database's")
       .def_property_readonly(
           "repair_parameters",
           [](const py_database& d) { return d.db().header().repair_parameters; },

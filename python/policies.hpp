@@ -162,6 +162,7 @@ class database_of final : public any_database {
     h.segmentation_parameters = db_.segmentation().parameters();
     h.repair_parameters = db_.repair_parameters();
     h.labels_file = db_.labels_file().string();
+    h.fusion_parameters = db_.fusion().parameters();
     return h;
   }
   std::size_t size() const override { return db_.size(); }
@@ -197,8 +198,7 @@ class database_of final : public any_database {
         options, ordinals);
   }
   std::unique_ptr<any_arg> describe(const topology& t) const override {
-    return std::make_unique<arg_of<P>>(db_.policy(),
-                                       object_arg(t, db_.segmentation(), db_.policy()));
+    return std::make_unique<arg_of<P>>(db_.policy(), db_.describe(t));
   }
   std::vector<match> query(const any_arg& g, std::size_t k,
                            const std::string& amplifier) const override {
@@ -247,7 +247,7 @@ class database_of final : public any_database {
 inline std::unique_ptr<any_database> make_database(const database_header& h) {
   std::unique_ptr<any_database> out;
   tool::detail::with_policies("(a new database)", h, [&]<class P, class S>(P policy, S seg) {
-    database<P, S> db(std::move(policy), std::move(seg));
+    database<P, S> db(std::move(policy), std::move(seg), tool::detail::fusion_of(h));
     db.set_repair_parameters(h.repair_parameters);
     out = std::make_unique<database_of<P, S>>(std::move(db));
     return 0;

@@ -37,26 +37,33 @@ matched=$(grep -o '"matched": [0-9]*' query.json | tr -dc 0-9)
 "$arges" eval db.arges --json --pr pr.svg >eval.json || fail "eval"
 grep -q '"queries": 6' eval.json || fail "eval: not 6 queries: $(cat eval.json)"
 grep -q '<svg' pr.svg || fail "eval --pr wrote no SVG"
-# Fusion with a global descriptor: weight 0 ranks as the parts alone; a huge one as the global
-# DB alone (so its objects were paired by name); --half odd keeps 2 of the 3 of each class.
-"$arges" index labels.tsv -o glob.arges --method whole --attributes crsp >/dev/null 2>&1 ||
-  fail "index --method whole"
-# Each DB gives two rows: itself, then fused (keyed DB+GLOBAL).
+# Fusion with a global descriptor, the default: eval ranks by it (+G); --fuse-weight 0 ranks
+# as a DB indexed without it; a huge weight as the whole objects' DB alone.
+grep -q '"method": "[^"]*+G"' eval.json || fail "eval of the default DB: not fused (+G)"
+"$arges" index labels.tsv -o parts.arges --global-weight 0 >/dev/null 2>&1 ||
+  fail "index --global-weight 0"
+"$arges" index labels.tsv -o glob.arges --method whole >/dev/null 2>&1 || fail "index --method whole"
 scores() { grep -o "\"$2\": {\"method\": \"[^\"]*\", \"all\": {[^}]*}" "$1" | grep -o '"all": {[^}]*}'; }
-"$arges" eval glob.arges --json >glob.json || fail "eval glob"
-"$arges" eval db.arges --fuse glob.arges --fuse-weight 0 --json >fuse0.json || fail "eval --fuse"
-"$arges" eval db.arges --fuse glob.arges --fuse-weight 1e6 --json >fuse1.json || fail "eval --fuse 1e6"
 all() { grep -o '"all": {[^}]*}' "$1"; }
-[[ "$(scores fuse0.json db.arges)" == "$(all eval.json)" ]] || fail "eval --fuse: the DB's own row"
-[[ "$(scores fuse0.json db.arges+glob.arges)" == "$(all eval.json)" ]] ||
-  fail "eval --fuse-weight 0: $(cat fuse0.json)"
-[[ "$(scores fuse1.json db.arges+glob.arges)" == "$(all glob.json)" ]] ||
-  fail "eval --fuse-weight 1e6: $(cat fuse1.json)"
-grep -q '"db.arges+glob.arges": {"method": "[^"]*+G"' fuse1.json || fail "eval --fuse: not +G"
-# With --html, each row has its own worst queries: the fused row's by the fused ranking.
-"$arges" eval db.arges --fuse glob.arges --html fused.html >/dev/null 2>&1 || fail "eval --fuse --html"
+"$arges" eval parts.arges --json >parts.json || fail "eval parts"
+grep -q '"method": "[^"]*/MT"' parts.json || fail "eval --global-weight 0: fused: $(cat parts.json)"
+"$arges" eval glob.arges --json >glob.json || fail "eval glob"
+"$arges" eval db.arges --fuse-weight 0,1e6 --json >fuse.json || fail "eval --fuse-weight 0,1e6"
+[[ "$(scores fuse.json 'db.arges w=0')" == "$(all parts.json)" ]] ||
+  fail "eval --fuse-weight 0: not the parts' scores: $(cat fuse.json)"
+[[ "$(scores fuse.json 'db.arges w=1e+06')" == "$(all glob.json)" ]] ||
+  fail "eval --fuse-weight 1e6: not the whole objects' scores: $(cat fuse.json)"
+# A DB indexed without the global descriptors cannot be fused; nor can its weight change.
+"$arges" eval parts.arges --fuse-weight 0.2 >nofuse.txt 2>&1 && fail "eval fused a DB without"
+grep -q "parts.arges: .*global-weight" nofuse.txt || fail "eval --fuse-weight: $(cat nofuse.txt)"
+"$arges" index labels.tsv -o parts.arges --global-weight 0.3 >again.txt 2>&1 &&
+  fail "index resumed with another --global-weight"
+grep -q "built with the global weight 0, not 0.3" again.txt || fail "index: $(cat again.txt)"
+# With --html, each row has its own worst queries.
+"$arges" eval db.arges --fuse-weight 0,0.2 --html fused.html >/dev/null 2>&1 ||
+  fail "eval --fuse-weight --html"
 [[ $(grep -o '<h3>The worst query' fused.html | wc -l) -eq 2 ]] ||
-  fail "eval --fuse --html: not a section of worst queries per row"
+  fail "eval --fuse-weight --html: not a section of worst queries per row"
 "$arges" eval db.arges --half odd --json >half.json || fail "eval --half odd"
 grep -q '"queries": 4' half.json || fail "eval --half odd: not 4 queries: $(cat half.json)"
 
@@ -148,7 +155,7 @@ grep -q "built with the segmentation whole" mixed.txt || fail "index: $(cat mixe
 "$arges" eval db.arges global.arges --classes limbs5 --pr both.svg >both.txt 2>/dev/null ||
   fail "eval of two databases"
 [[ $(grep -c '^limbs5 ' both.txt) -eq 2 ]] || fail "eval: not one row per method: $(cat both.txt)"
-grep -q '^Selected *EMD-CRSP+PROFILE/MT *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
+grep -q '^Selected *EMD-CRSP+PROFILE/MT+G *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
 grep -q '^Selected *CRSP global *3 ' both.txt || fail "eval --classes: $(cat both.txt)"
 grep -q 'limbs2' both.txt && fail "eval --classes kept another class: $(cat both.txt)"
 [[ $(grep -c '<polyline' both.svg) -eq 2 ]] || fail "eval --pr: not one curve per database"
@@ -308,6 +315,8 @@ for command in $commands; do
       grep -q "the segmentation sdf has no option --delta (an option of --method paper)" \
         status.txt || fail "index --method sdf --delta: $(cat status.txt)"
       expect 2 index labels.tsv -o new.arges --method whole --length-weighted
+      expect 2 index labels.tsv -o new.arges --method whole --global-weight 0.2
+      expect 2 index labels.tsv -o new.arges --global-weight -0.1
       expect 1 index no-such.tsv -o new.arges ;;
     merge)
       expect 2 merge db.arges -o
@@ -331,9 +340,9 @@ for command in $commands; do
       expect 2 eval db.arges --pr
       expect 2 eval db.arges --classes ,
       expect 2 eval db.arges --half third
-      expect 2 eval db.arges --fuse-weight 0.5
-      expect 2 eval db.arges --fuse glob.arges --fuse-weight -1
-      expect 1 eval db.arges --fuse no-such.arges
+      expect 2 eval db.arges --fuse-weight -1
+      expect 2 eval db.arges --fuse-weight 0.2,x
+      expect 2 eval db.arges --fuse glob.arges
       expect 1 eval no-such.arges ;;
     creature)
       expect 2 creature new.off --limbs

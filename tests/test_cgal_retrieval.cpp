@@ -115,6 +115,39 @@ void write_bytes(const fs::path& p, const std::string& s) {
   out.write(s.data(), static_cast<std::streamsize>(s.size()));
 }
 
+// Rewrites `file`, which save_database wrote for `db` (MPEG-7, not fused), as the older
+// `version` wrote it: 5 had no fusion after the labels file and no whole count after each ARG;
+// 4 had no labels file either.
+void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t version) {
+  std::string bytes = read_bytes(file);
+  bytes.resize(bytes.size() - sizeof(std::uint64_t));  // the checksum
+  std::size_t at = 16;                                  // magic, version, byte order mark
+  const auto string_size = [&] {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + at, sizeof n);
+    return sizeof n + n;
+  };
+  // The policy, its parameters, the segmentation, its parameters, the repair parameters.
+  for (int field = 0; field < 5; ++field) at += string_size();
+  if (version < 5) bytes.erase(at, string_size());  // the labels file
+  else at += string_size();
+  bytes.erase(at, string_size());  // the fusion
+  at += sizeof(std::uint64_t);     // the object count
+  for (std::size_t i = 0; i < db.size(); ++i) {
+    at += string_size();  // name
+    at += string_size();  // class
+    at += sizeof(std::uint64_t);  // ordinal
+    // MPEG-7's ARG: the node count, then 4 unary and 3 binary doubles a node.
+    at += sizeof(std::uint32_t) + db[i].graph.node_count() * 7 * sizeof(double);
+    REQUIRE(bytes[at] == 0);  // no whole attributes
+    bytes.erase(at, 1);
+  }
+  std::memcpy(bytes.data() + 8, &version, sizeof version);
+  const std::uint64_t sum = detail::fnv1a(bytes);
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  write_bytes(file, bytes);
+}
+
 // MPEG-7 attributes recorded with other parameters, and a policy of another name.
 struct mpeg7_other_parameters : attributes::mpeg7 {
   std::string parameters() const { return "other"; }
@@ -419,20 +452,7 @@ TEST_CASE("a database file records its labels file, and a version-4 file without
   CHECK(merge<attributes::mpeg7>(std::vector{db, shared_database()}).labels_file() == labels);
 
   // The same database as version 4 wrote it: no labels file after the repair parameters.
-  std::string bytes = read_bytes(file);
-  bytes.resize(bytes.size() - sizeof(std::uint64_t));  // the checksum
-  std::size_t at = 16;                                  // magic, version, byte order mark
-  for (int field = 0; field < 5; ++field) {             // policy, its parameters, segmentation,
-    std::uint32_t n = 0;                                // its parameters, repair parameters
-    std::memcpy(&n, bytes.data() + at, sizeof n);
-    at += sizeof n + n;
-  }
-  bytes.erase(at, sizeof(std::uint32_t) + labels.string().size());
-  const std::uint32_t four = 4;
-  std::memcpy(bytes.data() + 8, &four, sizeof four);
-  const std::uint64_t sum = detail::fnv1a(bytes);
-  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  write_bytes(file, bytes);
+  rewrite_as_version(file, db, 4);
   CHECK(read_database_header(file).version == 4);
   const mpeg7_db old = load_database<attributes::mpeg7>(file);
   CHECK(old.labels_file().empty());
@@ -786,35 +806,49 @@ struct unbounded_l1 {
 
 }  // namespace
 
-TEST_CASE("a query pruned by the sketches gives the full scan's answers, bit for bit") {
+namespace {
+// A query pruned by the sketches against the full scan, on 2000 objects of 40 classes, the
+// database fused with the objects' whole attributes at `weight`.
+void check_pruned_queries(double weight) {
+  CAPTURE(weight);
   using db_type = database<blocky_attributes, whole_object>;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u01(0, 1);
   std::lognormal_distribution<double> noise(0, 0.15);
   std::uniform_int_distribution<int> parts(0, 6);
   // 40 prototypes, 50 noisy copies of each: classes of near objects, as a large collection has.
+  // Their own: the parts are those of the test without fusion.
+  std::mt19937_64 whole_rng(4);
+  std::lognormal_distribution<double> whole_noise(0, 0.15);
   std::vector<db_type::arg_type> prototypes(40);
+  const auto values = [&](std::mt19937_64& r) {
+    std::vector<double> u;
+    for (std::size_t b = 0; b < blocky_attributes::blocks; ++b) {
+      const double level = 10 * u01(r);
+      for (std::size_t k = 0; k < blocky_attributes::size; ++k) u.push_back(level * u01(r));
+    }
+    return u;
+  };
   for (auto& g : prototypes) {
     const int n = 1 + parts(rng);
     for (int i = 0; i < n; ++i) {
-      std::vector<double> u;
-      for (std::size_t b = 0; b < blocky_attributes::blocks; ++b) {
-        const double level = 10 * u01(rng);
-        for (std::size_t k = 0; k < blocky_attributes::size; ++k) u.push_back(level * u01(rng));
-      }
-      g.unary.push_back(std::move(u));
+      g.unary.push_back(values(rng));
       g.binary.push_back({});
     }
+    g.whole.push_back(values(whole_rng));
   }
   const auto copy = [&](const db_type::arg_type& g) {
     auto out = g;
     for (auto& u : out.unary)
       for (double& x : u) x *= noise(rng);
+    for (double& x : out.whole[0]) x *= whole_noise(whole_rng);
     return out;
   };
-  db_type db;
+  db_type db({}, {}, {.weight = weight});
   for (std::size_t j = 0; j < 2000; ++j)
     db.add({std::to_string(j), std::to_string(j % 40), j, copy(prototypes[j % 40])});
+  db.calibrate_fusion();
+  CHECK(db.fusion().fuses() == (weight > 0));
   const auto d = policy_ground_distance(db.policy());
   const unbounded_l1 full{d};
   std::size_t matched = 0, asked = 0;
@@ -843,12 +877,22 @@ TEST_CASE("a query pruned by the sketches gives the full scan's answers, bit for
       }
     }
   }
-  // The bounds rule most objects out unmatched.
+  // The bounds rule most objects out unmatched: 18.6% matched without fusion, 27.6% fused (the
+  // whole attributes' noise, independent value by value, is averaged out of their sketches).
   MESSAGE("matched in full: ", matched, " of ", asked);
-  CHECK(matched < asked / 4);
+  CHECK(matched < (weight > 0 ? asked / 2 : asked / 4));
   // k >= size: everything, in order; k = 0: nothing.
   CHECK(db.query(prototypes[0], db.size(), d).size() == db.size());
   CHECK(db.query(prototypes[0], 0, d).empty());
+}
+}  // namespace
+
+TEST_CASE("a query pruned by the sketches gives the full scan's answers, bit for bit") {
+  check_pruned_queries(0);
+}
+
+TEST_CASE("fused with whole attributes, a pruned query still gives the full scan's answers") {
+  check_pruned_queries(0.7);
 }
 
 TEST_CASE("fuse_distances: each distance in units of its mean, the weight the global one's share") {
@@ -868,4 +912,80 @@ TEST_CASE("fuse_distances: each distance in units of its mean, the weight the gl
   CHECK_THROWS_AS(fuse_distances(p, g, -1), invalid_argument);
   CHECK_THROWS_AS(fuse_distances(p, Eigen::MatrixXd::Zero(3, 3), 1), invalid_argument);
   CHECK_THROWS_AS(fuse_distances(p, Eigen::MatrixXd::Zero(2, 2), 1), invalid_argument);
+}
+
+TEST_CASE("a database that fuses: each object's whole attributes, its own scales, the fused ranking") {
+  const auto& c = shared_collection();
+  mpeg7_db fused({}, {}, {.weight = 0.5});
+  fused.add_meshes(c.items, read_topology);
+  const mpeg7_db& parts = shared_database();
+  REQUIRE(fused.size() == parts.size());
+  for (std::size_t i = 0; i < fused.size(); ++i) {
+    CHECK(fused[i].graph.whole.size() == 1);
+    CHECK(parts[i].graph.whole.empty());  // a database that does not fuse computes none
+    CHECK(fused[i].graph.unary == parts[i].graph.unary);
+  }
+  // The scales are the mean part and whole distances of different objects (all pairs of 6).
+  const auto d = policy_ground_distance(fused.policy());
+  const Eigen::MatrixXd p = parts.distance_matrix(), g = fused.whole_distance_matrix(d);
+  CHECK(fused.fusion().part_scale == doctest::Approx(detail::off_diagonal_mean(p)));
+  CHECK(fused.fusion().whole_scale == doctest::Approx(detail::off_diagonal_mean(g)));
+  CHECK(g.maxCoeff() > 0);
+  // Its distances are those of fuse_distances on the two matrices, to the bit with its scales.
+  const Eigen::MatrixXd f = fused.distance_matrix();
+  CHECK((f - p.binaryExpr(g, fused.fusion())).cwiseAbs().maxCoeff() == 0);
+  CHECK((f - fuse_distances(p, g, 0.5)).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((f - p).cwiseAbs().maxCoeff() > 0.01);
+  // A query of a mesh, described as the database builds its objects, ranks by those distances.
+  const topology t = read_topology(c.items[0].path);
+  const auto q = fused.describe(t);
+  REQUIRE(q.whole.size() == 1);
+  const auto answers = fused.query(q, fused.size());
+  CHECK(answers.front().index == 0);
+  for (const auto& a : answers)
+    CHECK(a.distance == doctest::Approx(f(0, static_cast<Eigen::Index>(a.index))).epsilon(1e-9));
+  // Without whole attributes: refused, for a query and for an object.
+  CHECK_THROWS_AS(fused.query(parts[0].graph, 3), invalid_argument);
+  auto e = parts[1];
+  e.name = "no whole";
+  CHECK_THROWS_AS(fused.add(e), invalid_argument);
+  CHECK_FALSE(fused.contains("no whole"));
+  mpeg7_db plain = parts;
+  CHECK_THROWS_AS(plain.set_fusion({.weight = 0.5}), invalid_argument);
+  CHECK_THROWS_AS(mpeg7_db({}, {}, {.weight = -1}), invalid_argument);
+  CHECK_THROWS_AS(mpeg7_db({}, {}, {.weight = 1, .part_scale = 0}), invalid_argument);
+
+  // The file keeps the fusion and the whole attributes.
+  const fs::path file = c.folder / "fused.arges";
+  save_database(fused, file);
+  const mpeg7_db loaded = load_database<attributes::mpeg7>(file);
+  CHECK(loaded.fusion().parameters() == fused.fusion().parameters());
+  REQUIRE(loaded.size() == fused.size());
+  for (std::size_t i = 0; i < fused.size(); ++i) CHECK(loaded[i] == fused[i]);
+  CHECK((loaded.distance_matrix() - f).cwiseAbs().maxCoeff() == 0);
+
+  // Shards merged are calibrated again: the scales of a single run.
+  mpeg7_db a({}, {}, {.weight = 0.5}), b({}, {}, {.weight = 0.5});
+  std::vector<labelled_mesh> first(c.items.begin(), c.items.begin() + 3),
+      second(c.items.begin() + 3, c.items.end());
+  a.add_meshes(first, read_topology);
+  b.add_meshes(second, read_topology, {}, std::vector<std::uint64_t>{3, 4, 5, 6});
+  CHECK(a.fusion().part_scale != fused.fusion().part_scale);
+  const mpeg7_db joined = merge<attributes::mpeg7>(std::vector{a, b});
+  CHECK(joined.fusion().parameters() == fused.fusion().parameters());
+  CHECK_THROWS_AS(merge<attributes::mpeg7>(std::vector{a, mpeg7_db(shared_database())}),
+                  invalid_argument);
+}
+
+TEST_CASE("a version-5 file, before fusion, loads as a database that does not fuse") {
+  const auto& c = shared_collection();
+  const mpeg7_db& db = shared_database();
+  const fs::path file = c.folder / "v5.arges";
+  save_database(db, file);
+  rewrite_as_version(file, db, 5);
+  CHECK(read_database_header(file).version == 5);
+  const mpeg7_db old = load_database<attributes::mpeg7>(file);
+  CHECK_FALSE(old.fusion().fuses());
+  REQUIRE(old.size() == db.size());
+  for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
 }

@@ -444,8 +444,8 @@ TEST_CASE("plain unary distance: identity gives 0, swapping the signatures gives
 TEST_CASE("the paper's ground distance on ARGs (eqs. 3-5)") {
   using g1 = arg<std::array<double, 1>, no_binary>;
   SUBCASE("a hand-computed match: core to core, one protrusion deleted") {
-    const g1 g{{{0.0}, {1.0}, {3.0}}, {{}, {}, {}}};
-    const g1 h{{{0.5}, {1.0}}, {{}, {}}};
+    const g1 g{{{0.0}, {1.0}, {3.0}}, {{}, {}, {}}, {}};
+    const g1 h{{{0.5}, {1.0}}, {{}, {}}, {}};
     const auto A = [](double x) { return std::pow(x / (1 + x), 3); };
     const auto B = [](double x) { return std::pow(x / (0.1 + x), 5); };
     // protrusion 1 <-> 1 and 3 deleted (cost B(3)) beats 1 deleted and 3 <-> 1 (B(1) + A(2)).
@@ -472,7 +472,7 @@ TEST_CASE("the paper's ground distance on ARGs (eqs. 3-5)") {
     CHECK(arg_distance(g, h, at3).distance == doctest::Approx((A(0.5) + 0 + 0) / 3));
   }
   SUBCASE("one node against one node: the cores") {
-    const g1 g{{{0.25}}, {{}}}, h{{{1.0}}, {{}}};
+    const g1 g{{{0.25}}, {{}}, {}}, h{{{1.0}}, {{}}, {}};
     CHECK(arg_distance(g, h).distance == doctest::Approx(std::pow(0.75 / 1.75, 3)));
   }
   SUBCASE("random ARGs: identity, symmetry, the three solvers, the padded signatures") {
@@ -502,12 +502,12 @@ TEST_CASE("the paper's ground distance on ARGs (eqs. 3-5)") {
     }
   }
   SUBCASE("malformed ARGs are rejected") {
-    g1 bad{{{0.0}, {1.0}}, {{}}};
-    const g1 ok{{{0.0}}, {{}}};
+    g1 bad{{{0.0}, {1.0}}, {{}}, {}};
+    const g1 ok{{{0.0}}, {{}}, {}};
     CHECK_THROWS_AS((void)arg_distance(bad, ok), invalid_argument);
     CHECK_THROWS_AS((void)arg_signature(ok, 0), invalid_argument);
     using gv = arg<std::vector<double>, no_binary>;
-    const gv x{{{0.0, 1.0}, {1.0, 2.0}}, {{}, {}}}, y{{{0.0}, {1.0}}, {{}, {}}};
+    const gv x{{{0.0, 1.0}, {1.0, 2.0}}, {{}, {}}, {}}, y{{{0.0}, {1.0}}, {{}, {}}, {}};
     CHECK_THROWS_AS((void)arg_distance(x, y), invalid_argument);
   }
 }

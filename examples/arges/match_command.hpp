@@ -45,7 +45,9 @@ counterpart.
                   pairs listed below
   --json          {"a": {"name", "parts"}, "b": {...}, "distance", "method",
                    "matched": [{"a", "b", "flow", "ground_distance", "share"}],
-                   "deleted": [...]} (a part index 0 is the core, -1 a delete node)
+                   "deleted": [...]} (a part index 0 is the core, -1 a delete node); with
+                  a DB that fuses a global descriptor, "distance" is the fused one, as query
+                  ranks by, and "parts_distance" the parts' EMD, which the pairs share
   --attributes A  crsp+profile (default), crsp, mpeg7 or profile (as arges index)
   --attribute-options TEXT  the attribute policy's options (as arges index)
   --amplifier X   the reading of the paper's eq. 4: power (default) or coefficient
@@ -88,14 +90,18 @@ inline std::string pairs_json(const std::vector<part_pair>& pairs) {
 }
 
 // The match of the sides a and b under the policy's ground distance with amplifier A, printed
-// as `json` says, drawn to `svg` when given.
+// as `json` says, drawn to `svg` when given. `f`: the fusion of the database the sides come
+// from (retrieval/fusion.hpp; none: the parts alone).
 template <class Policy, class Arg>
 int report_match(const Policy& policy, const std::string& amplifier, const std::string& method,
                  const match_side<Arg>& a, const match_side<Arg>& b, bool json,
-                 const std::optional<std::filesystem::path>& svg) {
+                 const std::optional<std::filesystem::path>& svg, const global_fusion& f = {}) {
   return with_amplifier(amplifier, [&]<class A>(A) {
     const auto d = policy_ground_distance<A>(policy);
     const correspondence c = correspond(a.graph, b.graph, d, arg_distance(a.graph, b.graph, d));
+    const double distance =
+        f.fuses() ? f(c.distance, d.core_cost(a.graph.whole.at(0), b.graph.whole.at(0)))
+                  : c.distance;
     if (svg) {
       for (const auto* side : {&a, &b})
         if (!side->object.problem.empty())
@@ -110,7 +116,9 @@ int report_match(const Policy& policy, const std::string& amplifier, const std::
       std::cout << std::setprecision(9) << "{\"a\": {\"name\": " << json_string(a.name)
                 << ", \"parts\": " << a.graph.node_count() << "}, \"b\": {\"name\": "
                 << json_string(b.name) << ", \"parts\": " << b.graph.node_count()
-                << "}, \"distance\": " << c.distance << ", \"method\": " << json_string(method)
+                << "}, \"distance\": " << distance;
+      if (f.fuses()) std::cout << ", \"parts_distance\": " << c.distance;
+      std::cout << ", \"method\": " << json_string(method)
                 << ", \"amplifier\": " << json_string(amplifier)
                 << ", \"matched\": " << pairs_json(c.matched)
                 << ", \"deleted\": " << pairs_json(c.deleted) << "}\n";
@@ -118,8 +126,10 @@ int report_match(const Policy& policy, const std::string& amplifier, const std::
     }
     std::cout << "A: " << a.name << " (" << a.graph.protrusion_count() << " protrusions), B: "
               << b.name << " (" << b.graph.protrusion_count() << " protrusions); distance "
-              << std::fixed << std::setprecision(6) << c.distance << " (" << method << ", "
-              << amplifier << ")\n";
+              << std::fixed << std::setprecision(6) << distance << " (" << method << ", "
+              << amplifier;
+    if (f.fuses()) std::cout << "; the parts' EMD " << c.distance << ", which the pairs share";
+    std::cout << ")\n";
     print_pairs(c);
     if (svg) std::cerr << "picture: " << svg->string() << '\n';
     return 0;
@@ -127,14 +137,15 @@ int report_match(const Policy& policy, const std::string& amplifier, const std::
 }
 
 // A side from a mesh file: read as `reading` says, segmented by `segment`, its graph built
-// with `policy`; `draw` when a picture is wanted.
+// with `policy` (and its whole attributes with `whole`); `draw` when a picture is wanted.
 template <class Policy, class Segmentation>
 auto side_from_mesh(const std::string& path, const Segmentation& segment, const Policy& policy,
-                    const mesh_reading& reading, bool draw) {
+                    const mesh_reading& reading, bool draw, bool whole = false) {
   const topology t = read_input(path, reading.strict, reading.repair);
   const segmentation s = segment(t);
   match_side<decltype(build_arg(t, s.labels, policy))> side{
       std::filesystem::path(path).filename().string(), build_arg(t, s.labels, policy), {}};
+  if (whole) side.graph.whole.push_back(whole_attributes(t, policy));
   if (draw) side.object = draw_segmented(t, s, match_picture_cells);
   return side;
 }
@@ -202,14 +213,14 @@ inline int run_match(int argc, char** argv) {
           if (!std::filesystem::exists(name))
             throw format_error(*db_file + ": no object \"" + name + "\", and no such mesh file");
           return detail::side_from_mesh(name, db.segmentation(), db.policy(), reading,
-                                        svg.has_value());
+                                        svg.has_value(), db.fusion().fuses());
         }
         side s{found->name, found->graph, {}};
         if (svg) s.object = draw_entry(db, *found, finder, reading, match_picture_cells);
         return s;
       };
       return detail::report_match(db.policy(), amplifier, detail::method_name(h), side_of(pos[0]),
-                                  side_of(pos[1]), json, svg);
+                                  side_of(pos[1]), json, svg, db.fusion());
     });
   });
 }

@@ -80,6 +80,21 @@ inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
 // 84.5 on all 19 classes, against 79.7, 36.7, 48.6, 71.1 for the paper's MPEG-7; README).
 inline constexpr std::string_view default_attributes = attributes::crsp_profile::name;
 
+// The share of the global distance `arges index` fuses with the part distance without
+// --global-weight (retrieval/fusion.hpp), chosen by two-fold cross-validation on the PSB
+// (README, "Fusion with a global descriptor"): with the default parts and attributes, NN 93.2,
+// FT 66.3, DCG 88.6 on all 19 classes against 88.9, 59.8, 84.5 for the parts alone. The paper's
+// method (--method paper) and whole objects (--method whole) do not fuse unless told.
+inline constexpr double default_global_weight = 0.2;
+inline double default_weight_of(std::string_view method) {
+  return method == cli::default_method ? default_global_weight : 0.0;
+}
+
+// The fusion recorded in a header (none before version 6).
+inline global_fusion fusion_of(const database_header& h) {
+  return global_fusion::from_parameters(h.fusion_parameters);
+}
+
 // Calls f(std::type_identity<P>{}) for the attribute policy P named `name` (mpeg7, crsp,
 // profile, crsp+profile).
 template <class F>
@@ -130,7 +145,7 @@ inline void check_policy_names(const std::filesystem::path& file, const database
 }
 
 // Calls f with the attribute and segmentation policies the database file `file`, of header
-// `h`, was built with.
+// `h`, was built with (its fusion: `fusion_of(h)`).
 template <class F>
 int with_policies(const std::filesystem::path& file, const database_header& h, F&& f) {
   check_policy_names(file, h);
@@ -145,17 +160,20 @@ int with_policies(const std::filesystem::path& file, const database_header& h, F
 
 // A method's name as the paper's Table 1 writes it: "EMD-CRSP" (the paper's parts),
 // "EMD-CRSP/SDF" (CGAL's parts), "CRSP global" (the whole object).
-inline std::string method_name(const database_header& h) {
+// "+G" follows a method fused with the global distance (`weight`, default the header's).
+inline std::string method_name(const database_header& h, std::optional<double> weight = {}) {
   std::string a = h.policy_name;
   for (char& c : a) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (h.segmentation_name == whole_object::name) return a + " global";
-  if (h.segmentation_name == merge_tree_segmenter::name) return "EMD-" + a + "/MT";
+  const std::string fused = weight.value_or(fusion_of(h).weight) > 0 ? "+G" : "";
+  if (h.segmentation_name == merge_tree_segmenter::name) return "EMD-" + a + "/MT" + fused;
   if (h.segmentation_name == sdf_segmenter::name)
     return "EMD-" + a + "/SDF" +
            (sdf_segmenter::from_parameters(h.segmentation_parameters).opt.min_area_fraction > 0
                 ? " merged"
-                : "");
-  return "EMD-" + a;
+                : "") +
+           fused;
+  return "EMD-" + a + fused;
 }
 
 // Calls f with the amplifier of eq. 4 named `name` (emd/arg_ground_distance.hpp).
@@ -320,7 +338,7 @@ inline topology read_input(const std::filesystem::path& path, bool strict,
 
 inline constexpr const char* index_usage =
     "arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile] "
-    "[--attribute-options TEXT] [--method paper|merge_tree|sdf|whole] "
+    "[--attribute-options TEXT] [--method paper|merge_tree|sdf|whole] [--global-weight W] "
     "[segmentation options] [repair options] [--threads N] [--shard I/N] [--save-every N] "
     "[--strict]";
 
@@ -329,7 +347,7 @@ inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
       "usage: arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile]\n"
       "                   [--attribute-options TEXT] [--method paper|merge_tree|sdf|whole]\n"
-      "                   [segmentation options] [--threads N] [--shard I/N]\n"
+      "                   [--global-weight W] [segmentation options] [--threads N] [--shard I/N]\n"
       "                   [--save-every N] [--strict]\n"
       "\n"
       "Segments every mesh listed in LABELS, builds its attributed relational graph and stores\n"
@@ -351,6 +369,12 @@ inline int run_index(int argc, char** argv) {
       "                    sdf (CGAL's shape diameter function segmentation, GPL), or whole\n"
       "                    (no parts: one global descriptor per object, e.g. the global CRSP\n"
       "                    baseline with --attributes crsp); an existing DB keeps its own\n"
+      "  --global-weight W the share of a global descriptor in the distance: each object also\n"
+      "                    gets the attributes of its whole surface, and distances are\n"
+      "                    d / mean(d) + W g / mean(g), d the parts' EMD, g the global\n"
+      "                    distance, the means over DB's objects (retrieval/fusion.hpp); default\n"
+      "                    0.2 with merge_tree parts (cross-validated, README), 0 (the parts\n"
+      "                    alone, as the paper) with paper and sdf; recorded in DB\n"
       "  segmentation options (below) are recorded in DB; resuming needs none of them again;\n"
       "                    those of another method than DB's (a new DB: --method) are refused\n"
       "                    (--min-part-area 0.01 with sdf: CGAL's slivers otherwise make some\n"
@@ -382,6 +406,7 @@ inline int run_index(int argc, char** argv) {
     bool repair_typed = false;
     const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
     std::optional<std::string> labels, output, attributes, attribute_options, method;
+    std::optional<double> global_weight;
     std::size_t threads = 0, shard = 0, shards = 1, save_every = 32;
     bool strict = false;
     while (!args.empty()) {
@@ -390,6 +415,8 @@ inline int run_index(int argc, char** argv) {
       else if (a == "--attributes") attributes = args.value(a);
       else if (a == "--attribute-options") attribute_options = args.value(a);
       else if (a == "--method") method = args.value(a);
+      else if (a == "--global-weight")
+        global_weight = cli::number<double>(a, args.value(a), 0.0);
       else if (a == "--threads") threads = detail::positive(a, args.value(a));
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
@@ -421,6 +448,11 @@ inline int run_index(int argc, char** argv) {
         });
     h.segmentation_name = method.value_or(std::string(cli::default_method));
     h.segmentation_parameters = detail::parameters_named(h.segmentation_name, offered);
+    if (h.segmentation_name == whole_object::name && global_weight.value_or(0) > 0)
+      throw detail::usage_error("--global-weight is for a method with parts, not whole");
+    h.fusion_parameters =
+        global_fusion{global_weight.value_or(detail::default_weight_of(h.segmentation_name))}
+            .parameters();
     if (exists) {
       h = read_database_header(db_file);
       detail::check_policy_names(db_file, h);
@@ -439,6 +471,10 @@ inline int run_index(int argc, char** argv) {
       if (method && *method != h.segmentation_name)
         throw format_error(db_file.string() + ": built with the segmentation " +
                            h.segmentation_name + ", not " + *method);
+      if (global_weight && *global_weight != detail::fusion_of(h).weight)
+        throw format_error(db_file.string() + ": built with the global weight " +
+                           shortest_text(detail::fusion_of(h).weight) + ", not " +
+                           shortest_text(*global_weight) + " (--global-weight)");
       // Resuming needs no options again, so the run's are the file's with the typed ones set
       // on them; any that differs is an error, whether or not its value is the default.
       // An option of another method would be ignored: refused as the other options and
@@ -485,7 +521,7 @@ inline int run_index(int argc, char** argv) {
     const auto limit = detail::thread_limit(threads);
     return detail::with_policies(db_file, h, [&]<class P, class S>(P policy, S segmentation) {
       database<P, S> db = exists ? load_database<P, S>(db_file, policy, segmentation)
-                                 : database<P, S>(policy, segmentation);
+                                 : database<P, S>(policy, segmentation, detail::fusion_of(h));
       if (!exists) db.set_repair_parameters(h.repair_parameters);
       // Where pictures of the answers find the meshes (query --html); a file of an older arges
       // that recorded none learns it from the run that continues it.
@@ -518,7 +554,11 @@ inline int run_index(int argc, char** argv) {
       const std::size_t computed = r.indexed + r.skipped.size();
       std::cerr << db_file.string() << ": " << r.indexed << " indexed, " << r.skipped.size()
                 << " skipped, " << r.already_present << " already present; " << db.size()
-                << " objects (" << P::name << ", " << S::name << "); " << std::fixed
+                << " objects (" << P::name << ", " << S::name;
+      if (db.fusion().fuses())
+        std::cerr << ", fused with the global distance at weight "
+                  << shortest_text(db.fusion().weight);
+      std::cerr << "); " << std::fixed
                 << std::setprecision(1) << elapsed << " s";
       if (computed > 0)
         std::cerr << ", " << std::setprecision(3) << elapsed / static_cast<double>(computed)
@@ -631,7 +671,8 @@ inline int run_query(int argc, char** argv) {
                           : repair_options::from_parameters(db.repair_parameters());
       const topology t = detail::read_input(positional[1], strict, repair_opts);
       const arges::segmentation s = db.segmentation()(t);
-      const auto g = build_arg(t, s.labels, db.policy());
+      auto g = build_arg(t, s.labels, db.policy());
+      if (db.fusion().fuses()) g.whole.push_back(whole_attributes(t, db.policy()));
       const double build_ms = 1000 * detail::seconds_since(t0);
       return detail::with_amplifier(amplifier, [&]<class A>(A) {
         const auto t1 = std::chrono::steady_clock::now();
@@ -697,37 +738,8 @@ inline int run_query(int argc, char** argv) {
   });
 }
 
-namespace detail {
-/// The distance matrix of the objects called `names` (in that order) in the database `file`,
-/// for `eval --fuse`. Throws `format_error` naming a missing object.
-inline Eigen::MatrixXd global_matrix(const std::string& file, const std::vector<std::string>& names,
-                                     const std::string& amplifier) {
-  const database_header h = read_database_header(file);
-  Eigen::MatrixXd out;
-  with_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
-    const database<P, S> loaded = load_database<P, S>(file, policy, segmentation);
-    std::map<std::string, const typename database<P, S>::entry*> by_name;
-    for (const auto& e : loaded.entries()) by_name.emplace(e.name, &e);
-    database<P, S> db(policy, segmentation);
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      const auto it = by_name.find(names[i]);
-      if (it == by_name.end())
-        throw format_error(file + ": no object \"" + names[i] + "\" to fuse with");
-      auto e = *it->second;
-      e.ordinal = i;  // the order of `names`
-      db.add(std::move(e));
-    }
-    return with_amplifier(amplifier, [&]<class A>(A) {
-      out = db.distance_matrix(policy_ground_distance<A>(db.policy()));
-      return 0;
-    });
-  });
-  return out;
-}
-}  // namespace detail
-
 inline constexpr const char* eval_usage =
-    "arges eval DB... [--classes C1,C2,...] [--half odd|even] [--fuse GLOBAL [--fuse-weight W]] "
+    "arges eval DB... [--classes C1,C2,...] [--half odd|even] [--fuse-weight W[,W...]] "
     "[--json] [--pr OUT.svg] [--pr-classes] [--html OUT.html [--labels LABELS]] "
     "[--amplifier power|coefficient] [--threads N]";
 
@@ -736,7 +748,7 @@ inline constexpr const char* eval_usage =
 inline int run_eval(int argc, char** argv) {
   static constexpr const char* help =
       "usage: arges eval DB... [--classes C1,C2,...] [--half odd|even]\n"
-      "                  [--fuse GLOBAL [--fuse-weight W]] [--json] [--pr OUT.svg] [--pr-classes]\n"
+      "                  [--fuse-weight W[,W...]] [--json] [--pr OUT.svg] [--pr-classes]\n"
       "                  [--html OUT.html [--labels LABELS]] [--amplifier power|coefficient]\n"
       "                  [--threads N]\n"
       "\n"
@@ -744,17 +756,16 @@ inline int run_eval(int argc, char** argv) {
       "First Tier, Second Tier, E-Measure (first 32) and DCG in percent, per class and for the\n"
       "whole collection, one row per DB: the layout of the paper's Table 1. Each DB is a method,\n"
       "named by how it was indexed: EMD-CRSP (the paper's parts), EMD-CRSP/SDF (CGAL's parts),\n"
-      "CRSP global (arges index --method whole: one descriptor per object). Classes of one\n"
-      "object are not queries.\n"
+      "CRSP global (arges index --method whole: one descriptor per object), +G when fused with\n"
+      "a global descriptor (arges index --global-weight). Classes of one object are not queries.\n"
       "  --classes LIST    evaluate the sub-collection of these classes only (comma-separated),\n"
       "                    e.g. the articulated ones; every class must be in every DB\n"
       "  --half H          the objects of odd (1st, 3rd, ...) or even position within their\n"
       "                    class only: the two halves of a two-fold cross-validation\n"
-      "  --fuse GLOBAL     a second row per DB, METHOD+G: its distance fused with GLOBAL's, a\n"
-      "                    DB of the same objects with one descriptor each (arges index --method\n"
-      "                    whole --attributes crsp): d / mean(d) + W g / mean(g)\n"
-      "                    (retrieval/fusion.hpp); keyed DB+GLOBAL in --json\n"
-      "  --fuse-weight W   the global distance's share (default 0.2: README, cross-validated)\n"
+      "  --fuse-weight W   ranks with the global distance's share W instead of DB's own (0: the\n"
+      "                    parts alone); DB's objects must have their global descriptors (DB\n"
+      "                    indexed with a --global-weight above 0). Several, comma-separated: a\n"
+      "                    row per weight, keyed \"DB w=W\" in --json (to cross-validate W)\n"
       "  --json            {\"method\": M, \"all\": {\"NN\": X, \"FT\": X, \"ST\": X, \"E\": X,\n"
       "                    \"DCG\": X}, \"classes\": {NAME: {...}}, \"queries\": N,\n"
       "                    \"matrix_seconds\": T} (several DBs: an object keyed by file name)\n"
@@ -777,14 +788,15 @@ inline int run_eval(int argc, char** argv) {
     std::size_t threads = 0;
     std::string amplifier = "power";
     std::optional<std::filesystem::path> html, labels;
-    std::optional<std::string> half, fuse;
-    std::optional<double> fuse_weight;
+    std::optional<std::string> half;
+    std::vector<double> fuse_weights;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "--json") json = true;
       else if (a == "--half") half = args.value(a);
-      else if (a == "--fuse") fuse = args.value(a);
-      else if (a == "--fuse-weight") fuse_weight = cli::number<double>(a, args.value(a), 0.0);
+      else if (a == "--fuse-weight")
+        for (const auto& w : cli::comma_list(a, args.value(a)))
+          fuse_weights.push_back(cli::number<double>(a, w, 0.0));
       else if (a == "--html") html = args.value(a);
       else if (a == "--labels") labels = args.value(a);
       else if (a == "--pr") pr = args.value(a);
@@ -799,8 +811,6 @@ inline int run_eval(int argc, char** argv) {
     if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
     if (half && *half != "odd" && *half != "even")
       throw detail::usage_error("--half wants odd or even, not " + *half);
-    if (fuse_weight && !fuse) throw detail::usage_error("--fuse-weight is for --fuse");
-    const double weight = fuse_weight.value_or(0.2);
     const auto limit = detail::thread_limit(threads);
 
     struct method_result {
@@ -828,44 +838,43 @@ inline int run_eval(int argc, char** argv) {
         }
         return detail::with_amplifier(amplifier, [&]<class A>(A) {
           const auto t0 = std::chrono::steady_clock::now();
-          const Eigen::MatrixXd d = db.distance_matrix(policy_ground_distance<A>(db.policy()));
-          method_result r;
-          r.file = file;
-          r.method = detail::method_name(h);
-          r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
-                         " parts, " + amplifier + " amplifier";
-          r.matrix_seconds = detail::seconds_since(t0);
-          r.skipped = loaded.skipped().size();
-          r.ev = evaluate_retrieval(d, db.labels());
-          std::cerr << file << ": distance matrix of " << db.size() << " objects in " << std::fixed
-                    << std::setprecision(2) << r.matrix_seconds << " s\n";
-          const auto worst_queries = [&](const Eigen::MatrixXd& m, const retrieval_evaluation& ev) {
-            return detail::worst_queries_html(
-                db, m, ev, mesh_finder(labels ? *labels : loaded.labels_file()),
-                policy_ground_distance<A>(db.policy()),
-                mesh_reading::recorded(loaded.repair_parameters()));
-          };
-          if (html) r.worst_queries = worst_queries(d, r.ev);
-          if (fuse) {
-            // A second row: the same DB fused with GLOBAL (keyed "DB+GLOBAL" in --json).
-            const auto t1 = std::chrono::steady_clock::now();
-            std::vector<std::string> names;
-            for (const auto& e : db.entries()) names.push_back(e.name);
-            const Eigen::MatrixXd g = detail::global_matrix(*fuse, names, amplifier);
-            method_result f = r;
-            f.file = file + "+" + *fuse;
-            f.method += "+G";
-            std::ostringstream w;
-            w << weight;
-            f.indexed_as += ", fused with " + *fuse + " (weight " + w.str() + ")";
-            const Eigen::MatrixXd fused = fuse_distances(d, g, weight);
-            f.ev = evaluate_retrieval(fused, db.labels());
-            f.matrix_seconds = r.matrix_seconds + detail::seconds_since(t1);
-            // Its worst queries by the fused ranking (the pictures still pair the parts).
-            if (html) f.worst_queries = worst_queries(fused, f.ev);
-            results.push_back(std::move(r));
-            results.push_back(std::move(f));
-          } else {
+          const auto ground = policy_ground_distance<A>(db.policy());
+          // The fusion's scales are the whole DB's, so a sub-collection ranks as the whole DB.
+          const std::vector<double> weights =
+              fuse_weights.empty() ? std::vector<double>{loaded.fusion().weight} : fuse_weights;
+          const bool fusing = std::ranges::any_of(weights, [](double w) { return w > 0; });
+          // db fuses nothing: its matrix is the parts', to be fused with the global one.
+          const Eigen::MatrixXd parts = db.distance_matrix(ground);
+          Eigen::MatrixXd whole;
+          if (fusing) {
+            try {
+              whole = db.whole_distance_matrix(ground);
+            } catch (const invalid_argument& e) {
+              throw format_error(file + ": " + e.what() +
+                                 "; index it with --global-weight above 0 to fuse");
+            }
+          }
+          const double matrix_seconds = detail::seconds_since(t0);
+          std::cerr << file << ": distance matrix of " << db.size() << " objects in "
+                    << std::fixed << std::setprecision(2) << matrix_seconds << " s\n";
+          for (const double w : weights) {
+            global_fusion f = loaded.fusion();
+            f.weight = w;
+            const Eigen::MatrixXd d =
+                w > 0 ? Eigen::MatrixXd(parts.binaryExpr(whole, f)) : parts;
+            method_result r;
+            r.file = weights.size() > 1 ? file + " w=" + shortest_text(w) : file;
+            r.method = detail::method_name(h, w);
+            r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
+                           " parts, " + amplifier + " amplifier";
+            if (w > 0) r.indexed_as += ", fused with the global distance at weight " + shortest_text(w);
+            r.matrix_seconds = matrix_seconds;
+            r.skipped = loaded.skipped().size();
+            r.ev = evaluate_retrieval(d, db.labels());
+            if (html)
+              r.worst_queries = detail::worst_queries_html(
+                  db, d, r.ev, mesh_finder(labels ? *labels : loaded.labels_file()), ground,
+                  mesh_reading::recorded(loaded.repair_parameters()));
             results.push_back(std::move(r));
           }
           return 0;
@@ -873,11 +882,11 @@ inline int run_eval(int argc, char** argv) {
       });
     }
     // Two DBs of the same method (e.g. other options) are told apart by their file names.
-    for (auto& r : results) {
-      const auto same = std::count_if(results.begin(), results.end(),
-                                      [&](const method_result& o) { return o.method == r.method; });
-      if (same > 1) r.method += " [" + std::filesystem::path(r.file).filename().string() + "]";
-    }
+    std::map<std::string, int> rows_of;  // counted before any is renamed
+    for (const auto& r : results) ++rows_of[r.method];
+    for (auto& r : results)
+      if (rows_of[r.method] > 1)
+        r.method += " [" + std::filesystem::path(r.file).filename().string() + "]";
 
     if (json) {
       const auto scores_json = [](const retrieval_scores& raw) {

@@ -49,11 +49,12 @@ def fnv1a(data):
 
 def many_copies(one, n, out):
     """A database file of n copies of the single object of the file `one` (named o0, o1, ...,
-    classes of 5): written as retrieval/database_file.hpp lays it out (version 5), so that a
+    classes of 5): written as retrieval/database_file.hpp lays it out (version 6), so that a
     large database costs no indexing."""
     data = one.read_bytes()
     at = 16  # magic, version, byte order mark
-    for _ in range(6):  # policy, its parameters, segmentation, its parameters, repair, labels
+    for _ in range(7):  # policy, its parameters, segmentation, its parameters, repair, labels,
+        # fusion
         at += 4 + struct.unpack_from("<I", data, at)[0]
     header, record = data[:at], data[at + 8:-16]  # one object; no skipped mesh, the checksum
     assert struct.unpack_from("<Q", data, at)[0] == 1 and data[-16:-8] == bytes(8)

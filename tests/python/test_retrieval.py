@@ -97,7 +97,7 @@ def test_evaluate_equals_the_tool(tool, py_db):
     db, path = py_db
     ours = db.evaluate()
     theirs = tool("eval", path, "--json")
-    assert ours["method"] == theirs["method"] == "EMD-CRSP+PROFILE/MT"
+    assert ours["method"] == theirs["method"] == "EMD-CRSP+PROFILE/MT+G"
     assert ours["queries"] == theirs["queries"] == 9
     for key in ("NN", "FT", "ST", "E", "DCG"):
         assert ours["all"][key] == pytest.approx(theirs["all"][key], abs=1e-4)
@@ -117,7 +117,10 @@ def test_distance_matrix_and_evaluate_retrieval(py_db):
     assert d.dtype == np.float64 and d.shape == (9, 9)
     assert np.array_equal(d, d.T) and not d.diagonal().any()
     assert np.array_equal(d, db.distance_matrix(threads=1))  # the same at any thread count
-    assert d[0, 1] == arges.distance(db.graph(0), db.graph(1))
+    # Fused by default: the parts' EMD in units of its mean, plus the global distance's share.
+    f = db.fusion
+    assert f["weight"] == 0.2 and f["part_scale"] > 0 and f["whole_scale"] > 0
+    assert d[0, 1] > arges.distance(db.graph(0), db.graph(1)) / f["part_scale"]
     assert arges.evaluate_retrieval(d, db.classes)["all"] == db.evaluate()["all"]
     perfect = np.array([[0, 1, 5, 5], [1, 0, 5, 5], [5, 5, 0, 1], [5, 5, 1, 0]], np.float64)
     ev = arges.evaluate_retrieval(perfect, ["a", "a", "b", "b"])
@@ -161,6 +164,12 @@ def test_options_and_policies_of_a_new_database(tool, creatures, tmp_path):
     assert theirs.repair_parameters == db.repair_parameters
     assert [theirs.graph(i) == db.graph(i) for i in range(3)] == [True] * 3
     assert np.array_equal(theirs.distance_matrix(), db.distance_matrix())
+    # The paper's method fuses nothing unless told: the distance is the graphs' EMD.
+    assert db.fusion == theirs.fusion == {"weight": 0, "part_scale": 1, "whole_scale": 1}
+    assert db.distance_matrix()[0, 1] == arges.distance(db.graph(0), db.graph(1))
+    assert arges.Database(method="paper", global_weight=0.3).fusion["weight"] == 0.3
+    with pytest.raises(ValueError, match="not whole"):
+        arges.Database(method="whole", global_weight=0.2)
     with pytest.raises(ValueError, match="no option --group-factor"):
         arges.Database(group_factor=0.4)  # merge_tree's
     with pytest.raises(ValueError, match="unknown attribute set"):

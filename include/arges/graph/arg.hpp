@@ -50,7 +50,9 @@ concept binary_attributes = unary_attributes<T> || std::same_as<T, no_binary>;
 
 /// An ARG: `unary[0]` is the core, `unary[i]` (i >= 1) protrusion i, `binary[i]` the
 /// attributes of the edge from the core to protrusion i. Invariant: both have the same size,
-/// at least 1.
+/// at least 1. `whole`, a graph attribute: empty, or the attributes of the whole object
+/// unsegmented (one value), which a database that fuses the part distance with a global one
+/// compares (retrieval/fusion.hpp); the EMD of two ARGs does not look at it.
 template <unary_attributes Unary, binary_attributes Binary>
 struct arg {
   using unary_type = Unary;
@@ -58,6 +60,7 @@ struct arg {
 
   std::vector<Unary> unary;
   std::vector<Binary> binary;
+  std::vector<Unary> whole;
 
   std::size_t node_count() const { return unary.size(); }
   std::size_t protrusion_count() const { return unary.empty() ? 0 : unary.size() - 1; }
@@ -122,7 +125,7 @@ struct attribute_io<no_binary> {
 }  // namespace detail
 
 /// Writes `g` in binary (native endianness): node count (uint32), then per node its unary and
-/// binary attributes.
+/// binary attributes, then the count of `whole` (uint8, 0 or 1) and its attributes.
 template <class U, class B>
 void write(std::ostream& out, const arg<U, B>& g) {
   const auto n = static_cast<std::uint32_t>(g.node_count());
@@ -131,11 +134,19 @@ void write(std::ostream& out, const arg<U, B>& g) {
     detail::attribute_io<U>::write(out, g.unary[i]);
     detail::attribute_io<B>::write(out, g.binary[i]);
   }
+  if (g.whole.size() > 1)
+    throw invalid_argument("ARG: " + std::to_string(g.whole.size()) +
+                           " whole-object attributes, not 0 or 1");
+  const auto w = static_cast<std::uint8_t>(g.whole.size());
+  out.write(reinterpret_cast<const char*>(&w), sizeof w);
+  for (const U& u : g.whole) detail::attribute_io<U>::write(out, u);
 }
 
 /// Reads what `write` wrote; throws `format_error` on a truncated or corrupt stream.
+/// `with_whole` false reads the format of arges before `arg::whole` (database files of
+/// version 5), which ended after the nodes.
 template <class U, class B>
-void read(std::istream& in, arg<U, B>& g) {
+void read(std::istream& in, arg<U, B>& g, bool with_whole = true) {
   std::uint32_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
   // An object has at most a few dozen parts; a larger count is corruption, not data.
@@ -147,9 +158,18 @@ void read(std::istream& in, arg<U, B>& g) {
     detail::attribute_io<B>::read(in, g.binary[i]);
   }
   if (!in) throw format_error("ARG: truncated after " + std::to_string(n) + " nodes announced");
+  g.whole.clear();
+  if (!with_whole) return;
+  std::uint8_t w = 0;
+  in.read(reinterpret_cast<char*>(&w), sizeof w);
+  if (!in || w > 1) throw format_error("ARG: corrupt whole-object count " + std::to_string(w));
+  g.whole.assign(w, U{});
+  for (U& u : g.whole) detail::attribute_io<U>::read(in, u);
+  if (!in) throw format_error("ARG: truncated in its whole-object attributes");
 }
 
-/// Prints `g` one node per line: "0 core u=[...]", "1 protrusion u=[...] b=[...]".
+/// Prints `g` one node per line: "0 core u=[...]", "1 protrusion u=[...] b=[...]", then
+/// "whole u=[...]" when it has whole-object attributes.
 template <class U, class B>
 std::ostream& operator<<(std::ostream& out, const arg<U, B>& g) {
   for (std::size_t i = 0; i < g.node_count(); ++i) {
@@ -159,6 +179,11 @@ std::ostream& operator<<(std::ostream& out, const arg<U, B>& g) {
       out << " b=";
       detail::attribute_io<B>::print(out, g.binary[i]);
     }
+    out << '\n';
+  }
+  for (const U& u : g.whole) {
+    out << "whole u=";
+    detail::attribute_io<U>::print(out, u);
     out << '\n';
   }
   return out;

@@ -18,6 +18,11 @@
 //
 //   arges::database<arges::attributes::crsp, arges::whole_object> global;   // no parts
 //
+// A third, a value: the fusion of the part distance with a global one (`global_fusion`,
+// retrieval/fusion.hpp; none by default, 0.2 in the tool's default):
+//
+//   arges::database<arges::attributes::crsp_profile> fused({}, {}, {.weight = 0.2});
+//
 // Building segments each mesh with the database's segmentation and builds its ARG with its
 // attribute policy (graph/build_arg.hpp), in parallel over meshes (oneTBB); the
 // results do not depend on the number of threads or on the order in which they finish. A mesh
@@ -28,7 +33,10 @@
 // Distances: the EMD of eq. 3 with the ground distance of eqs. 4-5 (emd/arg_ground_distance.hpp),
 // its delete-node attributes from the policy, its norm L2 (MPEG-7) or L1 (CRSP, the policy named
 // "crsp"), or the policy's own `norm_type` when it declares one; solved by `assignment`, exact
-// for the paper's uniform weights. A query of a policy with `sketch_blocks()` (CRSP, the default
+// for the paper's uniform weights. A database whose third policy, `global_fusion`
+// (retrieval/fusion.hpp), has a weight fuses that distance with the ground distance of the two
+// objects' whole attributes (`arg::whole`, their core cost): each ARG it builds then holds
+// them, and every object it is given must. A query of a policy with `sketch_blocks()` (CRSP, the default
 // crsp+profile) matches in full only the objects that lower bounds from their sketches cannot
 // rule out (retrieval/sketch_index.hpp), with the answers of matching all. Queries and the
 // distance matrix run in parallel with one EMD workspace per thread; each distance is computed
@@ -44,6 +52,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -65,20 +74,33 @@
 #include "arges/error.hpp"
 #include "arges/graph/build_arg.hpp"
 #include "arges/mesh/topology.hpp"
+#include "arges/retrieval/fusion.hpp"
 #include "arges/retrieval/labels.hpp"
 #include "arges/retrieval/sketch_index.hpp"
 #include "arges/segmentation/segment.hpp"
 #include "arges/segmentation/segmenter.hpp"
+#include "arges/segmentation/whole_object.hpp"
 
 namespace arges {
 
-/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then `build_arg`.
+/// The attributes of the whole mesh unsegmented, one part (`arg::whole`).
+template <attribute_policy P>
+typename P::unary_type whole_attributes(const topology& t, const P& policy) {
+  return build_arg(t, whole_object{}(t).labels, policy).unary[0];
+}
+
+/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then `build_arg`;
+/// with `whole`, also its `whole_attributes`, which a database that fuses needs
+/// (retrieval/fusion.hpp).
 template <segmentation_policy S, attribute_policy P>
 arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
                                                                 const S& segmenter,
-                                                                const P& policy) {
+                                                                const P& policy,
+                                                                bool whole = false) {
   const segmentation s = segmenter(t);
-  return build_arg(t, s.labels, policy);
+  auto g = build_arg(t, s.labels, policy);
+  if (whole) g.whole.push_back(whole_attributes(t, policy));
+  return g;
 }
 
 /// The ARG of a mesh with the default segmentation (segmentation/segment.hpp).
@@ -172,13 +194,84 @@ class database {
     bool operator==(const entry&) const = default;
   };
 
-  explicit database(Policy policy = {}, Segmentation segmentation = {})
+  /// Throws `invalid_argument` for a `fusion` that `global_fusion::checked` refuses.
+  explicit database(Policy policy = {}, Segmentation segmentation = {},
+                    global_fusion fusion = {})
       : policy_(std::move(policy)),
         segmentation_(std::move(segmentation)),
-        sketches_(make_sketches(policy_)) {}
+        fusion_(global_fusion::checked(fusion)),
+        sketches_(make_sketches(policy_)),
+        whole_sketches_(make_sketches(policy_)) {}
 
   const Policy& policy() const { return policy_; }
   const Segmentation& segmentation() const { return segmentation_; }
+  /// How the part distance is fused with the whole objects' (retrieval/fusion.hpp).
+  const global_fusion& fusion() const { return fusion_; }
+  /// Changes the fusion's weight or scales; throws `invalid_argument` for one that
+  /// `global_fusion::checked` refuses, or one that fuses when an object has no whole attributes.
+  void set_fusion(const global_fusion& f) {
+    if (f.fuses())
+      for (const auto& e : entries_) check_whole(e.name, e.graph);
+    fusion_ = global_fusion::checked(f);
+  }
+  /// Sets the fusion's scales to the mean part and whole distances under `d` between
+  /// different objects of the database: all pairs of up to `calibration_objects` objects spread
+  /// evenly over it (by index), so that the cost stays bounded in a large database. Scales of
+  /// 1 when there are fewer than 2 objects or a mean is 0. Deterministic. `add_meshes` and
+  /// `merge` call it when the database fuses; a database filled by `add` needs it called.
+  template <class D>
+    requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
+  void calibrate_fusion(const D& d) {
+    const std::size_t n = entries_.size(), m = std::min(n, calibration_objects);
+    global_fusion f = fusion_;
+    f.part_scale = f.whole_scale = 1;
+    if (m >= 2) {
+      std::vector<std::size_t> pick(m);
+      for (std::size_t i = 0; i < m; ++i) pick[i] = i * n / m;
+      // Each pair's distances in a fixed slot, summed in a fixed order: the same means at any
+      // thread count.
+      std::vector<double> parts(m * m, 0.0), wholes(m * m, 0.0);
+      tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1), [&](const auto& r) {
+        auto& ws = workspaces.local();
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          for (std::size_t j = i + 1; j < m; ++j) {
+            const auto& a = entries_[pick[i]].graph;
+            const auto& b = entries_[pick[j]].graph;
+            parts[i * m + j] = arg_distance(a, b, d, ws).distance;
+            if (!a.whole.empty() && !b.whole.empty())
+              wholes[i * m + j] = d.core_cost(a.whole[0], b.whole[0]);
+          }
+      });
+      const double pairs = static_cast<double>(m * (m - 1) / 2);
+      const double mp = std::accumulate(parts.begin(), parts.end(), 0.0) / pairs;
+      const double mw = std::accumulate(wholes.begin(), wholes.end(), 0.0) / pairs;
+      if (mp > 0 && std::isfinite(mp)) f.part_scale = mp;
+      if (mw > 0 && std::isfinite(mw)) f.whole_scale = mw;
+    }
+    fusion_ = f;
+  }
+  void calibrate_fusion() { calibrate_fusion(policy_ground_distance(policy_)); }
+  /// The objects `calibrate_fusion` measures at most.
+  static constexpr std::size_t calibration_objects = 400;
+
+  /// The ARG of a mesh as the database builds its objects' (`object_arg` with its segmentation
+  /// and attributes, and the whole attributes when it fuses): what `query` takes.
+  arg_type describe(const topology& t) const {
+    return object_arg(t, segmentation_, policy_, fusion_.fuses());
+  }
+
+  /// The distance of the ARGs `g` and `h` under the ground distance `d`: their EMD, fused with
+  /// the ground distance of their whole attributes when the database fuses (then both must
+  /// have them). `ws`, an EMD workspace, is reused from call to call.
+  template <class D>
+    requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
+  double distance(const arg_type& g, const arg_type& h, const D& d,
+                  emd_workspace<assignment>& ws) const {
+    const double parts = arg_distance(g, h, d, ws).distance;
+    if (!fusion_.fuses()) return parts;
+    return fusion_(parts, d.core_cost(g.whole.at(0), h.whole.at(0)));
+  }
   std::size_t size() const { return entries_.size(); }
   std::span<const entry> entries() const { return entries_; }
   const entry& operator[](std::size_t i) const { return entries_[i]; }
@@ -196,12 +289,17 @@ class database {
   /// True when an object or a skipped mesh is called `name`.
   bool contains(const std::string& name) const { return names_.contains(name); }
 
-  /// Adds an indexed object; throws `invalid_argument` when its name is present.
+  /// Adds an indexed object; throws `invalid_argument` when its name is present, or when the
+  /// database fuses and its ARG has no whole attributes (then nothing is added).
   void add(entry e) {
+    if (fusion_.fuses()) check_whole(e.name, e.graph);
     claim(e.name);
     const auto at = std::upper_bound(entries_.begin(), entries_.end(), e, entry_before);
-    if constexpr (prunes)
-      sketches_.insert(static_cast<std::size_t>(at - entries_.begin()), e.graph);
+    if constexpr (prunes) {
+      const auto i = static_cast<std::size_t>(at - entries_.begin());
+      sketches_.insert(i, e.graph);
+      whole_sketches_.insert(i, whole_node(e.graph));
+    }
     entries_.insert(at, std::move(e));
   }
 
@@ -263,7 +361,7 @@ class database {
           }
           o.run = true;
           try {
-            o.graph = object_arg(read(items[todo[k]].path), segmentation_, policy_);
+            o.graph = describe(read(items[todo[k]].path));
             o.ok = true;
           } catch (const std::exception& e) {
             o.error = e.what();
@@ -286,6 +384,8 @@ class database {
           add_skipped(std::move(s));
         }
       }
+      const bool last = stopping || stop == todo.size();
+      if (last && fusion_.fuses() && report.indexed > 0) calibrate_fusion();
       if (options.on_batch) options.on_batch();
       if (stopping) {
         report.stopped = true;
@@ -295,8 +395,10 @@ class database {
     return report;
   }
 
-  /// The `k` objects nearest to `g` (all when k >= size()), best first, ties by index, under the
-  /// ground distance `d` (an `arg_node_distance`; default: `policy_ground_distance(policy())`).
+  /// The `k` objects nearest to `g` (all when k >= size()), best first, ties by index, by
+  /// `distance` under the ground distance `d` (an `arg_node_distance`; default:
+  /// `policy_ground_distance(policy())`). When the database fuses, `g` must have whole
+  /// attributes (`describe` gives them): otherwise `invalid_argument`.
   /// Parallel scan. When the policy gives `sketch_blocks()` (`sketched_policy`: CRSP and the
   /// default crsp+profile) and `d` is the paper's ground distance with the policy's norm, the
   /// scan first bounds every distance from below by the objects' sketches
@@ -307,6 +409,7 @@ class database {
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
   std::vector<match> query(const arg_type& g, std::size_t k, const D& d,
                            query_stats* stats = nullptr) const {
+    if (fusion_.fuses()) check_whole("the query", g);
     k = std::min(k, entries_.size());
     if (stats) *stats = {entries_.size(), k == 0 ? 0 : entries_.size()};
     if (k == 0) return {};
@@ -329,9 +432,9 @@ class database {
     return query(g, k, policy_ground_distance(policy_), stats);
   }
 
-  /// The n x n matrix of EMDs between all objects (n = size()), symmetric with a zero diagonal:
-  /// each pair i < j is solved once, in parallel over rows; under the ground distance `d` (an
-  /// `arg_node_distance`; default: `policy_ground_distance(policy())`).
+  /// The n x n matrix of `distance`s between all objects (n = size()), symmetric with a zero
+  /// diagonal: each pair i < j is solved once, in parallel over rows; under the ground distance
+  /// `d` (an `arg_node_distance`; default: `policy_ground_distance(policy())`).
   template <class D>
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
   Eigen::MatrixXd distance_matrix(const D& d) const {
@@ -342,9 +445,8 @@ class database {
       auto& ws = workspaces.local();
       for (Eigen::Index i = r.begin(); i != r.end(); ++i)
         for (Eigen::Index j = i + 1; j < n; ++j) {
-          const double x = arg_distance(entries_[static_cast<std::size_t>(i)].graph,
-                                        entries_[static_cast<std::size_t>(j)].graph, d, ws)
-                               .distance;
+          const double x = distance(entries_[static_cast<std::size_t>(i)].graph,
+                                    entries_[static_cast<std::size_t>(j)].graph, d, ws);
           m(i, j) = x;
           m(j, i) = x;
         }
@@ -354,6 +456,28 @@ class database {
 
   Eigen::MatrixXd distance_matrix() const {
     return distance_matrix(policy_ground_distance(policy_));
+  }
+
+  /// The n x n matrix of the global distances of `distance`'s fusion: the core costs under `d`
+  /// of the objects' whole attributes, with a zero diagonal. Throws `invalid_argument` when an
+  /// object has none. `fusion()` of `distance_matrix` with the weight 0 and this matrix is
+  /// `distance_matrix`, to the bit: the parts and the global distances of any weight.
+  template <class D>
+    requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
+  Eigen::MatrixXd whole_distance_matrix(const D& d) const {
+    for (const auto& e : entries_) check_whole(e.name, e.graph);
+    const auto n = static_cast<Eigen::Index>(entries_.size());
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1), [&](const auto& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+        for (Eigen::Index j = i + 1; j < n; ++j) {
+          const double x = d.core_cost(entries_[static_cast<std::size_t>(i)].graph.whole[0],
+                                       entries_[static_cast<std::size_t>(j)].graph.whole[0]);
+          m(i, j) = x;
+          m(j, i) = x;
+        }
+    });
+    return m;
   }
 
   /// The class labels of the objects, in index order (for `evaluate_retrieval`).
@@ -395,7 +519,7 @@ class database {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(from, m.size(), 64), [&](const auto& r) {
       auto& ws = workspaces.local();
       for (std::size_t i = r.begin(); i != r.end(); ++i)
-        m[i].distance = arg_distance(g, entries_[m[i].index].graph, d, ws).distance;
+        m[i].distance = distance(g, entries_[m[i].index].graph, d, ws);
     });
   }
 
@@ -427,6 +551,12 @@ class database {
     // small one, where each round's t rules out more of the rest.
     const std::size_t chunk = std::clamp<std::size_t>(n / 256, 16, 128);
     sketches_.bounds(g, d, bound);
+    if (fusion_.fuses()) {
+      // The fusion grows with both distances, so the fusion of their bounds is a bound.
+      std::vector<double> whole(n);
+      whole_sketches_.bounds(whole_node(g), d, whole);
+      for (std::size_t i = 0; i < n; ++i) bound[i] = fusion_(bound[i], whole[i]);
+    }
     // The first objects by bound set t; then the others whose bound is within t, in order of
     // their bounds, a chunk at a time, as t falls.
     std::vector<std::size_t> order(n);
@@ -452,6 +582,18 @@ class database {
   static bool skipped_before(const skipped_mesh& a, const skipped_mesh& b) {
     return a.ordinal < b.ordinal || (a.ordinal == b.ordinal && a.name < b.name);
   }
+  // Throws `invalid_argument` unless `g`, of the object `what`, has its whole attributes.
+  static void check_whole(const std::string& what, const arg_type& g) {
+    if (g.whole.size() != 1)
+      throw invalid_argument("database: " + what +
+                             " has no whole-object attributes (arg::whole), which a database "
+                             "that fuses compares (object_arg with whole, database::describe)");
+  }
+  // The one-node ARG of g's whole attributes (its core: a bound of its core cost), or of its
+  // core when it has none (a placeholder the bounds of a database that does not fuse ignore).
+  static arg_type whole_node(const arg_type& g) {
+    return {{g.whole.empty() ? g.unary.at(0) : g.whole[0]}, {typename Policy::binary_type{}}, {}};
+  }
   void claim(const std::string& name) {
     if (!names_.emplace(name).second)
       throw invalid_argument("database: an object called \"" + name + "\" is already present");
@@ -459,8 +601,10 @@ class database {
 
   Policy policy_;
   Segmentation segmentation_;
+  global_fusion fusion_;
   std::vector<entry> entries_;
   sketch_type sketches_;  // the objects' sketches, in entries_' order (when the policy prunes)
+  sketch_type whole_sketches_;  // those of their whole attributes (whole_node)
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
   std::string repair_parameters_;
@@ -475,7 +619,13 @@ class database {
 template <attribute_policy P, segmentation_policy S = default_segmentation>
 database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts) {
   if (parts.empty()) throw invalid_argument("merge: no database to merge");
-  database<P, S> out(parts.front().policy(), parts.front().segmentation());
+  database<P, S> out(parts.front().policy(), parts.front().segmentation(),
+                     parts.front().fusion());
+  for (const auto& db : parts)
+    if (db.fusion().weight != out.fusion().weight)
+      throw invalid_argument("merge: databases of different fusion weights (" +
+                             shortest_text(out.fusion().weight) + ", " +
+                             shortest_text(db.fusion().weight) + ")");
   out.set_repair_parameters(parts.front().repair_parameters());
   // Shards of one labels file share it; of several, the first one's is kept.
   out.set_labels_file(parts.front().labels_file());
@@ -497,6 +647,7 @@ database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts
   for (const auto& db : parts)
     for (const auto& s : db.skipped())
       if (!out.contains(s.name)) out.add_skipped(s);
+  if (out.fusion().fuses()) out.calibrate_fusion();  // the scales of the joined objects
   return out;
 }
 

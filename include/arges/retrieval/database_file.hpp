@@ -14,8 +14,10 @@
 //                    meshes, cgal/repair.hpp `repair_options::parameters()`, or "strict")
 //   labels file      string (`database::labels_file()`: the file the objects were indexed
 //                    from, where their meshes are found; may be empty)
+//   fusion           string (`database::fusion().parameters()`, retrieval/fusion.hpp: its
+//                    weight and scales)
 //   objects          uint64 n, then per object: name, class (strings), ordinal (uint64),
-//                    its ARG (graph/arg.hpp `write`)
+//                    its ARG (graph/arg.hpp `write`, with its whole attributes)
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
 //   checksum         uint64 FNV-1a of every byte before it
 // A file that is truncated, corrupt (checksum), of another version or byte order, or built with
@@ -49,8 +51,9 @@ namespace arges {
 /// wrote the policies' parameters in forms their `from_parameters` do not all read back (the
 /// paper's band as "band=low,high"; sdf without min_area_fraction when it was 0; crsp's
 /// outer_radius at 6 decimals). Version 3 had no repair parameters. Version 4 had no labels
-/// file; it is still read (the labels file is then unknown).
-inline constexpr std::uint32_t database_file_version = 5;
+/// file; it is still read (the labels file is then unknown). Version 5 had no fusion and no
+/// whole attributes in its ARGs; it is still read (a database that does not fuse).
+inline constexpr std::uint32_t database_file_version = 6;
 inline constexpr std::uint32_t oldest_database_file_version = 4;
 
 /// The policies a database file was built with.
@@ -62,6 +65,7 @@ struct database_header {
   std::string segmentation_parameters;
   std::string repair_parameters;
   std::string labels_file;
+  std::string fusion_parameters;  // `global_fusion::parameters()`; empty before version 6
 };
 
 namespace detail {
@@ -166,6 +170,7 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   h.segmentation_parameters = r.get_string("the segmentation parameters");
   h.repair_parameters = r.get_string("the repair parameters");
   if (h.version >= 5) h.labels_file = r.get_string("the labels file");
+  if (h.version >= 6) h.fusion_parameters = r.get_string("the fusion");
   return h;
 }
 
@@ -193,6 +198,7 @@ void save_database(const database<P, S>& db, const std::filesystem::path& file) 
   detail::put_string(out, db.segmentation().parameters());
   detail::put_string(out, db.repair_parameters());
   detail::put_string(out, db.labels_file().string());
+  detail::put_string(out, db.fusion().parameters());
   detail::put(out, static_cast<std::uint64_t>(db.size()));
   for (const auto& e : db.entries()) {
     detail::put_string(out, e.name);
@@ -270,7 +276,13 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
     r.fail("built with the segmentation " + h.segmentation_name + " (" +
            h.segmentation_parameters + "), not " + std::string(S::name) + " (" +
            segmentation.parameters() + ")");
-  database<P, S> db(std::move(policy), std::move(segmentation));
+  global_fusion fusion;
+  try {
+    fusion = global_fusion::from_parameters(h.fusion_parameters);
+  } catch (const invalid_argument& x) {
+    r.fail(std::string("the fusion: ") + x.what());
+  }
+  database<P, S> db(std::move(policy), std::move(segmentation), fusion);
   db.set_repair_parameters(h.repair_parameters);
   db.set_labels_file(h.labels_file);
   // The checksum matched, so what follows is what save_database wrote, unless a writer of
@@ -285,7 +297,7 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
     detail::memory_buffer buffer(rest.substr(0, rest.size() - sizeof(std::uint64_t)));
     std::istream in(&buffer);
     try {
-      read(in, e.graph);
+      read(in, e.graph, h.version >= 6);
     } catch (const format_error& x) {
       r.fail("object " + std::to_string(i) + " (\"" + e.name + "\"): " + x.what());
     }
