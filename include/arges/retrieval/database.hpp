@@ -518,9 +518,24 @@ class database {
     tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(from, m.size(), 64), [&](const auto& r) {
       auto& ws = workspaces.local();
-      for (std::size_t i = r.begin(); i != r.end(); ++i)
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        // The nodes of each object are an allocation of their own: those of the objects
+        // ahead are fetched into the cache while one is matched.
+        if (i + prefetch_ahead < r.end()) prefetch(entries_[m[i + prefetch_ahead].index].graph);
         m[i].distance = distance(g, entries_[m[i].index].graph, d, ws);
+      }
     });
+  }
+
+  static constexpr std::size_t prefetch_ahead = 4;
+  static void prefetch(const arg_type& g) {
+    const auto lines = [](const auto& v) {
+      const char* at = reinterpret_cast<const char*>(v.data());
+      const char* end = at + v.size() * sizeof(v[0]);
+      for (; at < end; at += 64) __builtin_prefetch(at);
+    };
+    lines(g.unary);
+    lines(g.binary);
   }
 
   // query() with the sketches' lower bounds (see there); 0 < k < size().
