@@ -19,25 +19,34 @@ def ctrl_c_after(seconds):
 
 
 def test_ctrl_c_stops_index_between_meshes(creatures, tmp_path):
-    labels = creatures / "labels.tsv"
+    rows = [line.split("\t") for line in (creatures / "labels.tsv").read_text().split("\n")[1:]
+            if line]
     full = arges.Database()
-    full.index(labels, threads=1)
+    full.index([str(creatures / p) for p, _ in rows], [c for _, c in rows], threads=1)
+    # Eight copies of the 9 meshes under other names: the index takes seconds, far longer than
+    # the 0.3 s before the signal, on any machine (the 9 alone could all finish first).
+    copies = 8
+    paths = [str(creatures / p) for _ in range(copies) for p, _ in rows]
+    classes = [c for _ in range(copies) for _, c in rows]
+    names = [f"{k}/{p}" for k in range(copies) for p, _ in rows]
     db = arges.Database()
     timer = ctrl_c_after(0.3)
     start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
         # One batch of all the meshes: those finished before the stop are kept all the same.
-        db.index(labels, threads=1, save_every=100, save_to=tmp_path / "stopped.arges")
+        db.index(paths, classes, names=names, threads=1, save_every=1000,
+                 save_to=tmp_path / "stopped.arges")
         time.sleep(5)  # not reached when index is stopped: the signal would land here
     timer.join()
     assert time.monotonic() - start < 2
     kept = len(db)
-    assert 0 < kept < 9
-    assert all(db.graph(i) == full.graph(i) for i in range(kept))
+    assert 0 < kept < len(paths)
+    # The meshes finished, one thread in order, are the first ones, each as a whole run has it.
+    assert db.names == names[:kept]
+    assert all(db.graph(i) == full.graph(i % len(rows)) for i in range(kept))
     assert len(arges.Database.open(tmp_path / "stopped.arges")) == kept  # saved as it stopped
-    assert db.index(labels)["indexed"] == 9 - kept
-    assert db.names == full.names
-
+    assert db.index(paths, classes, names=names)["indexed"] == len(paths) - kept
+    assert sorted(db.names) == sorted(names)
 
 
 def fnv1a(data):
