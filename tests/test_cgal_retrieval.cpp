@@ -844,9 +844,13 @@ void check_pruned_queries(double weight) {
     for (double& x : out.whole[0]) x *= whole_noise(whole_rng);
     return out;
   };
-  db_type db({}, {}, {.weight = weight});
-  for (std::size_t j = 0; j < 2000; ++j)
+  // The fusion set halfway: the first objects' whole sketches are made then, the others' as
+  // they are added.
+  db_type db;
+  for (std::size_t j = 0; j < 2000; ++j) {
+    if (j == 1000) db.set_fusion({.weight = weight});
     db.add({std::to_string(j), std::to_string(j % 40), j, copy(prototypes[j % 40])});
+  }
   db.calibrate_fusion();
   CHECK(db.fusion().fuses() == (weight > 0));
   const auto d = policy_ground_distance(db.policy());

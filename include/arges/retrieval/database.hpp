@@ -76,6 +76,7 @@
 #include "arges/mesh/topology.hpp"
 #include "arges/retrieval/fusion.hpp"
 #include "arges/retrieval/labels.hpp"
+#include "arges/retrieval/prefetch.hpp"
 #include "arges/retrieval/sketch_index.hpp"
 #include "arges/segmentation/segment.hpp"
 #include "arges/segmentation/segmenter.hpp"
@@ -212,7 +213,15 @@ class database {
   void set_fusion(const global_fusion& f) {
     if (f.fuses())
       for (const auto& e : entries_) check_whole(e.name, e.graph);
+    const bool was = fusion_.fuses();
     fusion_ = global_fusion::checked(f);
+    if constexpr (prunes)
+      if (was != fusion_.fuses()) {
+        whole_sketches_ = make_sketches(policy_);
+        if (fusion_.fuses())
+          for (std::size_t i = 0; i < entries_.size(); ++i)
+            whole_sketches_.insert(i, whole_node(entries_[i].graph));
+      }
   }
   /// Sets the fusion's scales to the mean part and whole distances under `d` between
   /// different objects of the database: all pairs of up to `calibration_objects` objects spread
@@ -298,7 +307,7 @@ class database {
     if constexpr (prunes) {
       const auto i = static_cast<std::size_t>(at - entries_.begin());
       sketches_.insert(i, e.graph);
-      whole_sketches_.insert(i, whole_node(e.graph));
+      if (fusion_.fuses()) whole_sketches_.insert(i, whole_node(e.graph));
     }
     entries_.insert(at, std::move(e));
   }
@@ -519,23 +528,15 @@ class database {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(from, m.size(), 64), [&](const auto& r) {
       auto& ws = workspaces.local();
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        // The nodes of each object are an allocation of their own: those of the objects
-        // ahead are fetched into the cache while one is matched.
-        if (i + prefetch_ahead < r.end()) prefetch(entries_[m[i + prefetch_ahead].index].graph);
+        // The nodes of each object are an allocation of their own (prefetch.hpp).
+        if (i + detail::prefetch_ahead < r.end()) {
+          const arg_type& next = entries_[m[i + detail::prefetch_ahead].index].graph;
+          detail::prefetch(std::span(next.unary));
+          detail::prefetch(std::span(next.binary));
+        }
         m[i].distance = distance(g, entries_[m[i].index].graph, d, ws);
       }
     });
-  }
-
-  static constexpr std::size_t prefetch_ahead = 4;
-  static void prefetch(const arg_type& g) {
-    const auto lines = [](const auto& v) {
-      const char* at = reinterpret_cast<const char*>(v.data());
-      const char* end = at + v.size() * sizeof(v[0]);
-      for (; at < end; at += 64) __builtin_prefetch(at);
-    };
-    lines(g.unary);
-    lines(g.binary);
   }
 
   // query() with the sketches' lower bounds (see there); 0 < k < size().
@@ -604,10 +605,9 @@ class database {
                              " has no whole-object attributes (arg::whole), which a database "
                              "that fuses compares (object_arg with whole, database::describe)");
   }
-  // The one-node ARG of g's whole attributes (its core: a bound of its core cost), or of its
-  // core when it has none (a placeholder the bounds of a database that does not fuse ignore).
+  // The one-node ARG of g's whole attributes, its core: its bound bounds their core cost.
   static arg_type whole_node(const arg_type& g) {
-    return {{g.whole.empty() ? g.unary.at(0) : g.whole[0]}, {typename Policy::binary_type{}}, {}};
+    return {{g.whole.at(0)}, {typename Policy::binary_type{}}, {}};
   }
   void claim(const std::string& name) {
     if (!names_.emplace(name).second)
@@ -619,7 +619,7 @@ class database {
   global_fusion fusion_;
   std::vector<entry> entries_;
   sketch_type sketches_;  // the objects' sketches, in entries_' order (when the policy prunes)
-  sketch_type whole_sketches_;  // those of their whole attributes (whole_node)
+  sketch_type whole_sketches_;  // those of their whole attributes (whole_node), when it fuses
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
   std::string repair_parameters_;

@@ -36,6 +36,7 @@
 #include "arges/emd/block_sketch.hpp"
 #include "arges/emd/ground_distance.hpp"
 #include "arges/graph/arg.hpp"
+#include "arges/retrieval/prefetch.hpp"
 
 namespace arges {
 
@@ -80,9 +81,10 @@ class sketch_index {
                       [&](const auto& r) {
                         auto& costs = scratches.local();
                         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          // Each object's floats are an allocation of their own: fetched
-                          // ahead, the bounds wait on no memory (44% of their time did).
-                          if (i + prefetch_ahead < r.end()) prefetch(objects_[i + prefetch_ahead]);
+                          // Each object's floats are an allocation of their own (prefetch.hpp).
+                          if (i + detail::prefetch_ahead < r.end())
+                            detail::prefetch(std::span<const float>(
+                                objects_[i + detail::prefetch_ahead].values));
                           lb[i] = bound(q, objects_[i], d, costs);
                         }
                       });
@@ -95,14 +97,6 @@ class sketch_index {
   };
 
   std::size_t stride() const { return width_ + binary_ + 2; }
-
-  // The objects ahead of the one bounded whose floats are fetched into the cache, every line.
-  static constexpr std::size_t prefetch_ahead = 4;
-  static void prefetch(const packed& p) {
-    const char* at = reinterpret_cast<const char*>(p.values.data());
-    const char* end = at + p.values.size() * sizeof(float);
-    for (; at < end; at += 64) __builtin_prefetch(at);
-  }
 
   template <class U, class B>
   packed pack(const arg<U, B>& g) const {
