@@ -636,7 +636,8 @@ repairs files), ValueError on a bad array or option.)");
         R"(arg(V, F, labels, *, attributes="crsp+profile", **attribute_options) -> ARG
 
 The ARG of the segmentation `labels` (one int per face, 0 the core) of the mesh V, F.
-attributes: "crsp+profile" (default, as the tool), "crsp", "mpeg7" or "profile";
+attributes: "crsp+profile" (default, as the tool), "crsp", "mpeg7", "profile" or
+"crsp+profile+edges";
 attribute_options: the policy's parameters as `arges index --attribute-options` takes them
 (spheres=16, bandwidth=8 for crsp; profile_weight=0.5 for crsp+profile, ...), set on the
 defaults. The GIL is released.)");

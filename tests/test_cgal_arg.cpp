@@ -6,11 +6,13 @@
 
 #include <arges/cgal/creature.hpp>
 #include <arges/emd/correspondence.hpp>
+#include <arges/emd/block_sketch.hpp>
 #include <arges/emd/emd.hpp>
 #include <arges/emd/policy_ground_distance.hpp>
 #include <arges/graph/build_arg.hpp>
 #include <arges/graph/crsp.hpp>
 #include <arges/graph/crsp_profile.hpp>
+#include <arges/graph/crsp_profile_edges.hpp>
 #include <arges/graph/geodesic_profile.hpp>
 #include <arges/graph/mpeg7.hpp>
 #include <arges/mesh/topology.hpp>
@@ -679,6 +681,54 @@ TEST_CASE("crsp+profile: CRSP's values, then the profile's times profile_weight"
   CHECK_THROWS_AS(crsp_profile::from_parameters("clusters=3"), arges::invalid_argument);
   both.opt.profile_weight = -1;
   CHECK_THROWS_AS(arges::build_arg(t, c.labels, both), arges::invalid_argument);
+}
+
+TEST_CASE("crsp+profile+edges: crsp+profile's nodes, MPEG-7's edges times edge_weight") {
+  using arges::attributes::crsp_profile_edges;
+  static_assert(arges::attribute_policy<crsp_profile_edges>);
+  static_assert(arges::sketched_policy<crsp_profile_edges>);  // its edges bound too
+  const auto c = arges::make_creature({.limbs = 3, .vertices = 2000});
+  const auto t = arges::make_topology(c.mesh);
+  crsp_profile_edges edges;
+  edges.opt.edge_weight = 40;
+  edges.parts.shape.opt.spheres = 8;
+  const auto g = arges::build_arg(t, c.labels, edges);
+  const auto u = arges::build_arg(t, c.labels, edges.parts);
+  const auto m = arges::build_arg(t, c.labels, arges::attributes::mpeg7{});
+  REQUIRE(g.node_count() == 4);
+  CHECK(g.unary == u.unary);
+  for (std::size_t i = 1; i < g.node_count(); ++i) {
+    CHECK(m.binary[i][0] > 0);  // the limbs' centroids are off the core's
+    for (std::size_t k = 0; k < 3; ++k) CHECK(g.binary[i][k] == 40 * m.binary[i][k]);
+  }
+  // The edges add to the protrusions' cost: the distance to another pose grows with the weight
+  // and, at weight 0, is crsp+profile's.
+  const auto c2 = arges::make_creature({.limbs = 3, .bend = 0.5, .vertices = 2000, .seed = 9});
+  const auto t2 = arges::make_topology(c2.mesh);
+  const auto distance = [&](const crsp_profile_edges& p) {
+    return arges::arg_distance(arges::build_arg(t, c.labels, p), arges::build_arg(t2, c2.labels, p),
+                               arges::policy_ground_distance(p))
+        .distance;
+  };
+  crsp_profile_edges none = edges;
+  none.opt.edge_weight = 0;
+  const double parts_only =
+      arges::arg_distance(u, arges::build_arg(t2, c2.labels, edges.parts),
+                          arges::policy_ground_distance(edges.parts))
+          .distance;
+  CHECK(distance(none) == doctest::Approx(parts_only).epsilon(1e-12));
+  crsp_profile_edges heavy = edges;
+  heavy.opt.edge_weight = 400;
+  CHECK(distance(none) <= distance(edges));
+  CHECK(distance(edges) <= distance(heavy));
+  CHECK(distance(none) < distance(heavy));
+  const crsp_profile_edges back = crsp_profile_edges::from_parameters(edges.parameters());
+  CHECK(back.parameters() == edges.parameters());
+  CHECK(back.opt.edge_weight == 40);
+  CHECK(back.parts.shape.opt.spheres == 8);
+  CHECK_THROWS_AS(crsp_profile_edges::from_parameters("edge_weight=x"), arges::invalid_argument);
+  edges.opt.edge_weight = -1;
+  CHECK_THROWS_AS(arges::build_arg(t, c.labels, edges), arges::invalid_argument);
 }
 
 TEST_CASE(

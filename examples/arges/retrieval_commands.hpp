@@ -48,6 +48,7 @@
 #include "arges/retrieval/measures.hpp"
 #include "arges/graph/crsp.hpp"
 #include "arges/graph/crsp_profile.hpp"
+#include "arges/graph/crsp_profile_edges.hpp"
 #include "arges/graph/geodesic_profile.hpp"
 #include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
@@ -105,8 +106,10 @@ decltype(auto) with_policy_type(std::string_view name, F&& f) {
     return f(std::type_identity<attributes::geodesic_profile>{});
   if (name == attributes::crsp_profile::name)
     return f(std::type_identity<attributes::crsp_profile>{});
+  if (name == attributes::crsp_profile_edges::name)
+    return f(std::type_identity<attributes::crsp_profile_edges>{});
   throw usage_error("unknown attribute set \"" + std::string(name) +
-                    "\" (mpeg7, crsp, profile or crsp+profile)");
+                    "\" (mpeg7, crsp, profile, crsp+profile or crsp+profile+edges)");
 }
 
 // The `parameters()` of the attribute policy P whose parameters are `base` with the options
@@ -337,7 +340,7 @@ inline topology read_input(const std::filesystem::path& path, bool strict,
 }  // namespace detail
 
 inline constexpr const char* index_usage =
-    "arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile] "
+    "arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile|crsp+profile+edges] "
     "[--attribute-options TEXT] [--method paper|merge_tree|sdf|whole] [--global-weight W] "
     "[segmentation options] [repair options] [--threads N] [--shard I/N] [--save-every N] "
     "[--strict]";
@@ -345,7 +348,7 @@ inline constexpr const char* index_usage =
 /// `arges index`: builds or extends a database file from the meshes of a labels file.
 inline int run_index(int argc, char** argv) {
   static constexpr const char* help =
-      "usage: arges index LABELS -o DB [--attributes mpeg7|crsp|profile|crsp+profile]\n"
+      "usage: arges index LABELS -o DB [--attributes A]\n"
       "                   [--attribute-options TEXT] [--method paper|merge_tree|sdf|whole]\n"
       "                   [--global-weight W] [segmentation options] [--threads N] [--shard I/N]\n"
       "                   [--save-every N] [--strict]\n"
@@ -359,8 +362,10 @@ inline int run_index(int argc, char** argv) {
       "  --attributes A    crsp+profile (default: CRSP and the profile, graph/crsp_profile.hpp),\n"
       "                    mpeg7 or crsp (the paper's two), or profile (intrinsic: a part's\n"
       "                    area, length and area profile along the geodesic distance from its\n"
-      "                    base, which do not change with pose; graph/geodesic_profile.hpp);\n"
-      "                    an existing DB keeps its own\n"
+      "                    base, which do not change with pose; graph/geodesic_profile.hpp),\n"
+      "                    or crsp+profile+edges (crsp+profile with MPEG-7's binary attributes\n"
+      "                    of each core-part edge, graph/crsp_profile_edges.hpp); an existing\n"
+      "                    DB keeps its own\n"
       "  --attribute-options TEXT  the attribute policy's options as its parameters() write\n"
       "                    them, e.g. \"spheres=16 bandwidth=8\" (crsp) or \"profile_weight=0.5\"\n"
       "                    (crsp+profile); recorded in DB, absent keys keep their defaults\n"
