@@ -918,7 +918,7 @@ TEST_CASE("fuse_distances: each distance in units of its mean, the weight the gl
   CHECK_THROWS_AS(fuse_distances(p, Eigen::MatrixXd::Zero(2, 2), 1), invalid_argument);
 }
 
-TEST_CASE("a database that fuses: each object's whole attributes, its own scales, the fused ranking") {
+TEST_CASE("a database that fuses: whole attributes, its own scales, the fused ranking") {
   const auto& c = shared_collection();
   mpeg7_db fused({}, {}, {.weight = 0.5});
   fused.add_meshes(c.items, read_topology);

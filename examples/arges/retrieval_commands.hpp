@@ -872,7 +872,8 @@ inline int run_eval(int argc, char** argv) {
             r.method = detail::method_name(h, w);
             r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
                            " parts, " + amplifier + " amplifier";
-            if (w > 0) r.indexed_as += ", fused with the global distance at weight " + shortest_text(w);
+            if (w > 0)
+              r.indexed_as += ", fused with the global distance at weight " + shortest_text(w);
             r.matrix_seconds = matrix_seconds;
             r.skipped = loaded.skipped().size();
             r.ev = evaluate_retrieval(d, db.labels());

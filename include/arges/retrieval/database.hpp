@@ -36,9 +36,9 @@
 // for the paper's uniform weights. A database whose third policy, `global_fusion`
 // (retrieval/fusion.hpp), has a weight fuses that distance with the ground distance of the two
 // objects' whole attributes (`arg::whole`, their core cost): each ARG it builds then holds
-// them, and every object it is given must. A query of a policy with `sketch_blocks()` (CRSP, the default
-// crsp+profile) matches in full only the objects that lower bounds from their sketches cannot
-// rule out (retrieval/sketch_index.hpp), with the answers of matching all. Queries and the
+// them, and every object it is given must. A query of a policy with `sketch_blocks()` (CRSP,
+// the default crsp+profile) matches in full only the objects that lower bounds from their
+// sketches cannot rule out (retrieval/sketch_index.hpp), with the answers of matching all. Queries and the
 // distance matrix run in parallel with one EMD workspace per thread; each distance is computed
 // by the same code whatever the thread, so the results are deterministic, and ties rank by
 // object index.
