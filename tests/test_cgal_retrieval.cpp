@@ -148,6 +148,18 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
   write_bytes(file, bytes);
 }
 
+// `db` saved to `file` as the older `version` wrote it (rewrite_as_version), loaded back:
+// the file says its version, and every object is db's.
+mpeg7_db loaded_as_version(const mpeg7_db& db, const fs::path& file, std::uint32_t version) {
+  save_database(db, file);
+  rewrite_as_version(file, db, version);
+  CHECK(read_database_header(file).version == version);
+  mpeg7_db old = load_database<attributes::mpeg7>(file);
+  REQUIRE(old.size() == db.size());
+  for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
+  return old;
+}
+
 // MPEG-7 attributes recorded with other parameters, and a policy of another name.
 struct mpeg7_other_parameters : attributes::mpeg7 {
   std::string parameters() const { return "other"; }
@@ -452,12 +464,7 @@ TEST_CASE("a database file records its labels file, and a version-4 file without
   CHECK(merge<attributes::mpeg7>(std::vector{db, shared_database()}).labels_file() == labels);
 
   // The same database as version 4 wrote it: no labels file after the repair parameters.
-  rewrite_as_version(file, db, 4);
-  CHECK(read_database_header(file).version == 4);
-  const mpeg7_db old = load_database<attributes::mpeg7>(file);
-  CHECK(old.labels_file().empty());
-  REQUIRE(old.size() == db.size());
-  for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
+  CHECK(loaded_as_version(db, file, 4).labels_file().empty());
 }
 
 TEST_CASE("a build stopped by build_options::stop keeps the meshes finished, and resumes") {
@@ -982,14 +989,6 @@ TEST_CASE("a database that fuses: whole attributes, its own scales, the fused ra
 }
 
 TEST_CASE("a version-5 file, before fusion, loads as a database that does not fuse") {
-  const auto& c = shared_collection();
-  const mpeg7_db& db = shared_database();
-  const fs::path file = c.folder / "v5.arges";
-  save_database(db, file);
-  rewrite_as_version(file, db, 5);
-  CHECK(read_database_header(file).version == 5);
-  const mpeg7_db old = load_database<attributes::mpeg7>(file);
-  CHECK_FALSE(old.fusion().fuses());
-  REQUIRE(old.size() == db.size());
-  for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
+  const fs::path file = shared_collection().folder / "v5.arges";
+  CHECK_FALSE(loaded_as_version(shared_database(), file, 5).fusion().fuses());
 }

@@ -237,26 +237,9 @@ class database {
     if (m >= 2) {
       std::vector<std::size_t> pick(m);
       for (std::size_t i = 0; i < m; ++i) pick[i] = i * n / m;
-      // Each pair's distances in a fixed slot, summed in a fixed order: the same means at any
-      // thread count.
-      std::vector<double> parts(m * m, 0.0), wholes(m * m, 0.0);
-      tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1), [&](const auto& r) {
-        auto& ws = workspaces.local();
-        for (std::size_t i = r.begin(); i != r.end(); ++i)
-          for (std::size_t j = i + 1; j < m; ++j) {
-            const auto& a = entries_[pick[i]].graph;
-            const auto& b = entries_[pick[j]].graph;
-            parts[i * m + j] = arg_distance(a, b, d, ws).distance;
-            if (!a.whole.empty() && !b.whole.empty())
-              wholes[i * m + j] = d.core_cost(a.whole[0], b.whole[0]);
-          }
-      });
-      const double pairs = static_cast<double>(m * (m - 1) / 2);
-      const double mp = std::accumulate(parts.begin(), parts.end(), 0.0) / pairs;
-      const double mw = std::accumulate(wholes.begin(), wholes.end(), 0.0) / pairs;
-      if (mp > 0 && std::isfinite(mp)) f.part_scale = mp;
-      if (mw > 0 && std::isfinite(mw)) f.whole_scale = mw;
+      const auto scale = [](double mean) { return mean > 0 && std::isfinite(mean) ? mean : 1.0; };
+      f.part_scale = scale(detail::off_diagonal_mean(pair_matrix(pick, parts_cost(d))));
+      f.whole_scale = scale(detail::off_diagonal_mean(pair_matrix(pick, whole_cost(d))));
     }
     fusion_ = f;
   }
@@ -447,20 +430,9 @@ class database {
   template <class D>
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
   Eigen::MatrixXd distance_matrix(const D& d) const {
-    const auto n = static_cast<Eigen::Index>(entries_.size());
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
-    tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1), [&](const auto& r) {
-      auto& ws = workspaces.local();
-      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
-        for (Eigen::Index j = i + 1; j < n; ++j) {
-          const double x = distance(entries_[static_cast<std::size_t>(i)].graph,
-                                    entries_[static_cast<std::size_t>(j)].graph, d, ws);
-          m(i, j) = x;
-          m(j, i) = x;
-        }
+    return pair_matrix(all_objects(), [&](const arg_type& g, const arg_type& h, auto& ws) {
+      return distance(g, h, d, ws);
     });
-    return m;
   }
 
   Eigen::MatrixXd distance_matrix() const {
@@ -475,18 +447,7 @@ class database {
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
   Eigen::MatrixXd whole_distance_matrix(const D& d) const {
     for (const auto& e : entries_) check_whole(e.name, e.graph);
-    const auto n = static_cast<Eigen::Index>(entries_.size());
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1), [&](const auto& r) {
-      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
-        for (Eigen::Index j = i + 1; j < n; ++j) {
-          const double x = d.core_cost(entries_[static_cast<std::size_t>(i)].graph.whole[0],
-                                       entries_[static_cast<std::size_t>(j)].graph.whole[0]);
-          m(i, j) = x;
-          m(j, i) = x;
-        }
-    });
-    return m;
+    return pair_matrix(all_objects(), whole_cost(d));
   }
 
   /// The class labels of the objects, in index order (for `evaluate_retrieval`).
@@ -537,6 +498,46 @@ class database {
         m[i].distance = distance(g, entries_[m[i].index].graph, d, ws);
       }
     });
+  }
+
+  // The symmetric matrix, zero diagonal, of cost(g, h, ws) over the pairs of `objects` (indices
+  // into entries_), each pair i < j once, in parallel over rows; every entry in its own slot,
+  // so the same at any thread count.
+  template <class Cost>
+  Eigen::MatrixXd pair_matrix(std::span<const std::size_t> objects, const Cost& cost) const {
+    const auto n = static_cast<Eigen::Index>(objects.size());
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+    tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1), [&](const auto& r) {
+      auto& ws = workspaces.local();
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+        for (Eigen::Index j = i + 1; j < n; ++j) {
+          const double x = cost(entries_[objects[static_cast<std::size_t>(i)]].graph,
+                                entries_[objects[static_cast<std::size_t>(j)]].graph, ws);
+          m(i, j) = x;
+          m(j, i) = x;
+        }
+    });
+    return m;
+  }
+  std::vector<std::size_t> all_objects() const {
+    std::vector<std::size_t> out(entries_.size());
+    std::iota(out.begin(), out.end(), std::size_t{0});
+    return out;
+  }
+  // The two terms of `distance`: the parts' EMD, and the core cost of the whole attributes
+  // (0 when either has none, as `calibrate_fusion` may meet before the database fuses).
+  template <class D>
+  static auto parts_cost(const D& d) {
+    return [&d](const arg_type& g, const arg_type& h, emd_workspace<assignment>& ws) {
+      return arg_distance(g, h, d, ws).distance;
+    };
+  }
+  template <class D>
+  static auto whole_cost(const D& d) {
+    return [&d](const arg_type& g, const arg_type& h, emd_workspace<assignment>&) {
+      return g.whole.empty() || h.whole.empty() ? 0.0 : d.core_cost(g.whole[0], h.whole[0]);
+    };
   }
 
   // query() with the sketches' lower bounds (see there); 0 < k < size().
