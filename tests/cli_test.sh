@@ -194,7 +194,7 @@ grep -q "$built, not 0.5 (the command line: --group-factor 0.5)" g5.txt ||
 grep -q "0 indexed" g4same.txt || fail "resume recomputed: $(cat g4same.txt)"
 "$arges" index labels.tsv -o g4.arges --group-factor 0.400 >g4same.txt 2>&1 ||
   fail "index refused the database's own option as 0.400: $(cat g4same.txt)"
-"$arges" index labels.tsv -o db.arges --persistence 0.25 --cut jump >dbsame.txt 2>&1 ||
+"$arges" index labels.tsv -o db.arges --persistence 0.15 --min-height 0.18 --cut jump >dbsame.txt 2>&1 ||
   fail "index refused the default options on a default database: $(cat dbsame.txt)"
 
 # An option of another method than the database's would be ignored: refused, naming the

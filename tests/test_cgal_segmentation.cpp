@@ -364,6 +364,28 @@ TEST_CASE("merge tree: a quadruped's legs, head and tail, each one part cut at t
   }
 }
 
+// A bird: two long wings, a short head and a short tail. Against the range of pf, which the
+// wings make large, the head and the tail are short (the old rule, persistence 0.25 of the
+// range, found the wings only); against the body's own size they are limbs.
+TEST_CASE("merge tree: a short head and tail beside long wings are limbs") {
+  for (unsigned seed : {1u, 2u}) {
+    creature_options o;
+    o.body_axes = {1.3, 0.7, 0.7};
+    o.vertices = 5000;
+    o.jitter = 0.05;
+    o.seed = seed;
+    for (double y : {1.0, -1.0})
+      o.placed.push_back({.direction = {0.0, y, 0.1}, .length = 5.0, .radius = 0.18});  // wings
+    o.placed.push_back({.direction = {1.0, 0.0, 0.2}, .length = 0.4, .radius = 0.3});   // head
+    o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.4, .radius = 0.2});  // tail
+    const creature c = make_creature(o);
+    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
+    CAPTURE(seed);
+    CHECK(s.protrusion_count() == 4);
+    CHECK(agreement(s.labels, c.labels) >= 0.9);
+  }
+}
+
 TEST_CASE("merge tree: short thick limbs are found") {
   for (int limbs : {4, 5, 6}) {
     creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));

@@ -83,7 +83,9 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          diameter function segmentation (sdf_values,
                          segmentation_from_sdf_values), or one part, the whole object; seg-eval
                          takes a list (--method paper,sdf) and scores each in the same run
-  --persistence X        merge_tree: a limb's least persistence, share of pf's range (0.25)
+  --min-height X         merge_tree: a limb's least persistence, share of the least pf (the
+                         body's size; default 0.18)
+  --persistence X        merge_tree: and share of pf's range (0.15)
   --absorb X             merge_tree: a limb lower than X times its elder's height above its
                          next meeting is part of the elder (an ear of a head; default 0: none)
   --nested               merge_tree: an absorbed limb stays a part too, inside its elder's
@@ -144,6 +146,7 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   method = merge_tree_segmenter::name;
   auto& mt = std::get<merge_tree_segmenter>(base);
   set("--persistence", mt.opt.persistence);
+  set("--min-height", mt.opt.min_height);
   set("--absorb", mt.opt.absorb);
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))

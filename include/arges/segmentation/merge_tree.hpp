@@ -8,11 +8,15 @@
 // level c down from max pf: the superlevel set {pf > c} is born at the tips, one component
 // per maximum, and its components grow down the limbs until two of them meet at a saddle on
 // the body. By the elder rule the component of the lower maximum dies there; its persistence
-// is pf(maximum) - pf(saddle), the length of its limb in pf. A maximum whose persistence is at
-// least `persistence` (0.25) times the range of pf is a limb: heads, tails, legs and short thick
-// limbs have much persistence, bumps of the body, fingers of a human hand and a mesh's noise
-// little, and a knee or an ankle, where pf has no maximum, never splits a limb. (On a sphere the
-// range is the noise itself: a limb's persistence must also be `min_height` of the least pf.)
+// is pf(maximum) - pf(saddle), the length of its limb in pf. A maximum is a limb when its
+// persistence is at least `min_height` (0.18) times the least pf, the body's own size (its
+// area times the mean geodesic distance from its centre), and at least `persistence` (0.15)
+// times the range of pf: heads, tails, legs and short thick limbs have much persistence, bumps
+// of the body, fingers of a human hand and a mesh's noise little, and a knee or an ankle, where
+// pf has no maximum, never splits a limb. The body's size is the main scale because the range
+// is that of the longest limb: beside a gull's long wings its head and tail are short against
+// the range (the rule of persistence 0.25 of the range alone missed them) but not against its
+// body; on a sphere the range is the mesh's noise, and the body's size rejects it.
 //
 // A limb's part ends at its first meeting with another limb (its death, or the first death of
 // a limb into it), so the regions of different limbs are disjoint; with `absorb` > 0 a limb
@@ -134,8 +138,8 @@ inline bool from_string(std::string_view text, limb_cut& c) {
 struct merge_tree_segmenter {
   struct options {
     int base_vertices = 64;     // pf samples (protrusion::sampled)
-    double persistence = 0.25;  // a limb's persistence, as a fraction of the range of pf
-    double min_height = 0.05;   // and at least this share of the least pf (see operator())
+    double persistence = 0.15;  // a limb's persistence, as a fraction of the range of pf
+    double min_height = 0.18;   // and at least this share of the least pf (see operator())
     double absorb = 0;          // a limb shorter than this share of its elder's part joins it
     bool nested = false;        // an absorbed limb is still a part (inside its elder's)
     limb_cut cut = limb_cut::jump;
@@ -186,8 +190,7 @@ struct merge_tree_segmenter {
     const auto branches = superlevel_branches(t, pf, &rank);
     const double range = branches.empty() ? 0 : branches[0].persistence;
     std::vector<int> limbs;  // persistent branches, by decreasing pf of their maximum
-    // The range is the scale of the shape; on a sphere, whose pf is constant up to the
-    // mesh's noise, it is that noise: a limb's height must also be `min_height` of the least pf.
+    // Two scales (see the header comment): the body's, the least pf, and the range.
     const double floor_pf = range > 0 ? pf[branches[0].maximum] - range : 0;
     for (std::size_t i = 0; i < branches.size(); ++i)
       if (range > 0 && branches[i].persistence >= opt.persistence * range &&
