@@ -386,6 +386,48 @@ TEST_CASE("merge tree: a short head and tail beside long wings are limbs") {
   }
 }
 
+// A limb forked at its end (two limbs that share their thigh and part at the knee, as a
+// fluke's lobes part above a tail's stalk), beside three plain limbs. Prongs shorter than the
+// stem below them are digits of one limb (`stem`): one part holding both tips. Prongs longer
+// than their stem are limbs of their own, as two legs that meet at a crotch.
+TEST_CASE("merge tree: a limb forked at its end is one part, long prongs are two") {
+  const auto fork = [](double length) {
+    creature_options o;
+    o.vertices = 6000;
+    for (double bend : {0.6, -0.6})
+      o.placed.push_back({.direction = {1.0, 0.0, 0.0}, .length = length, .radius = 0.18,
+                          .bend = bend});
+    o.placed.push_back({.direction = {-1.0, 0.0, 0.5}, .length = 1.5, .radius = 0.22});
+    o.placed.push_back({.direction = {-1.0, 0.0, -0.5}, .length = 1.5, .radius = 0.22});
+    o.placed.push_back({.direction = {0.0, 1.0, 0.0}, .length = 1.5, .radius = 0.22});
+    return make_creature(o);
+  };
+  // The label of the face at the vertex nearest to a point.
+  const auto label_at = [](const creature& c, const segmentation& s, const Eigen::Vector3d& p) {
+    Eigen::Index v = 0;
+    (c.mesh.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&v);
+    for (Eigen::Index f = 0; f < c.mesh.F.rows(); ++f)
+      if ((c.mesh.F.row(f).array() == static_cast<int>(v)).any())
+        return s.labels[static_cast<std::size_t>(f)];
+    return -1;
+  };
+  const creature short_prongs = fork(2.5);
+  const segmentation s = merge_tree_segmenter{}(make_topology(short_prongs.mesh));
+  CHECK(s.protrusion_count() == 4);
+  const int prong = label_at(short_prongs, s, short_prongs.tips[0]);
+  CHECK(prong > 0);
+  CHECK(label_at(short_prongs, s, short_prongs.tips[1]) == prong);
+  merge_tree_segmenter without_stems;
+  without_stems.opt.stem = 0;
+  CHECK(without_stems(make_topology(short_prongs.mesh)).protrusion_count() == 5);
+
+  const creature long_prongs = fork(3.5);
+  const segmentation l = merge_tree_segmenter{}(make_topology(long_prongs.mesh));
+  CHECK(l.protrusion_count() == 5);
+  CHECK(label_at(long_prongs, l, long_prongs.tips[0]) !=
+        label_at(long_prongs, l, long_prongs.tips[1]));
+}
+
 TEST_CASE("merge tree: short thick limbs are found") {
   for (int limbs : {4, 5, 6}) {
     creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));

@@ -88,6 +88,9 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --persistence X        merge_tree: and share of pf's range (0.15)
   --absorb X             merge_tree: a limb lower than X times its elder's height above its
                          next meeting is part of the elder (an ear of a head; default 0: none)
+  --stem X               merge_tree: limbs that meet a limb above a stem (a gap between its
+                         meetings of X times the least pf, longer than each of them) join it:
+                         a fluke's lobes, an arm's fingers (default 0.2; 0: none)
   --nested               merge_tree: an absorbed limb stays a part too, inside its elder's
   --cut saddle|jump|paper   merge_tree: cut a limb at its saddle, where its section shrinks
                          most along the sweep from the saddle to the tip (default jump), or
@@ -148,6 +151,7 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--persistence", mt.opt.persistence);
   set("--min-height", mt.opt.min_height);
   set("--absorb", mt.opt.absorb);
+  set("--stem", mt.opt.stem);
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle, jump or paper, not " + *c);

@@ -21,9 +21,14 @@
 // A limb's part ends at its first meeting with another limb (its death, or the first death of
 // a limb into it), so the regions of different limbs are disjoint; with `absorb` > 0 a limb
 // lower than `absorb` times its elder's height above the elder's next meeting joins the
-// elder's part instead (an ear its head; `nested` keeps it a part inside the elder's). The
-// region is the limb's component above that meeting level, which lies on the body, so the
-// region may hold a piece of the body. The cut (`cut`):
+// elder's part instead (an ear its head; `nested` keeps it a part inside the elder's). Below
+// a limb's meetings there may be a stem: a gap between two of its meetings of at least `stem`
+// (0.2) times the least pf that is longer than every limb that met it above the gap. Those
+// limbs are then digits of this one (a fluke's two lobes above a tail's stalk, the fingers of
+// an arm), with no part of their own, and its part ends below the stem;
+// prongs longer than their stem (two legs that meet at a crotch) stay limbs. The region is the
+// limb's component above its meeting level, which lies on the body, so the region may hold a
+// piece of the body. The cut (`cut`):
 //   - `saddle`: the region as it is, the contour at the saddle level.
 //   - `jump` (default): the level in the region's sweep where the cross-section shrinks most:
 //     the perimeter of {pf = c} in the region at `steps` levels from the saddle up to the tip;
@@ -141,6 +146,7 @@ struct merge_tree_segmenter {
     double persistence = 0.15;  // a limb's persistence, as a fraction of the range of pf
     double min_height = 0.18;   // and at least this share of the least pf (see operator())
     double absorb = 0;          // a limb shorter than this share of its elder's part joins it
+    double stem = 0.2;          // limbs above a stem this share of the least pf join its limb
     bool nested = false;        // an absorbed limb is still a part (inside its elder's)
     limb_cut cut = limb_cut::jump;
     int steps = 16;             // levels of the sweep from the saddle to the tip
@@ -156,6 +162,7 @@ struct merge_tree_segmenter {
       visit("persistence", o.persistence);
       visit("min_height", o.min_height);
       visit("absorb", o.absorb);
+      visit("stem", o.stem);
       visit("nested", o.nested);
       visit("cut", o.cut);
       visit("steps", o.steps);
@@ -217,20 +224,40 @@ struct merge_tree_segmenter {
       });
       const double top = pf[branches[i].maximum];
       std::size_t m = 0;
+      const auto height = [&](std::size_t k) {
+        return pf[branches[e[k].second].maximum] - pf[e[k].first];
+      };
       for (; m < e.size() && e[m].second >= 0; ++m) {
         const double next = m + 1 < e.size() ? pf[e[m + 1].first] : pf_min;
-        const double height = pf[branches[e[m].second].maximum] - pf[e[m].first];
-        if (!(height < opt.absorb * (top - next))) break;
+        if (!(height(m) < opt.absorb * (top - next))) break;
+      }
+      // A stem: the first gap between two of the limb's events that is at least `stem` of the
+      // body's size and longer than every limb that died into it above the gap. Those limbs
+      // are digits of this one (a fluke's two lobes above the tail's stalk, the fingers of an
+      // arm), and its part ends at the event below the stem.
+      if (opt.stem > 0) {
+        double tallest = 0;
+        for (std::size_t k = 0; k + 1 < e.size() && e[k].second >= 0; ++k) {
+          tallest = std::max(tallest, height(k));
+          const double gap = pf[e[k].first] - pf[e[k + 1].first];
+          if (gap >= opt.stem * floor_pf && tallest < gap) {
+            m = std::max(m, k + 1);
+            break;
+          }
+        }
       }
       if (m < e.size()) meet[i] = e[m].first;
     }
-    // An absorbed limb has no part of its own: its region is inside its elder's (unless
-    // `nested`: then it keeps its part, inside its elder's, as an ear inside a head).
+    // An absorbed limb has no part of its own: its region is inside the region of the nearest
+    // elder that has one (unless `nested`: then it keeps its part, inside its elder's, as an
+    // ear inside a head).
     for (int i : limbs) {
       if (opt.nested) break;
       const auto& b = branches[i];
-      if (b.into < 0 || meet[b.into] < 0 || meet[i] < 0) continue;
-      if (rank[b.saddle] < rank[meet[b.into]]) meet[i] = -1;
+      int j = b.into;
+      while (j >= 0 && meet[j] < 0 && branches[j].into >= 0) j = branches[j].into;
+      if (j < 0 || meet[j] < 0 || meet[i] < 0) continue;
+      if (rank[b.saddle] < rank[meet[j]]) meet[i] = -1;
     }
     s.salient.points.clear();
     for (int i : limbs)
