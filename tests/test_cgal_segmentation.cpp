@@ -5,6 +5,7 @@
 
 #include <arges/arges.hpp>
 #include <arges/cgal/creature.hpp>
+#include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
 #include <arges/geodesic/dijkstra.hpp>
 #include <arges/geodesic/iso_contour.hpp>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "shapes.hpp"
+#include "skip.hpp"
 
 using namespace arges;
 
@@ -426,6 +428,26 @@ TEST_CASE("merge tree: a limb forked at its end is one part, long prongs are two
   CHECK(l.protrusion_count() == 5);
   CHECK(label_at(long_prongs, l, long_prongs.tips[0]) !=
         label_at(long_prongs, l, long_prongs.tips[1]));
+}
+
+// A core that is two bodies joined by a neck (core_neck.hpp, `neck`): a pair of glasses,
+// whose lenses the humans cut apart at the bridge (PSB 41), against a quadruped's body,
+// which has no neck.
+TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped's body") {
+  merge_tree_segmenter necks;
+  necks.opt.neck = 2.0;
+  const creature c = make_creature(quadruped(1));
+  CHECK(necks(make_topology(c.mesh)).protrusion_count() == 6);
+  if (test::psb_folder().empty()) ARGES_SKIP(test::psb_missing);
+  const topology t = read_topology(test::psb_folder() / "off" / "41.off");
+  const segmentation plain = merge_tree_segmenter{}(t), cut = necks(t);
+  REQUIRE(cut.protrusion_count() == plain.protrusion_count() + 1);
+  const double core = cut.parts[0].area_fraction, lens = cut.parts.back().area_fraction;
+  CAPTURE(core);
+  CAPTURE(lens);
+  CHECK(std::abs(core + lens - plain.parts[0].area_fraction) < 1e-9);  // the core, in two
+  CHECK(lens >= 0.25 * plain.parts[0].area_fraction);
+  CHECK(lens <= core);
 }
 
 TEST_CASE("merge tree: short thick limbs are found") {

@@ -92,6 +92,10 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          meetings of X times the least pf, longer than each of them) join it:
                          a fluke's lobes, an arm's fingers (default 0.2; 0: none)
   --nested               merge_tree: an absorbed limb stays a part too, inside its elder's
+  --neck R, --neck-balance X   merge_tree: cut a core that is two bodies joined by a neck
+                         shorter than R sqrt(the smaller body's area), that body holding X of
+                         the core (segmentation/core_neck.hpp; defaults 0: never, and 0.25;
+                         --neck 2 was measured best for RI, README)
   --cut saddle|jump|paper   merge_tree: cut a limb at its saddle, where its section shrinks
                          most along the sweep from the saddle to the tip (default jump), or
                          by the paper's stages (core, eq. 2 sweep without a jump kept at
@@ -152,6 +156,8 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--min-height", mt.opt.min_height);
   set("--absorb", mt.opt.absorb);
   set("--stem", mt.opt.stem);
+  set("--neck", mt.opt.neck);
+  set("--neck-balance", mt.opt.neck_balance);
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle, jump or paper, not " + *c);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,22 @@ struct contour_loop {
   std::vector<Eigen::Vector3d> points;
   double perimeter = 0;
 };
+
+/// The length of the iso-contour f = level inside face `q` (a vertex is inside when
+/// f(v) < level, as above): the segment between its two crossed edges, or 0.
+inline double iso_segment_length(const topology& t, const std::array<index_t, 3>& q,
+                                 std::span<const double> f, double level) {
+  Eigen::Vector3d p[2];
+  int m = 0;
+  for (int e = 0; e < 3 && m < 2; ++e) {
+    const index_t a = q[e], b = q[(e + 1) % 3];
+    if ((f[a] < level) != (f[b] < level)) {
+      const double u = (level - f[a]) / (f[b] - f[a]);
+      p[m++] = t.positions[a] + u * (t.positions[b] - t.positions[a]);
+    }
+  }
+  return m == 2 ? (p[1] - p[0]).norm() : 0.0;
+}
 
 /// The loops of the iso-contour f = level, in a deterministic order (by their smallest edge).
 inline std::vector<contour_loop> iso_contours(const topology& t, std::span<const double> f,

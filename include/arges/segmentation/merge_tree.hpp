@@ -41,9 +41,12 @@
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
 // (refine.hpp, 3.1.4) in the band [0.9, 1.1] of the limb's own field, pf below its tip, at the
 // contour's level: a band along the level sets. Without, the part is the faces with two
-// vertices in the region above the level. Labels follow the paper's pipeline (segmenter.hpp,
-// `assign_labels`); limbs are numbered by decreasing pf of their maximum. README: the measured
-// choices (two-fold cross-validation on the PSB).
+// vertices in the region above the level. With `neck` > 0 a core that is two bodies joined by a
+// neck (a pair of glasses' lenses) is cut in two there (core_neck.hpp); off by default, since
+// it costs retrieval (README). The merge tree itself is superlevel_branches.hpp's. Labels
+// follow the paper's pipeline (segmenter.hpp, `assign_labels`); limbs are numbered by
+// decreasing pf of their maximum. README: the measured choices (two-fold cross-validation on
+// the PSB).
 #pragma once
 
 #include <algorithm>
@@ -59,74 +62,13 @@
 #include "arges/parameters.hpp"
 #include "arges/segmentation/boundary.hpp"
 #include "arges/segmentation/core.hpp"
+#include "arges/segmentation/core_neck.hpp"
 #include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/refine.hpp"
 #include "arges/segmentation/segmenter.hpp"
+#include "arges/segmentation/superlevel_branches.hpp"
 
 namespace arges {
-
-/// One maximum of a vertex function in the merge tree of its superlevel sets.
-struct merge_tree_branch {
-  index_t maximum = -1;    // the vertex where the component is born
-  index_t saddle = -1;     // the vertex where it meets an older component (-1: never)
-  int into = -1;           // the branch it merges into (-1: the global maximum)
-  double persistence = 0;  // f(maximum) - f(saddle); the global maximum: f(max) - f(min)
-};
-
-/// The branches of the superlevel merge tree of `f` over the vertex graph, ordered by
-/// decreasing f of their maximum (ties to the smaller vertex, as everywhere in the pipeline).
-/// `rank`, if given, receives each vertex's position in that descending order.
-inline std::vector<merge_tree_branch> superlevel_branches(const topology& t,
-                                                          std::span<const double> f,
-                                                          std::vector<index_t>* rank = nullptr) {
-  const auto n = static_cast<index_t>(t.vertex_count());
-  std::vector<index_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](index_t a, index_t b) { return f[a] > f[b] || (f[a] == f[b] && a < b); });
-  std::vector<index_t> parent(n, -1);  // union-find over processed vertices; -1: not yet
-  std::vector<int> branch_of(n, -1);   // the branch owning each root
-  const auto root = [&](index_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  std::vector<merge_tree_branch> out;
-  std::vector<index_t> roots;
-  for (index_t v : order) {
-    roots.clear();
-    for (index_t s = t.vertex_offsets[v]; s < t.vertex_offsets[v + 1]; ++s) {
-      const index_t w = t.neighbors[s];
-      if (parent[w] < 0) continue;
-      const index_t r = root(w);
-      if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
-    }
-    parent[v] = v;
-    if (roots.empty()) {
-      branch_of[v] = static_cast<int>(out.size());
-      out.push_back({.maximum = v});
-      continue;
-    }
-    // The oldest component (highest maximum: the smallest branch number) survives.
-    index_t keep = roots[0];
-    for (index_t r : roots)
-      if (branch_of[r] < branch_of[keep]) keep = r;
-    for (index_t r : roots)
-      if (r != keep) {
-        auto& b = out[branch_of[r]];
-        b.saddle = v;
-        b.into = branch_of[keep];
-        b.persistence = f[b.maximum] - f[v];
-        parent[r] = keep;
-      }
-    parent[v] = keep;
-  }
-  if (!out.empty()) out[0].persistence = f[out[0].maximum] - f[order.back()];
-  if (rank) {
-    rank->assign(n, 0);
-    for (index_t i = 0; i < n; ++i) (*rank)[order[i]] = i;
-  }
-  return out;
-}
 
 /// Where a limb is cut (see the header comment).
 enum class limb_cut { saddle, jump, paper };
@@ -154,6 +96,8 @@ struct merge_tree_segmenter {
     double search_fraction = 0.6;  // the jump is looked for over this lower share of the sweep
     double min_ratio = 1.5;     // the least perimeter ratio that counts as a jump
     bool refine = true;         // Katz-Tal minimum cut around the chosen contour
+    double neck = 0;            // a core with a neck shorter than this is cut (core_neck.hpp)
+    double neck_balance = 0.25;  // ... when its smaller body holds this share of the core
     refine::katz_tal::options katz_tal{};
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
@@ -170,6 +114,8 @@ struct merge_tree_segmenter {
       visit("search_fraction", o.search_fraction);
       visit("min_ratio", o.min_ratio);
       visit("refine", o.refine);
+      visit("neck", o.neck);
+      visit("neck_balance", o.neck_balance);
       refine::katz_tal::options::fields(o.katz_tal, visit);
     }
   };
@@ -394,6 +340,29 @@ struct merge_tree_segmenter {
       s.refined.push_back(std::move(part));
     }
     lap("refine");
+    if (opt.neck > 0) {
+      // The core the limbs leave, cut in two at a neck: one more part, the smaller body.
+      std::vector<char> in_part(t.face_count(), 0);
+      for (const auto& p : s.refined)
+        if (p.valid)
+          for (index_t f : p.faces) in_part[f] = 1;
+      const double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
+      if (auto cut = core_neck(t, pf, in_part, least, {opt.neck, opt.neck_balance})) {
+        const int g = static_cast<int>(s.boundaries.size());
+        s.salient.group.push_back(g);
+        s.salient.points.push_back(cut->maximum);
+        s.salient.representatives.push_back(cut->maximum);
+        partition_boundary b;
+        b.group = g;
+        b.representative = b.source = cut->maximum;
+        s.boundaries.push_back(std::move(b));
+        refined_part part;
+        part.faces = std::move(cut->faces);
+        part.valid = true;
+        s.refined.push_back(std::move(part));
+      }
+      lap("neck");
+    }
     segmenter<>::assign_labels(t, s);
     lap("labels");
     return s;
@@ -416,17 +385,7 @@ struct merge_tree_segmenter {
       const int k0 = std::max(0, static_cast<int>(std::ceil((lo - low) / step)));
       const int k1 = std::min(k_count - 1, static_cast<int>(std::floor((hi - low) / step)));
       for (int k = k0; k <= k1; ++k) {
-        const double c = low + k * step;
-        Eigen::Vector3d p[2];
-        int m = 0;
-        for (int e = 0; e < 3 && m < 2; ++e) {
-          const index_t a = q[e], b = q[(e + 1) % 3];
-          if ((pf[a] < c) != (pf[b] < c)) {
-            const double u = (c - pf[a]) / (pf[b] - pf[a]);
-            p[m++] = t.positions[a] + u * (t.positions[b] - t.positions[a]);
-          }
-        }
-        if (m == 2) perimeter[k] += (p[1] - p[0]).norm();
+        perimeter[k] += iso_segment_length(t, q, pf, low + k * step);
       }
     }
     // Level 0 is the region's own border, where the isoline leaves the region's faces.
