@@ -339,6 +339,14 @@ TEST_CASE("repaired defects segment as the clean mesh does") {
 
 namespace {
 
+// The merge tree's default segmentation of a creature finds its `limbs` limbs, with at least
+// `faces_right` of its faces labelled as the creature's (the callers CAPTURE their case).
+void check_merge_tree(const creature& c, std::size_t limbs, double faces_right) {
+  const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
+  CHECK(s.protrusion_count() == limbs);
+  CHECK(agreement(s.labels, c.labels) >= faces_right);
+}
+
 // A quadruped: a long body, four legs below it, a thick head in front and a thin tail behind.
 creature_options quadruped(unsigned seed) {
   creature_options o;
@@ -359,10 +367,8 @@ creature_options quadruped(unsigned seed) {
 TEST_CASE("merge tree: a quadruped's legs, head and tail, each one part cut at the body") {
   for (unsigned seed : {1u, 2u, 3u}) {
     const creature c = make_creature(quadruped(seed));
-    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
     CAPTURE(seed);
-    CHECK(s.protrusion_count() == 6);
-    CHECK(agreement(s.labels, c.labels) >= 0.9);
+    check_merge_tree(c, 6, 0.9);
   }
 }
 
@@ -381,10 +387,8 @@ TEST_CASE("merge tree: a short head and tail beside long wings are limbs") {
     o.placed.push_back({.direction = {1.0, 0.0, 0.2}, .length = 0.4, .radius = 0.3});   // head
     o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.4, .radius = 0.2});  // tail
     const creature c = make_creature(o);
-    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
     CAPTURE(seed);
-    CHECK(s.protrusion_count() == 4);
-    CHECK(agreement(s.labels, c.labels) >= 0.9);
+    check_merge_tree(c, 4, 0.9);
   }
 }
 
@@ -457,10 +461,8 @@ TEST_CASE("merge tree: short thick limbs are found") {
     o.limb_radius = 0.42;
     o.blend = 0.15;
     const creature c = make_creature(o);
-    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
     CAPTURE(limbs);
-    CHECK(s.protrusion_count() == static_cast<std::size_t>(limbs));
-    CHECK(agreement(s.labels, c.labels) >= 0.9);
+    check_merge_tree(c, static_cast<std::size_t>(limbs), 0.9);
   }
 }
 
@@ -469,10 +471,8 @@ TEST_CASE("merge tree: a limb with a knee is one part, not two") {
     creature_options o = pose(3, bend, 4);
     o.limb_length = 2.2;
     const creature c = make_creature(o);
-    const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
     CAPTURE(bend);
-    CHECK(s.protrusion_count() == 3);
-    CHECK(agreement(s.labels, c.labels) >= 0.94);
+    check_merge_tree(c, 3, 0.94);
   }
 }
 
@@ -482,11 +482,9 @@ TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
   for (int limbs = 2; limbs <= 8; ++limbs)
     for (double bend : {0.0, 0.6}) {
       const creature c = make_creature(pose(limbs, bend, static_cast<unsigned>(limbs)));
-      const segmentation s = merge_tree_segmenter{}(make_topology(c.mesh));
       CAPTURE(limbs);
       CAPTURE(bend);
-      CHECK(s.protrusion_count() == static_cast<std::size_t>(limbs));
-      CHECK(agreement(s.labels, c.labels) >= 0.94);
+      check_merge_tree(c, static_cast<std::size_t>(limbs), 0.94);
     }
 }
 

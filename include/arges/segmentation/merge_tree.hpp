@@ -145,10 +145,9 @@ struct merge_tree_segmenter {
     std::vector<int> limbs;  // persistent branches, by decreasing pf of their maximum
     // Two scales (see the header comment): the body's, the least pf, and the range.
     const double floor_pf = range > 0 ? pf[branches[0].maximum] - range : 0;
+    const double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
     for (std::size_t i = 0; i < branches.size(); ++i)
-      if (range > 0 && branches[i].persistence >= opt.persistence * range &&
-          branches[i].persistence >= opt.min_height * floor_pf)
-        limbs.push_back(static_cast<int>(i));
+      if (range > 0 && branches[i].persistence >= least) limbs.push_back(static_cast<int>(i));
     // A limb's events: the persistent limbs that die into it and its own death, from the
     // highest level down. Its part ends at its first event whose dying limb is not absorbed:
     // a limb B is absorbed (an ear into its head) when its height pf(max B) - pf(saddle) is
@@ -341,12 +340,12 @@ struct merge_tree_segmenter {
     }
     lap("refine");
     if (opt.neck > 0) {
-      // The core the limbs leave, cut in two at a neck: one more part, the smaller body.
+      // The core the limbs leave, cut in two at a neck: one more part, the smaller body; its
+      // ends count as a limb would.
       std::vector<char> in_part(t.face_count(), 0);
       for (const auto& p : s.refined)
         if (p.valid)
           for (index_t f : p.faces) in_part[f] = 1;
-      const double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
       if (auto cut = core_neck(t, pf, in_part, least, {opt.neck, opt.neck_balance})) {
         const int g = static_cast<int>(s.boundaries.size());
         s.salient.group.push_back(g);
