@@ -12,6 +12,7 @@
 // significant digits) still load: `load_database` compares a recorded text with a policy's
 // after rebuilding the policy from it (`same_parameters`), not byte for byte.
 // The format is parsed in one place, `parameter_pairs`.
+// Definitions: parameters.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
 #include <charconv>
@@ -25,15 +26,13 @@
 #include <utility>
 #include <vector>
 
+#include "arges/compiled.hpp"
 #include "arges/error.hpp"
 
 namespace arges {
 
 /// The shortest text that reads back as `x` ("0.1", not "0.10000000000000001").
-inline std::string shortest_text(double x) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
-}
+std::string shortest_text(double x);
 
 /// Appends " key=value" for each field of `opt` to `out`, doubles in their `shortest_text`.
 template <class Options>
@@ -65,23 +64,7 @@ bool enum_from_string(std::string_view text, E& e, const E (&values)[N]) {
 /// The (key, value) pairs of the "key=value" tokens separated by spaces of `text`, as
 /// `write_parameters` writes them, in their order. Throws `invalid_argument` for a token
 /// without '=' or a key given twice.
-inline std::vector<std::pair<std::string, std::string>> parameter_pairs(std::string_view text) {
-  std::vector<std::pair<std::string, std::string>> pairs;
-  std::istringstream in{std::string(text)};
-  for (std::string token; in >> token;) {
-    const auto eq = token.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw invalid_argument("parameters \"" + std::string(text) + "\": \"" + token +
-                             "\" is not key=value");
-    std::string key = token.substr(0, eq);
-    for (const auto& p : pairs)
-      if (p.first == key)
-        throw invalid_argument("parameters \"" + std::string(text) + "\": " + key +
-                               " is given twice");
-    pairs.emplace_back(std::move(key), token.substr(eq + 1));
-  }
-  return pairs;
-}
+std::vector<std::pair<std::string, std::string>> parameter_pairs(std::string_view text);
 
 /// "key=value" tokens separated by spaces (`parameter_pairs`), read into options by key.
 class parameter_text {
@@ -160,3 +143,7 @@ Options options_from(std::string_view text, std::string_view who) {
 }
 
 }  // namespace arges
+
+#ifndef ARGES_COMPILED
+#include "arges/parameters.ipp"
+#endif

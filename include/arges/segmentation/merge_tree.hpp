@@ -47,6 +47,7 @@
 // follow the paper's pipeline (segmenter.hpp, `assign_labels`); limbs are numbered by
 // decreasing pf of their maximum. README: the measured choices (two-fold cross-validation on
 // the PSB).
+// Definitions: merge_tree.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
 #include <algorithm>
@@ -57,16 +58,11 @@
 #include <string_view>
 #include <vector>
 
-#include "arges/geodesic/iso_contour.hpp"
+#include "arges/compiled.hpp"
 #include "arges/mesh/topology.hpp"
 #include "arges/parameters.hpp"
-#include "arges/segmentation/boundary.hpp"
-#include "arges/segmentation/core.hpp"
-#include "arges/segmentation/core_neck.hpp"
-#include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/refine.hpp"
 #include "arges/segmentation/segmenter.hpp"
-#include "arges/segmentation/superlevel_branches.hpp"
 
 namespace arges {
 
@@ -129,287 +125,20 @@ struct merge_tree_segmenter {
     return {options_from<options>(text, "merge_tree_segmenter")};
   }
 
-  segmentation operator()(const topology& t) const {
-    segmentation s;
-    stage_timer lap(s);
-    const auto n = static_cast<index_t>(t.vertex_count());
-    protrusion::sampled pf_stage;
-    pf_stage.opt.base_vertices = opt.base_vertices;
-    s.pf = pf_stage(t);
-    const auto& pf = s.pf;
-    lap("protrusion");
-
-    std::vector<index_t> rank;
-    const auto branches = superlevel_branches(t, pf, &rank);
-    const double range = branches.empty() ? 0 : branches[0].persistence;
-    std::vector<int> limbs;  // persistent branches, by decreasing pf of their maximum
-    // Two scales (see the header comment): the body's, the least pf, and the range.
-    const double floor_pf = range > 0 ? pf[branches[0].maximum] - range : 0;
-    const double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
-    for (std::size_t i = 0; i < branches.size(); ++i)
-      if (range > 0 && branches[i].persistence >= least) limbs.push_back(static_cast<int>(i));
-    // A limb's events: the persistent limbs that die into it and its own death, from the
-    // highest level down. Its part ends at its first event whose dying limb is not absorbed:
-    // a limb B is absorbed (an ear into its head) when its height pf(max B) - pf(saddle) is
-    // below `absorb` times the height of the limb above its next event.
-    std::vector<std::vector<std::pair<index_t, int>>> events(branches.size());
-    for (int i : limbs) {
-      const auto& b = branches[i];
-      if (b.saddle >= 0) {
-        events[i].emplace_back(b.saddle, -1);
-        events[b.into].emplace_back(b.saddle, i);
-      }
-    }
-    const double pf_min = floor_pf;
-    std::vector<index_t> meet(branches.size(), -1);
-    for (int i : limbs) {
-      auto& e = events[i];
-      std::sort(e.begin(), e.end(), [&](const auto& x, const auto& y) {
-        return rank[x.first] < rank[y.first] || (x.first == y.first && x.second < y.second);
-      });
-      const double top = pf[branches[i].maximum];
-      std::size_t m = 0;
-      const auto height = [&](std::size_t k) {
-        return pf[branches[e[k].second].maximum] - pf[e[k].first];
-      };
-      for (; m < e.size() && e[m].second >= 0; ++m) {
-        const double next = m + 1 < e.size() ? pf[e[m + 1].first] : pf_min;
-        if (!(height(m) < opt.absorb * (top - next))) break;
-      }
-      // A stem: the first gap between two of the limb's events that is at least `stem` of the
-      // body's size and longer than every limb that died into it above the gap. Those limbs
-      // are digits of this one (a fluke's two lobes above the tail's stalk, the fingers of an
-      // arm), and its part ends at the event below the stem.
-      if (opt.stem > 0) {
-        double tallest = 0;
-        for (std::size_t k = 0; k + 1 < e.size() && e[k].second >= 0; ++k) {
-          tallest = std::max(tallest, height(k));
-          const double gap = pf[e[k].first] - pf[e[k + 1].first];
-          if (gap >= opt.stem * floor_pf && tallest < gap) {
-            m = std::max(m, k + 1);
-            break;
-          }
-        }
-      }
-      if (m < e.size()) meet[i] = e[m].first;
-    }
-    // An absorbed limb has no part of its own: its region is inside the region of the nearest
-    // elder that has one (unless `nested`: then it keeps its part, inside its elder's, as an
-    // ear inside a head).
-    for (int i : limbs) {
-      if (opt.nested) break;
-      const auto& b = branches[i];
-      int j = b.into;
-      while (j >= 0 && meet[j] < 0 && branches[j].into >= 0) j = branches[j].into;
-      if (j < 0 || meet[j] < 0 || meet[i] < 0) continue;
-      if (rank[b.saddle] < rank[meet[j]]) meet[i] = -1;
-    }
-    s.salient.points.clear();
-    for (int i : limbs)
-      if (meet[i] >= 0) {
-        s.salient.group.push_back(static_cast<int>(s.salient.points.size()));
-        s.salient.points.push_back(branches[i].maximum);
-        s.salient.representatives.push_back(branches[i].maximum);
-      }
-    s.salient.group_distance = opt.persistence * range;  // the threshold, for inspection
-    lap("merge tree");
-
-    if (opt.cut == limb_cut::paper) {
-      // The paper's stages from here on, on the limbs as groups: an absorbed limb's maximum
-      // is a salient point of its elder's group (its refined source then lies below both).
-      std::vector<int> group_of(branches.size(), -1);
-      for (std::size_t g = 0; g < s.salient.points.size(); ++g)
-        for (int i : limbs)
-          if (branches[i].maximum == s.salient.points[g]) group_of[i] = static_cast<int>(g);
-      for (int i : limbs) {
-        if (group_of[i] >= 0) continue;
-        int j = branches[i].into;  // absorbed: the group of the elder it joined, up the tree
-        while (j >= 0 && group_of[j] < 0) j = branches[j].into;
-        if (j < 0) continue;
-        s.salient.points.push_back(branches[i].maximum);
-        s.salient.group.push_back(group_of[j]);
-      }
-      s.core = core::paper{}(t, pf, s.salient);
-      lap("core");
-      boundary::paper sweep;
-      sweep.opt.keep_without_jump = true;
-      s.boundaries = sweep(t, pf, s.salient, s.core);
-      lap("boundary");
-      const refine::katz_tal katz{opt.katz_tal};
-      for (const auto& b : s.boundaries) s.refined.push_back(katz(t, b));
-      lap("refine");
-      segmenter<>::assign_labels(t, s);
-      lap("labels");
-      return s;
-    }
-
-    // Each limb's region: its component above its meeting vertex (a search that stays on
-    // vertices of smaller rank), the limbs that meet first searched first, so that a part
-    // inside another's region (a finger kept apart inside an absorbing hand) keeps its own.
-    s.core.in_core.assign(n, 1);
-    std::vector<int> region_branch;  // the branch of each region, by decreasing pf of its max
-    for (int i : limbs)
-      if (meet[i] >= 0) region_branch.push_back(i);
-    std::vector<std::size_t> search_order(region_branch.size());
-    std::iota(search_order.begin(), search_order.end(), 0);
-    std::sort(search_order.begin(), search_order.end(), [&](std::size_t a, std::size_t b) {
-      return rank[meet[region_branch[a]]] < rank[meet[region_branch[b]]];
-    });
-    std::vector<int> region_of(n, -1);
-    std::vector<index_t> r;
-    for (std::size_t g : search_order) {
-      const int i = region_branch[g];
-      const index_t top = branches[i].maximum, limit = rank[meet[i]];
-      const int id = static_cast<int>(g);
-      if (region_of[top] >= 0) continue;  // cannot happen: maxima lie in their own regions
-      r.assign(1, top);
-      region_of[top] = id;
-      for (std::size_t k = 0; k < r.size(); ++k) {
-        const index_t u = r[k];
-        for (index_t e = t.vertex_offsets[u]; e < t.vertex_offsets[u + 1]; ++e) {
-          const index_t w = t.neighbors[e];
-          if (region_of[w] < 0 && rank[w] < limit) {
-            region_of[w] = id;
-            r.push_back(w);
-          }
-        }
-      }
-      for (index_t v : r) s.core.in_core[v] = 0;
-    }
-
-    std::vector<double> perimeter(static_cast<std::size_t>(std::max(opt.steps, 1)) + 1);
-    for (std::size_t g = 0; g < region_branch.size(); ++g) {
-      const index_t top = s.salient.representatives[g];
-      const double high = pf[top];
-      const double low = pf[meet[region_branch[g]]];
-      double level = low;
-      if (opt.cut == limb_cut::jump && opt.steps > 1 && high > low)
-        level = jump_level(t, pf, region_of, static_cast<int>(g), low, high, perimeter);
-      partition_boundary b;
-      b.group = static_cast<int>(g);
-      b.representative = b.source = top;
-      b.level = high - level;
-      b.distance.resize(n);
-      for (index_t v = 0; v < n; ++v) b.distance[v] = high - pf[v];
-      // The loop that separates the limb from the rest: the rest of the mesh is the "core"
-      // whose side the loop's outside must hold.
-      core_approximation rest;
-      rest.in_core.resize(n);
-      for (index_t v = 0; v < n; ++v) rest.in_core[v] = region_of[v] != static_cast<int>(g);
-      if (level > low) {
-        if (auto loop = boundary::paper::separating_loop(t, rest, b.distance, b.level)) {
-          b.contour = std::move(*loop);
-          b.valid = b.jump_found = true;
-        }
-      }
-      if (!b.valid) {
-        // At the saddle: the region's own border (the loop just above the meeting level).
-        const double eps = 1e-9 * std::max(1.0, std::abs(high));
-        b.level = high - low - eps;
-        if (auto loop = boundary::paper::separating_loop(t, rest, b.distance, b.level)) {
-          b.contour = std::move(*loop);
-          b.valid = true;
-        }
-      }
-      s.boundaries.push_back(std::move(b));
-    }
-    lap("cut");
-
-    const refine::katz_tal katz{opt.katz_tal};
-    for (std::size_t g = 0; g < s.boundaries.size(); ++g) {
-      const auto& b = s.boundaries[g];
-      refined_part part;
-      if (opt.refine && b.valid) {
-        // The band of the paper's refinement (3.1.4: [0.9, 1.1] of the boundary's distance),
-        // here in the limb's own field, pf below its tip: a band along the level sets.
-        part = katz.cut(t, b.source, b.distance, opt.katz_tal.band_low * b.level,
-                        opt.katz_tal.band_high * b.level);
-      }
-      if (!part.valid) {
-        // The faces with two vertices in the region above the level.
-        part = {};
-        for (std::size_t f = 0; f < t.face_count(); ++f) {
-          int inside = 0;
-          for (index_t v : t.faces[f])
-            inside += region_of[v] == static_cast<int>(g) && b.distance[v] < b.level;
-          if (inside >= 2) part.faces.push_back(static_cast<index_t>(f));
-        }
-        part.valid = !part.faces.empty();
-      }
-      s.refined.push_back(std::move(part));
-    }
-    lap("refine");
-    if (opt.neck > 0) {
-      // The core the limbs leave, cut in two at a neck: one more part, the smaller body; its
-      // ends count as a limb would.
-      std::vector<char> in_part(t.face_count(), 0);
-      for (const auto& p : s.refined)
-        if (p.valid)
-          for (index_t f : p.faces) in_part[f] = 1;
-      if (auto cut = core_neck(t, pf, in_part, least, {opt.neck, opt.neck_balance})) {
-        const int g = static_cast<int>(s.boundaries.size());
-        s.salient.group.push_back(g);
-        s.salient.points.push_back(cut->maximum);
-        s.salient.representatives.push_back(cut->maximum);
-        partition_boundary b;
-        b.group = g;
-        b.representative = b.source = cut->maximum;
-        s.boundaries.push_back(std::move(b));
-        refined_part part;
-        part.faces = std::move(cut->faces);
-        part.valid = true;
-        s.refined.push_back(std::move(part));
-      }
-      lap("neck");
-    }
-    segmenter<>::assign_labels(t, s);
-    lap("labels");
-    return s;
-  }
+  segmentation operator()(const topology& t) const;
 
  private:
   // The level of the cut of region g by the jump rule (see the header comment); `low` when
   // no step shrinks by min_ratio.
-  double jump_level(const topology& t, std::span<const double> pf, const std::vector<int>& region_of,
-                    int g, double low, double high, std::vector<double>& perimeter) const {
-    const int k_count = opt.steps;
-    const double step = (high - low) / k_count;
-    std::fill(perimeter.begin(), perimeter.end(), 0.0);
-    // Level k = low + k step, k = 0..k_count - 1; the isoline's piece in each face of the region.
-    for (std::size_t f = 0; f < t.face_count(); ++f) {
-      const auto& q = t.faces[f];
-      if (region_of[q[0]] != g || region_of[q[1]] != g || region_of[q[2]] != g) continue;
-      const double lo = std::min({pf[q[0]], pf[q[1]], pf[q[2]]});
-      const double hi = std::max({pf[q[0]], pf[q[1]], pf[q[2]]});
-      const int k0 = std::max(0, static_cast<int>(std::ceil((lo - low) / step)));
-      const int k1 = std::min(k_count - 1, static_cast<int>(std::floor((hi - low) / step)));
-      for (int k = k0; k <= k1; ++k) {
-        perimeter[k] += iso_segment_length(t, q, pf, low + k * step);
-      }
-    }
-    // Level 0 is the region's own border, where the isoline leaves the region's faces.
-    const int w = std::max(1, opt.window);
-    const int last =
-        std::min(k_count - 1, static_cast<int>(std::floor(opt.search_fraction * k_count)));
-    int best = -1;
-    double best_ratio = opt.min_ratio;
-    for (int k = 1 + w; k <= last; ++k) {
-      if (!(perimeter[k] > 0)) continue;
-      const double ratio = perimeter[k - w] / perimeter[k];
-      if (ratio >= best_ratio) {
-        best_ratio = ratio;
-        best = k;
-      }
-    }
-    // Up to the narrowest section just above the jump (a neck, the wrist of a limb's base),
-    // within the searched share: a head or a tail narrows all the way to its tip.
-    if (best >= 0)
-      while (best + 1 <= last && perimeter[best + 1] > 0 && perimeter[best + 1] < perimeter[best])
-        ++best;
-    return best < 0 ? low : low + best * step;
-  }
+  double jump_level(const topology& t, std::span<const double> pf,
+                    const std::vector<int>& region_of, int g, double low, double high,
+                    std::vector<double>& perimeter) const;
 };
 
 static_assert(segmentation_policy<merge_tree_segmenter>);
 
 }  // namespace arges
+
+#ifndef ARGES_COMPILED
+#include "arges/segmentation/merge_tree.ipp"
+#endif

@@ -2,13 +2,15 @@
 //
 // The default is the merge tree (segmentation/merge_tree.hpp: one part per persistent maximum
 // of the protrusion function, cut where the limb meets the body). On the PSB it finds the
-// limbs of 94% of the articulated meshes against 60% for the paper's procedure, at a lower
-// Rand Index error (0.202 against 0.218 on all 19 classes, 0.169 against 0.199 on the
+// limbs of 97% of the articulated meshes against 60% for the paper's procedure, at a lower
+// Rand Index error (0.201 against 0.218 on all 19 classes, 0.158 against 0.199 on the
 // articulated ones) and with better retrieval (README, "One part per limb"); it is worse on
 // the rigid classes' boundary scores. The paper's procedure (section 3.1) stays one name away:
 // `segmenter<>` (segmentation/segmenter.hpp), or `segment_paper(t)`.
+// Definitions: segment.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
+#include "arges/compiled.hpp"
 #include "arges/mesh/topology.hpp"
 #include "arges/segmentation/merge_tree.hpp"
 #include "arges/segmentation/segmenter.hpp"
@@ -22,6 +24,10 @@ using default_segmentation = merge_tree_segmenter;
 inline segmentation segment(const topology& t) { return default_segmentation{}(t); }
 
 /// One-shot: the paper's segmentation of `t` (section 3.1, every value the paper's).
-inline segmentation segment_paper(const topology& t) { return segmenter<>{}(t); }
+segmentation segment_paper(const topology& t);
 
 }  // namespace arges
+
+#ifndef ARGES_COMPILED
+#include "arges/segmentation/segment.ipp"
+#endif
