@@ -16,8 +16,11 @@
 //
 // Instruction sets: AVX-512F (8 lanes) or AVX2 (4), picked at run time from the CPU (GCC and
 // Clang on x86-64; the functions carry their own target attribute, so no build flag is
-// needed), else SSE2 (2) on x86-64 and one lane elsewhere. Measured in benchmarks/bench_emd.cpp
-// (arg_part_costs, arg_part_costs_crsp).
+// needed), else SSE2 (2) on x86-64 and one lane elsewhere. The vectors are the compilers'
+// vector extensions, with their x86 builtins for the square roots and the partial loads and
+// stores, so that no translation unit needs <immintrin.h> (half a second of every one that
+// includes arges.hpp, docs/compile-times.md; the kernels run as fast as with the intrinsics).
+// Measured in benchmarks/bench_emd.cpp (arg_part_costs, arg_part_costs_crsp).
 #pragma once
 
 #include <algorithm>
@@ -28,7 +31,6 @@
 
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
 #define ARGES_X86_LANES 1
-#include <immintrin.h>
 #endif
 
 namespace arges::detail {
@@ -117,78 +119,103 @@ T unfused(T product) {
 // The lane sets: the same few operations at each width. Every function carries its target, and
 // the entry points of each set inline them all (flatten); `mul` is unfused.
 #ifdef ARGES_X86_LANES
+// The vectors of the lane sets (the compilers' vector extensions: see the header comment).
+using v2d = double __attribute__((vector_size(16)));
+using v2i = long long __attribute__((vector_size(16)));
+using v4d = double __attribute__((vector_size(32)));
+using v4i = long long __attribute__((vector_size(32)));
+using v8d = double __attribute__((vector_size(64)));
+using v8i = long long __attribute__((vector_size(64)));
+
 struct sse2_lanes {
   static constexpr std::size_t width = 2;
-  using vec = __m128d;
-  static vec zero() { return _mm_setzero_pd(); }
-  static vec broadcast(double x) { return _mm_set1_pd(x); }
-  static vec load(const double* p) { return _mm_loadu_pd(p); }
-  static vec load(const double* p, std::size_t n) { return n == 2 ? load(p) : _mm_load_sd(p); }
-  static vec sub(vec a, vec b) { return _mm_sub_pd(a, b); }
-  static vec add(vec a, vec b) { return _mm_add_pd(a, b); }
-  static vec mul(vec a, vec b) { return unfused(_mm_mul_pd(a, b)); }
-  static vec abs(vec a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
-  static vec sqrt(vec a) { return _mm_sqrt_pd(a); }
+  using vec = v2d;
+  static vec zero() { return vec{}; }
+  static vec broadcast(double x) { return vec{x, x}; }
+  static vec load(const double* p) {
+    vec v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static vec load(const double* p, std::size_t n) { return n == 2 ? load(p) : vec{p[0], 0.0}; }
+  static vec sub(vec a, vec b) { return a - b; }
+  static vec add(vec a, vec b) { return a + b; }
+  static vec mul(vec a, vec b) { return unfused(a * b); }
+  static vec abs(vec a) { return (vec)((v2i)a & ~(v2i)broadcast(-0.0)); }
+  static vec sqrt(vec a) { return __builtin_ia32_sqrtpd(a); }
   static void store(double* p, vec a, std::size_t n) {
     if (n == 2)
-      _mm_storeu_pd(p, a);
+      __builtin_memcpy(p, &a, sizeof a);
     else
-      _mm_store_sd(p, a);
+      p[0] = a[0];
   }
 };
 
 struct avx2_lanes {
   static constexpr std::size_t width = 4;
-  using vec = __m256d;
-  [[gnu::target("avx2")]] static vec zero() { return _mm256_setzero_pd(); }
-  [[gnu::target("avx2")]] static vec broadcast(double x) { return _mm256_set1_pd(x); }
-  [[gnu::target("avx2")]] static vec load(const double* p) { return _mm256_loadu_pd(p); }
+  using vec = v4d;
+  [[gnu::target("avx2")]] static vec zero() { return vec{}; }
+  [[gnu::target("avx2")]] static vec broadcast(double x) { return vec{x, x, x, x}; }
+  [[gnu::target("avx2")]] static vec load(const double* p) {
+    vec v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+  }
   // The first n lanes: the mask of the partial loads and stores.
-  [[gnu::target("avx2")]] static __m256i first(std::size_t n) {
-    return _mm256_cmpgt_epi64(_mm256_set1_epi64x(static_cast<long long>(n)),
-                              _mm256_set_epi64x(3, 2, 1, 0));
+  [[gnu::target("avx2")]] static v4i first(std::size_t n) {
+    const auto m = static_cast<long long>(n);
+    return v4i{m, m, m, m} > v4i{0, 1, 2, 3};
   }
   [[gnu::target("avx2")]] static vec load(const double* p, std::size_t n) {
-    return _mm256_maskload_pd(p, first(n));
+    return __builtin_ia32_maskloadpd256(reinterpret_cast<const v4d*>(p), first(n));
   }
-  [[gnu::target("avx2")]] static vec sub(vec a, vec b) { return _mm256_sub_pd(a, b); }
-  [[gnu::target("avx2")]] static vec add(vec a, vec b) { return _mm256_add_pd(a, b); }
+  [[gnu::target("avx2")]] static vec sub(vec a, vec b) { return a - b; }
+  [[gnu::target("avx2")]] static vec add(vec a, vec b) { return a + b; }
   [[gnu::target("avx2")]] static vec mul(vec a, vec b) {
-    vec p = _mm256_mul_pd(a, b);
+    vec p = a * b;
     asm("" : "+x"(p));  // as unfused, which would pass a vector without the target
     return p;
   }
-  [[gnu::target("avx2")]] static vec abs(vec a) {
-    return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a);
-  }
-  [[gnu::target("avx2")]] static vec sqrt(vec a) { return _mm256_sqrt_pd(a); }
+  [[gnu::target("avx2")]] static vec abs(vec a) { return (vec)((v4i)a & ~(v4i)broadcast(-0.0)); }
+  [[gnu::target("avx2")]] static vec sqrt(vec a) { return __builtin_ia32_sqrtpd256(a); }
   [[gnu::target("avx2")]] static void store(double* p, vec a, std::size_t n) {
-    _mm256_maskstore_pd(p, first(n), a);
+    __builtin_ia32_maskstorepd256(reinterpret_cast<v4d*>(p), first(n), a);
   }
 };
 
 struct avx512_lanes {
   static constexpr std::size_t width = 8;
-  using vec = __m512d;
-  [[gnu::target("avx512f")]] static vec zero() { return _mm512_setzero_pd(); }
-  [[gnu::target("avx512f")]] static vec broadcast(double x) { return _mm512_set1_pd(x); }
-  [[gnu::target("avx512f")]] static vec load(const double* p) { return _mm512_loadu_pd(p); }
-  [[gnu::target("avx512f")]] static vec load(const double* p, std::size_t n) {
-    return _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << n) - 1), p);
+  using vec = v8d;
+  [[gnu::target("avx512f")]] static vec zero() { return vec{}; }
+  [[gnu::target("avx512f")]] static vec broadcast(double x) { return vec{x, x, x, x, x, x, x, x}; }
+  [[gnu::target("avx512f")]] static vec load(const double* p) {
+    vec v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
   }
-  [[gnu::target("avx512f")]] static vec sub(vec a, vec b) { return _mm512_sub_pd(a, b); }
-  [[gnu::target("avx512f")]] static vec add(vec a, vec b) { return _mm512_add_pd(a, b); }
+  [[gnu::target("avx512f")]] static vec load(const double* p, std::size_t n) {
+    return __builtin_ia32_loadupd512_mask(p, vec{}, static_cast<unsigned char>((1u << n) - 1));
+  }
+  [[gnu::target("avx512f")]] static vec sub(vec a, vec b) { return a - b; }
+  [[gnu::target("avx512f")]] static vec add(vec a, vec b) { return a + b; }
   [[gnu::target("avx512f")]] static vec mul(vec a, vec b) {
-    vec p = _mm512_mul_pd(a, b);
+    vec p = a * b;
     asm("" : "+v"(p));  // as unfused, which would pass a vector without the target
     return p;
   }
-  [[gnu::target("avx512f")]] static vec abs(vec a) { return _mm512_abs_pd(a); }
-  // Masked with a as the source: the plain form reads an undefined register, which GCC 12
-  // warns of.
-  [[gnu::target("avx512f")]] static vec sqrt(vec a) { return _mm512_mask_sqrt_pd(a, 0xff, a); }
+  [[gnu::target("avx512f")]] static vec abs(vec a) { return (vec)((v8i)a & ~(v8i)broadcast(-0.0)); }
+  // 4: the current rounding direction (_MM_FROUND_CUR_DIRECTION). GCC's builtin is the masked
+  // one, with a as the source (the plain form reads an undefined register, which GCC 12 warns
+  // of); Clang's the plain one.
+  [[gnu::target("avx512f")]] static vec sqrt(vec a) {
+#ifdef __clang__
+    return __builtin_ia32_sqrtpd512(a, 4);
+#else
+    return __builtin_ia32_sqrtpd512_mask(a, a, static_cast<char>(-1), 4);  // every lane
+#endif
+  }
   [[gnu::target("avx512f")]] static void store(double* p, vec a, std::size_t n) {
-    _mm512_mask_storeu_pd(p, static_cast<__mmask8>((1u << n) - 1), a);
+    __builtin_ia32_storeupd512_mask(p, a, static_cast<unsigned char>((1u << n) - 1));
   }
 };
 #endif
