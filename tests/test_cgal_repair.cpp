@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -79,10 +80,12 @@ holed_and_repaired cut_and_repair(const topology& t, const hole_options& o) {
     largest = std::max(largest, c.boundary_edges);
     removed += c.area_fraction;
     CHECK(c.boundary_edges >= o.min_edges);
+    // No deeper than a hemisphere (mesh/holes.hpp): a hole, not a limb cut off.
+    const double hemisphere = c.boundary_length * c.boundary_length / (2 * std::numbers::pi);
+    CHECK(c.area_fraction * t.area <= hemisphere * (1 + 1e-12));
   }
   CHECK(r.largest_hole_edges <= largest);
-  // The patches do not balloon: at most the area cut out, and a half more. (Less when a
-  // limb tip is cut off: its patch closes the stump.)
+  // The patches do not balloon: at most the area cut out, and a half more.
   CHECK(r.area_fraction() <= 1.5 * removed + 0.002);
   CHECK(r.area_fraction() > 0);
   // The mesh's own faces come first, in order, on the same points.
@@ -387,5 +390,6 @@ TEST_CASE("holes: PSB meshes with holes are nearer to their original than to the
     MESSAGE(e.names[i], ": EMD-CRSP to the original ", e.own[i], ", to the nearest other of the "
             "class ", e.nearest_other[i], "; RI error over the kept faces ", e.rand_error[i]);
     CHECK(e.own[i] < e.nearest_other[i]);
+    CHECK(e.rand_error[i] <= 0.02);  // issue 18's bound, mesh by mesh
   }
 }

@@ -30,8 +30,9 @@ holed meshes as OFF files under OUTDIR, with the labels file OUTDIR/labels.tsv (
 classes) and OUTDIR/holes.tsv (per mesh: its holes' sites, boundary edges, faces and area
 shares). Each hole is a geodesic disc centred at a limb tip, on a limb or on the body
 (mesh/holes.hpp), bounded by MIN-MAX boundary edges (--edges, default 6-60) or, first, by an
-area of X of the surface (--max-area, default 0.025); MIN-MAX holes per mesh (--holes, default
-1-4). Mesh i (0-based, in LABELS' order) is cut with the seed S * 1000003 + i (--seed, default
+area of X of the surface (--max-area, default 0.025) or by the depth of a hemisphere (an area
+of twice a flat disc's with its boundary's length: a hole, not a limb cut off); MIN-MAX holes
+per mesh (--holes, default 1-4). Mesh i (0-based, in LABELS' order) is cut with the seed S * 1000003 + i (--seed, default
 1): the same options give the same files.
 )";
 

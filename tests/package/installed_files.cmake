@@ -1,7 +1,7 @@
-# cmake -DPREFIX=DIR -DWITH_CGAL=ON|OFF -DWITH_TOOL=ON|OFF -DWITH_COMPILED=1|0 -P
-# installed_files.cmake: the install holds the headers, the core's package files and the
-# LICENSE; the cgal component's package files, the compiled library and the tool when they
-# were built.
+# cmake -DPREFIX=DIR -DWITH_CGAL=ON|OFF -DWITH_TOOL=ON|OFF -DWITH_COMPILED=1|0
+# -DWITH_CORE_COMPILED=1|0 -P installed_files.cmake: the install holds the headers, the core's
+# package files and the LICENSE; the cgal component's package files, the compiled libraries
+# and the tool when they were built.
 set(files include/arges/arges.hpp share/cmake/arges/argesConfig.cmake
           share/cmake/arges/argesTargets.cmake share/doc/arges/LICENSE)
 if(WITH_CGAL)
@@ -12,6 +12,9 @@ if(WITH_TOOL)
 endif()
 if(WITH_COMPILED)
   list(APPEND files lib/libarges_cgal_compiled.a)
+endif()
+if(WITH_CORE_COMPILED)
+  list(APPEND files lib/libarges_compiled.a)
 endif()
 foreach(file ${files})
   if(NOT EXISTS "${PREFIX}/${file}")

@@ -5,7 +5,12 @@
 // a face at the largest distance of its corners), added one by one until the disc's boundary
 // has the drawn number of edges (6 to 60 by default) or its area reaches
 // `max_area_fraction` of the surface (so that a 60-edge hole does not take half of a coarse
-// mesh). The centre is drawn at a limb tip, on a limb or on the body, by the distance from the
+// mesh), or until one more face would make it deeper than a hemisphere: an area above twice
+// that of a flat disc of its boundary's length L, L^2 / (2 pi). A disc grown at the tip of a
+// thin limb stops widening at the limb's girth and would otherwise run down the limb to the
+// area limit and cut the limb off (PSB 381, seed 7: both hind legs, 14 and 16 boundary edges
+// round 8 times the flat disc's area): an amputation, which no filling of its boundary could
+// restore, not a hole as a scan leaves it. The centre is drawn at a limb tip, on a limb or on the body, by the distance from the
 // vertex nearest to the centroid: a tip is a local maximum of it above 3/4 of its maximum, a
 // limb vertex lies between 0.35 and 0.7 of it, a body vertex below 0.15. A disc is kept only
 // when it is one: connected, Euler characteristic 1, its boundary one simple loop; it touches
@@ -19,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -50,6 +56,7 @@ struct cut_hole {
   std::size_t boundary_edges = 0;  ///< the boundary edges cut
   std::size_t faces = 0;           ///< the faces removed
   double area_fraction = 0;        ///< their area over the surface area
+  double boundary_length = 0;      ///< the length of the boundary cut
 };
 
 /// A mesh with holes: face i of `mesh` is face `kept_faces[i]` of the input (same order),
@@ -198,11 +205,18 @@ inline holed_mesh cut_holes(const topology& t, const hole_options& options = {})
     std::vector<char> in(nf, 0);
     std::vector<index_t> region;
     std::size_t boundary = 0;
-    double area = 0;
+    double area = 0, length = 0;  // the disc's area and the length of its boundary
     for (const auto& [r, f] : order) {
       const auto& q = t.faces[f];
       if (blocked[q[0]] || blocked[q[1]] || blocked[q[2]]) break;  // another hole
       if (area + t.face_areas[f] > options.max_area_fraction * t.area) break;
+      double longer = length;  // the boundary's length with f in the disc
+      for (int k = 0; k < 3; ++k) {
+        const double l = t.edge_length[t.face_edges[f][k]];
+        longer += in[t.face_neighbors[f][k]] ? -l : l;
+      }
+      if (area + t.face_areas[f] > longer * longer / (2 * std::numbers::pi)) break;  // too deep
+      length = longer;
       in[f] = 1;
       region.push_back(f);
       area += t.face_areas[f];
@@ -220,6 +234,7 @@ inline holed_mesh cut_holes(const topology& t, const hole_options& options = {})
     h.boundary_edges = loop;
     h.faces = region.size();
     h.area_fraction = area / t.area;
+    h.boundary_length = length;
     for (index_t f : region) removed[f] = 1;
     // No later hole may share a vertex with this one or its boundary.
     for (index_t f : region)

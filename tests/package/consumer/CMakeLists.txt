@@ -1,9 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(arges_consumer LANGUAGES CXX)
 # ARGES_CONSUMER_MODE: add_subdirectory or find_package. ARGES_CONSUMER_COMPONENT: cgal (the
-# program uses arges::cgal), cgal_compiled (arges::cgal_compiled, find_package only) or empty
-# (arges::arges only: CGAL must not be needed, so the test configures with
-# CMAKE_DISABLE_FIND_PACKAGE_CGAL).
+# program uses arges::cgal), cgal_compiled (arges::cgal_compiled, find_package only), compiled
+# (arges::compiled, find_package only, without CGAL) or empty (arges::arges only: CGAL must not
+# be needed, so the test configures with CMAKE_DISABLE_FIND_PACKAGE_CGAL).
 if(ARGES_CONSUMER_MODE STREQUAL "add_subdirectory")
   if(NOT ARGES_CONSUMER_COMPONENT STREQUAL "cgal")
     set(ARGES_WITH_CGAL OFF CACHE BOOL "")
@@ -30,6 +30,9 @@ if(ARGES_CONSUMER_COMPONENT STREQUAL "cgal")
 elseif(ARGES_CONSUMER_COMPONENT STREQUAL "cgal_compiled")
   target_compile_definitions(consumer PRIVATE ARGES_CONSUMER_COMPILED)
   target_link_libraries(consumer PRIVATE arges::cgal_compiled)
+elseif(ARGES_CONSUMER_COMPONENT STREQUAL "compiled")
+  target_compile_definitions(consumer PRIVATE ARGES_CONSUMER_CORE_COMPILED)
+  target_link_libraries(consumer PRIVATE arges::compiled)
 else()
   target_link_libraries(consumer PRIVATE arges::arges)
 endif()

@@ -1,6 +1,7 @@
 // Builds against arges as a user would, and checks one real result: an octahedron's area (and,
 // with the cgal component, the same through CGAL's Surface_mesh; with the compiled library,
-// the same read from an OFF file by the library's reader).
+// the same read from an OFF file by the library's reader; with the core's compiled library,
+// its volume from the library's part geometry).
 #include <arges/arges.hpp>
 #ifdef ARGES_CONSUMER_CGAL
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -52,6 +53,15 @@ int main() {
   std::filesystem::remove(file);
   std::printf("the same read by the compiled library %.6f\n", read_area);
   if (!(std::abs(read_area - expected) < 1e-12)) return 1;
+#endif
+#ifdef ARGES_CONSUMER_CORE_COMPILED
+#ifndef ARGES_COMPILED
+#error "arges::compiled did not define ARGES_COMPILED"
+#endif
+  const std::vector<int> labels(8, 0);  // one part: the whole octahedron
+  const double volume = arges::make_part_geometry(t, labels).object.moments.volume;
+  std::printf("its volume by the core's compiled library %.6f (expected %.6f)\n", volume, 4 / 3.0);
+  if (!(std::abs(volume - 4 / 3.0) < 1e-12)) return 1;
 #endif
   return 0;
 }
