@@ -15,7 +15,7 @@ option(ARGES_BUILD_EXAMPLES "Build the examples and the arges tool" ${ARGES_MAIN
 option(ARGES_WITH_CGAL "Provide arges::cgal (CGAL adapters, file input, repair)" ON)
 option(ARGES_INSTALL "Generate the install target" ${ARGES_MAIN_PROJECT})
 option(ARGES_BUILD_COMPILED
-       "Build arges::compiled and arges::cgal_compiled: the non-template functions compiled once (compiled.hpp, cgal/compiled.hpp)"
+       "Build arges::compiled and arges::cgal_compiled: the .ipp definitions compiled once"
        ${ARGES_MAIN_PROJECT})
 include(CMakeDependentOption)
 cmake_dependent_option(ARGES_BUILD_TOOL "Build the arges command-line tool (with the examples)" ON
@@ -37,21 +37,27 @@ target_include_directories(arges INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(arges INTERFACE Eigen3::Eigen TBB::tbb arges::lemon)
 
+# arges_compiled_library(NAME SOURCE DEFINITION LIBRARIES...): the static library arges::NAME
+# (target arges_NAME) that compiles SOURCE's .ipp definitions once and defines DEFINITION for
+# its users, whose headers then only declare them (compiled.hpp).
+function(arges_compiled_library name source definition)
+  add_library(arges_${name} STATIC ${source})
+  add_library(arges::${name} ALIAS arges_${name})
+  set_target_properties(arges_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_compile_definitions(arges_${name} PUBLIC ${definition})
+  target_link_libraries(arges_${name} PUBLIC ${ARGN})
+  if(ARGES_MAIN_PROJECT)
+    include(argesWarnings)
+    arges_warnings(arges_${name})
+  endif()
+endfunction()
+
 # arges::compiled: the same, with the core's non-template functions (the segmentations, the part
 # geometry, the EMD solvers, the scores) compiled once into a static library instead of in
 # every translation unit that includes them; its users' headers then include neither LEMON nor
-# oneTBB (`#include <arges/arges.hpp>`: 0.6 of the header-only CPU; docs/compile-times.md).
+# oneTBB (`#include <arges/arges.hpp>`: half the header-only CPU; docs/compile-times.md).
 if(ARGES_BUILD_COMPILED)
-  add_library(arges_compiled STATIC src/compiled.cpp)
-  add_library(arges::compiled ALIAS arges_compiled)
-  set_target_properties(arges_compiled PROPERTIES EXPORT_NAME compiled
-                        POSITION_INDEPENDENT_CODE ON)
-  target_compile_definitions(arges_compiled PUBLIC ARGES_COMPILED)
-  target_link_libraries(arges_compiled PUBLIC arges)
-  if(ARGES_MAIN_PROJECT)
-    include(argesWarnings)
-    arges_warnings(arges_compiled)
-  endif()
+  arges_compiled_library(compiled src/compiled.cpp ARGES_COMPILED arges)
 endif()
 
 # arges::cgal: adds CGAL for the Surface_mesh adapter, file input, repair, hulls, ray casting.
@@ -64,19 +70,11 @@ if(ARGES_WITH_CGAL)
   target_link_libraries(arges_cgal INTERFACE arges $<BUILD_INTERFACE:CGAL::CGAL>)
   # arges::cgal_compiled: the same, with the readers, the repair, the creature mesher, the hull
   # and the ray casting compiled once into a static library instead of in every translation
-  # unit that includes them, over arges::compiled (example 01: 0.4 of the header-only CPU;
-  # docs/compile-times.md).
+  # unit that includes them, over arges::compiled (example 01: a quarter of the header-only
+  # CPU; docs/compile-times.md).
   if(ARGES_BUILD_COMPILED)
-    add_library(arges_cgal_compiled STATIC src/cgal_compiled.cpp)
-    add_library(arges::cgal_compiled ALIAS arges_cgal_compiled)
-    set_target_properties(arges_cgal_compiled PROPERTIES EXPORT_NAME cgal_compiled
-                          POSITION_INDEPENDENT_CODE ON)
-    target_compile_definitions(arges_cgal_compiled PUBLIC ARGES_CGAL_COMPILED)
-    target_link_libraries(arges_cgal_compiled PUBLIC arges_cgal arges_compiled)
-    if(ARGES_MAIN_PROJECT)
-      include(argesWarnings)
-      arges_warnings(arges_cgal_compiled)
-    endif()
+    arges_compiled_library(cgal_compiled src/cgal_compiled.cpp ARGES_CGAL_COMPILED arges_cgal
+                           arges_compiled)
   endif()
 endif()
 
