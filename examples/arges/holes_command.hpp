@@ -25,15 +25,15 @@ inline constexpr const char* holes_usage =
 inline constexpr const char* holes_help = R"(
 
 Cuts seeded holes into every mesh of a labels file (repaired into a closed manifold first,
-as the other commands do) and writes the
-holed meshes as OFF files under OUTDIR, with the labels file OUTDIR/labels.tsv (the same
-classes) and OUTDIR/holes.tsv (per mesh: its holes' sites, boundary edges, faces and area
-shares). Each hole is a geodesic disc centred at a limb tip, on a limb or on the body
-(mesh/holes.hpp), bounded by MIN-MAX boundary edges (--edges, default 6-60) or, first, by an
-area of X of the surface (--max-area, default 0.025) or by the depth of a hemisphere (an area
-of twice a flat disc's with its boundary's length: a hole, not a limb cut off); MIN-MAX holes
-per mesh (--holes, default 1-4). Mesh i (0-based, in LABELS' order) is cut with the seed S * 1000003 + i (--seed, default
-1): the same options give the same files.
+as the other commands do) and writes the holed meshes as OFF files under OUTDIR, with the
+labels file OUTDIR/labels.tsv (the same classes) and OUTDIR/holes.tsv (per mesh: its holes'
+sites, boundary edges, faces and area shares). Each hole is a geodesic disc centred at a
+limb tip, on a limb or on the body (mesh/holes.hpp), bounded by MIN-MAX boundary edges
+(--edges, default 6-60) or, first, by an area of X of the surface (--max-area, default
+0.025) or by the depth of a hemisphere (an area of twice a flat disc's with its boundary's
+length: a hole, not a limb cut off); MIN-MAX holes per mesh (--holes, default 1-4). Mesh i
+(0-based, in LABELS' order) is cut with the seed S * 1000003 + i (--seed, default 1): the
+same options give the same files.
 )";
 
 namespace detail {

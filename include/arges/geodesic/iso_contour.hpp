@@ -28,11 +28,10 @@ struct contour_loop {
 /// The length of the iso-contour f = level inside face `q` (a vertex is inside when
 /// f(v) < level, as above): the segment between its two crossed edges, or 0.
 double iso_segment_length(const topology& t, const std::array<index_t, 3>& q,
-                                 std::span<const double> f, double level);
+                          std::span<const double> f, double level);
 
 /// The loops of the iso-contour f = level, in a deterministic order (by their smallest edge).
-std::vector<contour_loop> iso_contours(const topology& t, std::span<const double> f,
-                                              double level);
+std::vector<contour_loop> iso_contours(const topology& t, std::span<const double> f, double level);
 
 }  // namespace arges
 

@@ -10,17 +10,17 @@
 // thin limb stops widening at the limb's girth and would otherwise run down the limb to the
 // area limit and cut the limb off (PSB 381, seed 7: both hind legs, 14 and 16 boundary edges
 // round 8 times the flat disc's area): an amputation, which no filling of its boundary could
-// restore, not a hole as a scan leaves it. The centre is drawn at a limb tip, on a limb or on the body, by the distance from the
-// vertex nearest to the centroid: a tip is a local maximum of it above 3/4 of its maximum, a
-// limb vertex lies between 0.35 and 0.7 of it, a body vertex below 0.15. A disc is kept only
-// when it is one: connected, Euler characteristic 1, its boundary one simple loop; it touches
-// no other hole (no shared vertex). Else another centre is drawn. Same mesh and options, same
-// holes.
+// restore, not a hole as a scan leaves it. The centre is drawn at a limb tip, on a limb or on the
+// body, by the distance from the vertex nearest to the centroid: a tip is a local maximum of it
+// above 3/4 of its maximum, a limb vertex lies between 0.35 and 0.7 of it, a body vertex below
+// 0.15. A disc is kept only when it is one: connected, Euler characteristic 1, its boundary one
+// simple loop; it touches no other hole (no shared vertex). Else another centre is drawn. Same mesh
+// and options, same holes.
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <map>

@@ -56,7 +56,7 @@ void check_positions(std::span<const Eigen::Vector3d> positions);
 // Face `f` of a mesh of `nv` vertices, checked and narrowed to index_t. The messages are built
 // out of line (bad_face): this runs once per face.
 std::array<index_t, 3> checked_face(const std::array<std::size_t, 3>& q, std::size_t f,
-                                           std::size_t nv);
+                                    std::size_t nv);
 
 [[noreturn]] inline void degenerate_area(std::size_t f, const std::array<index_t, 3>& q) {
   throw invalid_mesh(mesh_defect::degenerate_face,
@@ -110,11 +110,11 @@ bool same_vertices(const std::array<index_t, 3>& a, const std::array<index_t, 3>
 // the vertex graph is built: two faces on the same three vertices with opposite orientation
 // (a closed "pillow"), a vertex with no face, a vertex whose faces form several fans, and
 // several connected components.
-void check_fans_components_and_duplicates(
-    std::span<const std::array<index_t, 3>> faces,
-    std::span<const std::array<index_t, 3>> face_neighbors,
-    std::span<const index_t> vertex_offsets, std::span<const index_t> neighbor_edge,
-    std::span<const std::array<index_t, 2>> edge_faces);
+void check_fans_components_and_duplicates(std::span<const std::array<index_t, 3>> faces,
+                                          std::span<const std::array<index_t, 3>> face_neighbors,
+                                          std::span<const index_t> vertex_offsets,
+                                          std::span<const index_t> neighbor_edge,
+                                          std::span<const std::array<index_t, 2>> edge_faces);
 
 }  // namespace detail
 

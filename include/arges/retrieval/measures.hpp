@@ -88,7 +88,7 @@ namespace detail {
 // The scores of one query from the relevance of its ranked list (`relevant[i]`: the (i+1)-th
 // result is of the query's class), R >= 1 relevant objects in all.
 query_scores score_relevance(const std::vector<char>& relevant, std::size_t r,
-                                    const retrieval_options& options);
+                             const retrieval_options& options);
 
 void check_retrieval_options(const retrieval_options& o);
 
@@ -98,8 +98,8 @@ void check_retrieval_options(const retrieval_options& o);
 /// exactly once, the query itself absent), `labels[q]` is the class of object q. Throws
 /// `invalid_argument` naming the query when a ranking is not such a list or sizes differ.
 retrieval_evaluation evaluate_rankings(std::span<const std::vector<index_t>> rankings,
-                                              std::span<const std::string> labels,
-                                              const retrieval_options& options = {});
+                                       std::span<const std::string> labels,
+                                       const retrieval_options& options = {});
 
 /// Evaluates a distance given as a callable: `distance(q, o)` (q, o in [0, n)) is the distance
 /// of object o from query q (it need not be symmetric). Each query's ranking sorts the others by
@@ -135,8 +135,8 @@ retrieval_evaluation evaluate_retrieval(std::size_t n, const Distance& distance,
 /// Evaluates a distance matrix (n x n; row q holds the distances from query q, the diagonal is
 /// ignored). Throws `invalid_argument` when it is not square or does not match `labels`.
 retrieval_evaluation evaluate_retrieval(const Eigen::MatrixXd& distances,
-                                               std::span<const std::string> labels,
-                                               const retrieval_options& options = {});
+                                        std::span<const std::string> labels,
+                                        const retrieval_options& options = {});
 
 }  // namespace arges
 

@@ -41,9 +41,8 @@ struct core_neck_cut {
 /// The cut of the core (the faces with `in_part[f] == 0`) at its neck (see the header
 /// comment); `min_persistence`: the least persistence of a branch that counts as an end.
 std::optional<core_neck_cut> core_neck(const topology& t, std::span<const double> pf,
-                                              std::span<const char> in_part,
-                                              double min_persistence,
-                                              const core_neck_options& opt = {});
+                                       std::span<const char> in_part, double min_persistence,
+                                       const core_neck_options& opt = {});
 
 }  // namespace arges
 

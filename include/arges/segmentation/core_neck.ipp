@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "arges/geodesic/iso_contour.hpp"
-#include "arges/segmentation/superlevel_branches.hpp"
 #include "arges/segmentation/core_neck.hpp"
+#include "arges/segmentation/superlevel_branches.hpp"
 
 namespace arges {
 
@@ -48,19 +48,14 @@ ARGES_INLINE std::optional<core_neck_cut> core_neck(const topology& t, std::span
   const auto& b = branches[best];
   // Its body: the core's vertices above the saddle reached from its maximum.
   std::vector<char> side(n, 0);
-  std::vector<index_t> stack{b.maximum};
+  std::vector<index_t> body;
   side[b.maximum] = 1;
-  while (!stack.empty()) {
-    const index_t u = stack.back();
-    stack.pop_back();
-    for (index_t e = t.vertex_offsets[u]; e < t.vertex_offsets[u + 1]; ++e) {
-      const index_t w = t.neighbors[e];
-      if (!side[w] && in_core[w] && rank[w] < rank[b.saddle]) {
-        side[w] = 1;
-        stack.push_back(w);
-      }
-    }
-  }
+  const auto claim = [&](index_t w) {
+    if (side[w] || !in_core[w]) return false;
+    side[w] = 1;
+    return true;
+  };
+  superlevel_component(t, rank, b.maximum, rank[b.saddle], claim, body);
   // The neck: the level set at the saddle across the core's faces between the two bodies.
   const double c = f[b.saddle];
   double neck = 0, side_area = 0;

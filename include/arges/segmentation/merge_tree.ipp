@@ -151,18 +151,13 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     const index_t top = branches[i].maximum, limit = rank[meet[i]];
     const int id = static_cast<int>(g);
     if (region_of[top] >= 0) continue;  // cannot happen: maxima lie in their own regions
-    r.assign(1, top);
     region_of[top] = id;
-    for (std::size_t k = 0; k < r.size(); ++k) {
-      const index_t u = r[k];
-      for (index_t e = t.vertex_offsets[u]; e < t.vertex_offsets[u + 1]; ++e) {
-        const index_t w = t.neighbors[e];
-        if (region_of[w] < 0 && rank[w] < limit) {
-          region_of[w] = id;
-          r.push_back(w);
-        }
-      }
-    }
+    const auto claim = [&](index_t w) {
+      if (region_of[w] >= 0) return false;  // another limb's region
+      region_of[w] = id;
+      return true;
+    };
+    superlevel_component(t, rank, top, limit, claim, r);
     for (index_t v : r) s.core.in_core[v] = 0;
   }
 

@@ -74,8 +74,7 @@ struct prepared_labels {
   std::vector<double> cut_distance;
 };
 
-prepared_labels prepare_labels(const topology& t, std::span<const int> labels,
-                                      const char* what);
+prepared_labels prepare_labels(const topology& t, std::span<const int> labels, const char* what);
 
 inline double choose2(std::int64_t n) {
   return 0.5 * static_cast<double>(n) * static_cast<double>(n - 1);
@@ -83,7 +82,7 @@ inline double choose2(std::int64_t n) {
 
 // Scores of prepared s1 against prepared s2; `radius` = average_radius(t).
 segmentation_scores score_prepared(const topology& t, const prepared_labels& s1,
-                                          const prepared_labels& s2, double radius);
+                                   const prepared_labels& s2, double radius);
 
 }  // namespace detail
 
@@ -91,7 +90,7 @@ segmentation_scores score_prepared(const topology& t, const prepared_labels& s1,
 /// integer values). Throws `invalid_argument` when a labelling does not have one label per face.
 /// Cost: O(F log F) plus two Dijkstra runs over the vertex graph (Cut Discrepancy).
 segmentation_scores score_segmentation(const topology& t, std::span<const int> test,
-                                              std::span<const int> reference);
+                                       std::span<const int> reference);
 
 /// The mean of each score over `scores`; the Cut Discrepancy is the mean over the scores that
 /// have one and empty when none has (an undefined CD is left out, not counted as 0). Used at
@@ -103,7 +102,7 @@ segmentation_scores mean_scores(std::span<const segmentation_scores> scores);
 /// their mean (`mean_scores`): the per-mesh figure of the benchmark. Throws like
 /// `score_segmentation`; `references` must not be empty.
 segmentation_scores score_against_references(const topology& t, std::span<const int> test,
-                                                    std::span<const std::vector<int>> references);
+                                             std::span<const std::vector<int>> references);
 
 /// The benchmark's human-versus-human figure for one mesh: for each labelling K of `labellings`,
 /// the mean of its scores (as the test) against every other labelling (as the reference); then

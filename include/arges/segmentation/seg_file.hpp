@@ -30,12 +30,12 @@ void check_seg_labels(std::span<const int> labels);
 /// for a token that is not a non-negative integer, a blank line before the end, or, when
 /// `face_count` is given, a number of labels that differs from it.
 std::vector<int> read_seg(std::istream& in, const std::string& name,
-                                 std::optional<std::size_t> face_count = std::nullopt);
+                          std::optional<std::size_t> face_count = std::nullopt);
 
 /// Reads the `.seg` file at `path` (see the stream overload); a file that cannot be opened is a
 /// `format_error` naming it.
 std::vector<int> read_seg(const std::filesystem::path& path,
-                                 std::optional<std::size_t> face_count = std::nullopt);
+                          std::optional<std::size_t> face_count = std::nullopt);
 
 /// Writes `labels` (non-negative; `invalid_argument` otherwise, naming the face) to `out`, one
 /// per line.

@@ -31,9 +31,26 @@ struct merge_tree_branch {
 /// The branches of the superlevel merge tree of `f` over the vertex graph, ordered by
 /// decreasing f of their maximum (ties to the smaller vertex, as everywhere in the pipeline).
 /// `rank`, if given, receives each vertex's position in that descending order.
-std::vector<merge_tree_branch> superlevel_branches(const topology& t,
-                                                          std::span<const double> f,
-                                                          std::vector<index_t>* rank = nullptr);
+std::vector<merge_tree_branch> superlevel_branches(const topology& t, std::span<const double> f,
+                                                   std::vector<index_t>* rank = nullptr);
+
+/// The vertices reached from `start` over vertices of rank below `limit` (higher in the sweep
+/// than the vertex of rank `limit`) that `claim(v)` takes, into `out`, `start` first:
+/// `claim(v)` marks v and returns true, or returns false when v is taken already or not
+/// allowed (it is not called on `start`). A component of a superlevel set, within what `claim`
+/// allows: a limb's region above its meeting (merge_tree.hpp), a core's end (core_neck.hpp).
+template <class Claim>
+void superlevel_component(const topology& t, std::span<const index_t> rank, index_t start,
+                          index_t limit, Claim&& claim, std::vector<index_t>& out) {
+  out.assign(1, start);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const index_t u = out[k];
+    for (index_t e = t.vertex_offsets[u]; e < t.vertex_offsets[u + 1]; ++e) {
+      const index_t w = t.neighbors[e];
+      if (rank[w] < limit && claim(w)) out.push_back(w);
+    }
+  }
+}
 
 }  // namespace arges
 
