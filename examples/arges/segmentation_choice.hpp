@@ -91,6 +91,10 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --stem X               merge_tree: limbs that meet a limb above a stem (a gap between its
                          meetings of X times the least pf, longer than each of them) join it:
                          a fluke's lobes, an arm's fingers (default 0.2; 0: none)
+  --fallback X, --fallback-min-height Y   merge_tree: a mesh with no limb by the body's
+                         size (a bust, a machine part) takes as limbs the maxima of
+                         persistence X of pf's range and Y of the least pf (defaults 0.2 and
+                         0.05; --fallback 0: such a mesh is a core alone)
   --nested               merge_tree: an absorbed limb stays a part too, inside its elder's
   --neck R, --neck-balance X   merge_tree: cut a core that is two bodies joined by a neck
                          shorter than R sqrt(the smaller body's area), that body holding X of
@@ -156,6 +160,8 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--min-height", mt.opt.min_height);
   set("--absorb", mt.opt.absorb);
   set("--stem", mt.opt.stem);
+  set("--fallback", mt.opt.fallback);
+  set("--fallback-min-height", mt.opt.fallback_min_height);
   set("--neck", mt.opt.neck);
   set("--neck-balance", mt.opt.neck_balance);
   if (flag("--nested")) mt.opt.nested = true;

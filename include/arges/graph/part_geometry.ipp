@@ -44,8 +44,9 @@ volume_moments compute_volume_moments(const Positions& p, const Triangles& tris,
 }
 
 // Closes part `label` by fans over its boundary loops (see the header comment).
-inline part_geometry cap_part(const topology& t, std::span<const int> labels, int label,
-                              const std::vector<index_t>& part_faces, std::vector<index_t>& local) {
+ARGES_INLINE part_geometry cap_part(const topology& t, std::span<const int> labels, int label,
+                                    const std::vector<index_t>& part_faces,
+                                    std::vector<index_t>& local) {
   part_geometry g;
   g.label = label;
   // Compact vertex numbering in order of first use by the part's faces.

@@ -16,7 +16,11 @@
 // pf has no maximum, never splits a limb. The body's size is the main scale because the range
 // is that of the longest limb: beside a gull's long wings its head and tail are short against
 // the range (the rule of persistence 0.25 of the range alone missed them) but not against its
-// body; on a sphere the range is the mesh's noise, and the body's size rejects it.
+// body; on a sphere the range is the mesh's noise, and the body's size rejects it. A mesh with
+// no limb by that rule (a bust, a machine part: a large body with short protrusions, which the
+// humans still cut) falls back to the range alone: its limbs are the maxima of persistence at
+// least `fallback` (0.2) times the range and `fallback_min_height` (0.05) times the least pf,
+// which keeps a sphere's noise out (README: cross-validated, and better for retrieval too).
 //
 // A limb's part ends at its first meeting with another limb (its death, or the first death of
 // a limb into it), so the regions of different limbs are disjoint; with `absorb` > 0 a limb
@@ -85,6 +89,8 @@ struct merge_tree_segmenter {
     double min_height = 0.18;   // and at least this share of the least pf (see operator())
     double absorb = 0;          // a limb shorter than this share of its elder's part joins it
     double stem = 0.2;          // limbs above a stem this share of the least pf join its limb
+    double fallback = 0.2;      // no limb by the body's size: persistence this share of range
+    double fallback_min_height = 0.05;  // ... and this share of the least pf
     bool nested = false;        // an absorbed limb is still a part (inside its elder's)
     limb_cut cut = limb_cut::jump;
     int steps = 16;             // levels of the sweep from the saddle to the tip
@@ -103,6 +109,8 @@ struct merge_tree_segmenter {
       visit("min_height", o.min_height);
       visit("absorb", o.absorb);
       visit("stem", o.stem);
+      visit("fallback", o.fallback);
+      visit("fallback_min_height", o.fallback_min_height);
       visit("nested", o.nested);
       visit("cut", o.cut);
       visit("steps", o.steps);

@@ -37,6 +37,12 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   const double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
   for (std::size_t i = 0; i < branches.size(); ++i)
     if (range > 0 && branches[i].persistence >= least) limbs.push_back(static_cast<int>(i));
+  if (limbs.size() <= 1 && opt.fallback > 0) {
+    const double lower = std::max(opt.fallback * range, opt.fallback_min_height * floor_pf);
+    limbs.clear();
+    for (std::size_t i = 0; i < branches.size(); ++i)
+      if (range > 0 && branches[i].persistence >= lower) limbs.push_back(static_cast<int>(i));
+  }
   // A limb's events: the persistent limbs that die into it and its own death, from the
   // highest level down. Its part ends at its first event whose dying limb is not absorbed:
   // a limb B is absorbed (an ear into its head) when its height pf(max B) - pf(saddle) is
