@@ -488,6 +488,24 @@ TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
     }
 }
 
+TEST_CASE("merge tree: a body with only short protrusions falls back to the range") {
+  // Stubs of a fifth of the body's radius (a bust's head, a machine part's bosses): too short
+  // against the body's size to be limbs, so the fallback takes them by the range alone.
+  for (int limbs : {2, 3, 4}) {
+    creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));
+    o.limb_length = 0.15;
+    o.limb_radius = 0.25;
+    o.blend = 0.15;
+    const creature c = make_creature(o);
+    const topology t = make_topology(c.mesh);
+    CAPTURE(limbs);
+    merge_tree_segmenter without;
+    without.opt.fallback = 0;
+    CHECK(without(t).protrusion_count() == 0);
+    check_merge_tree(c, static_cast<std::size_t>(limbs), 0.9);
+  }
+}
+
 TEST_CASE("merge tree: a sphere gives a core only") {
   // Its pf is constant up to the mesh's noise: no maximum is a limb (min_height).
   const segmentation s = merge_tree_segmenter{}(make_topology(test::icosphere(4)));
