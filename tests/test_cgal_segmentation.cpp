@@ -454,13 +454,22 @@ TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped'
   CHECK(lens <= core);
 }
 
+namespace {
+
+// A creature of `limbs` straight limbs, each `length` long and `radius` thick, blended wide.
+creature stubby(int limbs, double length, double radius) {
+  creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));
+  o.limb_length = length;
+  o.limb_radius = radius;
+  o.blend = 0.15;
+  return make_creature(o);
+}
+
+}  // namespace
+
 TEST_CASE("merge tree: short thick limbs are found") {
   for (int limbs : {4, 5, 6}) {
-    creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));
-    o.limb_length = 0.55;
-    o.limb_radius = 0.42;
-    o.blend = 0.15;
-    const creature c = make_creature(o);
+    const creature c = stubby(limbs, 0.55, 0.42);
     CAPTURE(limbs);
     check_merge_tree(c, static_cast<std::size_t>(limbs), 0.9);
   }
@@ -492,11 +501,7 @@ TEST_CASE("merge tree: a body with only short protrusions falls back to the rang
   // Stubs of a fifth of the body's radius (a bust's head, a machine part's bosses): too short
   // against the body's size to be limbs, so the fallback takes them by the range alone.
   for (int limbs : {2, 3, 4}) {
-    creature_options o = pose(limbs, 0.0, static_cast<unsigned>(limbs));
-    o.limb_length = 0.15;
-    o.limb_radius = 0.25;
-    o.blend = 0.15;
-    const creature c = make_creature(o);
+    const creature c = stubby(limbs, 0.15, 0.25);
     const topology t = make_topology(c.mesh);
     CAPTURE(limbs);
     merge_tree_segmenter without;

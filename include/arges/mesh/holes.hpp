@@ -210,22 +210,22 @@ inline holed_mesh cut_holes(const topology& t, const hole_options& options = {})
       const auto& q = t.faces[f];
       if (blocked[q[0]] || blocked[q[1]] || blocked[q[2]]) break;  // another hole
       if (area + t.face_areas[f] > options.max_area_fraction * t.area) break;
-      double longer = length;  // the boundary's length with f in the disc
+      // The boundary with f in the disc: an edge shared with the disc leaves it, the others
+      // join it.
+      double longer = length;
+      std::size_t edges = boundary;
       for (int k = 0; k < 3; ++k) {
+        const bool shared = in[t.face_neighbors[f][k]];
         const double l = t.edge_length[t.face_edges[f][k]];
-        longer += in[t.face_neighbors[f][k]] ? -l : l;
+        longer += shared ? -l : l;
+        edges = shared ? edges - 1 : edges + 1;
       }
       if (area + t.face_areas[f] > longer * longer / (2 * std::numbers::pi)) break;  // too deep
       length = longer;
+      boundary = edges;
       in[f] = 1;
       region.push_back(f);
       area += t.face_areas[f];
-      for (int k = 0; k < 3; ++k) {
-        if (in[t.face_neighbors[f][k]])
-          --boundary;
-        else
-          ++boundary;
-      }
       if (boundary >= h.wanted_edges) break;
     }
     if (region.empty()) continue;

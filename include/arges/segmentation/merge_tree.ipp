@@ -31,17 +31,20 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   std::vector<index_t> rank;
   const auto branches = superlevel_branches(t, pf, &rank);
   const double range = branches.empty() ? 0 : branches[0].persistence;
-  std::vector<int> limbs;  // persistent branches, by decreasing pf of their maximum
   // Two scales (see the header comment): the body's, the least pf, and the range.
   const double floor_pf = range > 0 ? pf[branches[0].maximum] - range : 0;
-  const double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
-  for (std::size_t i = 0; i < branches.size(); ++i)
-    if (range > 0 && branches[i].persistence >= least) limbs.push_back(static_cast<int>(i));
-  if (limbs.size() <= 1 && opt.fallback > 0) {
-    const double lower = std::max(opt.fallback * range, opt.fallback_min_height * floor_pf);
-    limbs.clear();
+  double least = std::max(opt.persistence * range, opt.min_height * floor_pf);
+  // The persistent branches, by decreasing pf of their maximum.
+  const auto limbs_above = [&](double threshold) {
+    std::vector<int> found;
     for (std::size_t i = 0; i < branches.size(); ++i)
-      if (range > 0 && branches[i].persistence >= lower) limbs.push_back(static_cast<int>(i));
+      if (range > 0 && branches[i].persistence >= threshold) found.push_back(static_cast<int>(i));
+    return found;
+  };
+  std::vector<int> limbs = limbs_above(least);
+  if (limbs.size() <= 1 && opt.fallback > 0) {  // no limb besides the global maximum's branch
+    least = std::max(opt.fallback * range, opt.fallback_min_height * floor_pf);
+    limbs = limbs_above(least);
   }
   // A limb's events: the persistent limbs that die into it and its own death, from the
   // highest level down. Its part ends at its first event whose dying limb is not absorbed:
@@ -55,7 +58,6 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       events[b.into].emplace_back(b.saddle, i);
     }
   }
-  const double pf_min = floor_pf;
   std::vector<index_t> meet(branches.size(), -1);
   for (int i : limbs) {
     auto& e = events[i];
@@ -68,7 +70,7 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       return pf[branches[e[k].second].maximum] - pf[e[k].first];
     };
     for (; m < e.size() && e[m].second >= 0; ++m) {
-      const double next = m + 1 < e.size() ? pf[e[m + 1].first] : pf_min;
+      const double next = m + 1 < e.size() ? pf[e[m + 1].first] : floor_pf;
       if (!(height(m) < opt.absorb * (top - next))) break;
     }
     // A stem: the first gap between two of the limb's events that is at least `stem` of the
@@ -106,7 +108,7 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       s.salient.points.push_back(branches[i].maximum);
       s.salient.representatives.push_back(branches[i].maximum);
     }
-  s.salient.group_distance = opt.persistence * range;  // the threshold, for inspection
+  s.salient.group_distance = least;  // the limbs' threshold, for inspection
   lap("merge tree");
 
   if (opt.cut == limb_cut::paper) {
