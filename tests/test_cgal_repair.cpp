@@ -319,6 +319,10 @@ TEST_CASE("holes: creatures with holes at tips, on limbs and the body segment as
           " of 24 above 0.02; renumbered vs closed: mean ", mean_renumbered, ", worst ",
           worst_renumbered);
   CHECK(mean <= 0.02);
+  for (std::size_t i = 0; i < e.holed.size(); ++i) {
+    CAPTURE(i);
+    CHECK(e.holed[i] <= 0.02);  // each mesh, as the issue of holed scans asks
+  }
   // Every site occurs: the generator cuts at tips, on limbs and on the body.
   CHECK(e.sites[0] > 0);
   CHECK(e.sites[1] > 0);

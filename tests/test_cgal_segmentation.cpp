@@ -550,6 +550,13 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(b.opt.katz_tal.band_high == 1.2);
   CHECK(merge_tree_segmenter::from_parameters("").parameters() ==
         merge_tree_segmenter{}.parameters());
+  // A database recorded before `fallback` and `step` existed keeps the cut it was built with.
+  const merge_tree_segmenter old = merge_tree_segmenter::from_parameters("B=64 persistence=0.15");
+  CHECK(old.opt.fallback == 0);
+  CHECK(old.opt.step == 0);
+  CHECK(old.opt.narrowest);
+  CHECK(b.opt.step == merge_tree_segmenter{}.opt.step);
+  CHECK(!b.opt.narrowest);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

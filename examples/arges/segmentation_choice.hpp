@@ -104,9 +104,14 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          most along the sweep from the saddle to the tip (default jump), or
                          by the paper's stages (core, eq. 2 sweep without a jump kept at
                          D_coremin, Katz-Tal) on the limbs as groups of salient points
-  --cut-steps N, --cut-window W, --cut-search X, --cut-ratio R   merge_tree: the jump's sweep
-                         levels (16), steps compared (2), lower share searched (0.6) and least
-                         perimeter ratio (1.5)
+  --cut-step X, --cut-window W, --cut-search X, --cut-ratio R   merge_tree: the jump's sweep
+                         levels X times the least pf apart (0.03), levels compared (2), lower
+                         share searched (0.6) and least perimeter ratio (1.5); --cut-step 0
+                         --cut-steps N: N levels from the saddle to the tip (16)
+  --cut-base-tolerance X   merge_tree: the cut is the lowest level whose section is at most X
+                         times the limb's (1.2; bisected between the sweep's levels)
+  --cut-narrowest        merge_tree: cut at the narrowest level above the jump instead (the
+                         previous default, with --cut-step 0)
   --refine, --no-refine  merge_tree: the Katz-Tal minimum cut in the band [0.9, 1.1] of the
                          limb's height below its tip around the contour, or none (the part
                          ends at the contour; default --refine)
@@ -167,7 +172,10 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle, jump or paper, not " + *c);
+  set("--cut-step", mt.opt.step);
   set("--cut-steps", mt.opt.steps);
+  set("--cut-base-tolerance", mt.opt.base_tolerance);
+  if (flag("--cut-narrowest")) mt.opt.narrowest = true;
   set("--cut-window", mt.opt.window);
   set("--cut-search", mt.opt.search_fraction);
   set("--cut-ratio", mt.opt.min_ratio);

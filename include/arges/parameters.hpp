@@ -130,13 +130,13 @@ std::string parameters_of(const Options& opt) {
   return text.empty() ? text : text.substr(1);  // without the leading space
 }
 
-/// The options whose `parameters_of` are `text` (keys absent keep their defaults): the
-/// `from_parameters` of a policy with one options struct, `who`, named in the errors. Throws
-/// `invalid_argument` for a key that is not an option or a value that does not read.
+/// The options whose `parameters_of` are `text` (keys absent keep the values of `opt`, the
+/// defaults unless given): the `from_parameters` of a policy with one options struct, `who`,
+/// named in the errors. Throws `invalid_argument` for a key that is not an option or a value
+/// that does not read.
 template <class Options>
-Options options_from(std::string_view text, std::string_view who) {
+Options options_from(std::string_view text, std::string_view who, Options opt = {}) {
   parameter_text p(text);
-  Options opt{};
   p.read(opt);
   p.expect_all_read(who);
   return opt;

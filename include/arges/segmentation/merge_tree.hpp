@@ -34,12 +34,17 @@
 // limb's component above its meeting level, which lies on the body, so the region may hold a
 // piece of the body. The cut (`cut`):
 //   - `saddle`: the region as it is, the contour at the saddle level.
-//   - `jump` (default): the level in the region's sweep where the cross-section shrinks most:
-//     the perimeter of {pf = c} in the region at `steps` levels from the saddle up to the tip;
-//     over the lower `search_fraction` of them, the level k whose perimeter is the most times
-//     smaller than that `window` steps below (the body side), then up to the narrowest section
-//     within that share (a neck, a wrist). Without a ratio of at least `min_ratio` (a short
-//     thick limb, whose section never shrinks) the saddle is kept.
+//   - `jump` (default): the level in the region's sweep where the cross-section shrinks to the
+//     limb's: the perimeter of {pf = c} in the region at levels `step` (0.03) times the least
+//     pf apart from the saddle up (with `step` 0: `steps` levels from the saddle to the tip);
+//     over the lower `search_fraction` of the sweep, the level k whose perimeter is the most
+//     times smaller than that `window` levels below (the body side); the cut is the limb's
+//     base, the lowest level whose section is at most `base_tolerance` times the limb's (the
+//     least section of the jump's levels), bisected between two levels. Without a ratio of
+//     at least `min_ratio` (a short thick limb, whose section never shrinks) the saddle is
+//     kept. Levels anchored at the body's size and a bisected base do not move when a hole
+//     at the tip lowers it or the grid falls elsewhere (README: the cut that moved with the
+//     grid, `narrowest`, up to the narrowest level above the jump, cost 0.01 of RI).
 //   - `paper`: the paper's core approximation, eq. 2 sweep (kept at D_coremin when it finds
 //     no jump) and Katz-Tal refinement on the limbs' maxima as the groups of salient points.
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
@@ -93,10 +98,13 @@ struct merge_tree_segmenter {
     double fallback_min_height = 0.05;  // ... and this share of the least pf
     bool nested = false;        // an absorbed limb is still a part (inside its elder's)
     limb_cut cut = limb_cut::jump;
-    int steps = 16;             // levels of the sweep from the saddle to the tip
+    double step = 0.03;         // the sweep's levels this share of the least pf apart
+    int steps = 16;             // step 0: this many levels from the saddle to the tip
     int window = 2;             // the jump compares a level with the one this many steps below
     double search_fraction = 0.6;  // the jump is looked for over this lower share of the sweep
     double min_ratio = 1.5;     // the least perimeter ratio that counts as a jump
+    double base_tolerance = 1.2;  // the cut: the first section this close to the limb's
+    bool narrowest = false;     // the cut: the narrowest level above the jump instead
     bool refine = true;         // Katz-Tal minimum cut around the chosen contour
     double neck = 0;            // a core with a neck shorter than this is cut (core_neck.hpp)
     double neck_balance = 0.25;  // ... when its smaller body holds this share of the core
@@ -113,10 +121,13 @@ struct merge_tree_segmenter {
       visit("fallback_min_height", o.fallback_min_height);
       visit("nested", o.nested);
       visit("cut", o.cut);
+      visit("step", o.step);
       visit("steps", o.steps);
       visit("window", o.window);
       visit("search_fraction", o.search_fraction);
       visit("min_ratio", o.min_ratio);
+      visit("base_tolerance", o.base_tolerance);
+      visit("narrowest", o.narrowest);
       visit("refine", o.refine);
       visit("neck", o.neck);
       visit("neck_balance", o.neck_balance);
@@ -129,8 +140,22 @@ struct merge_tree_segmenter {
   static constexpr std::string_view name = "merge_tree";
   std::string parameters() const { return parameters_of(opt); }
   /// The segmenter whose `parameters()` are `text` (absent keys keep their defaults).
+  /// Parameters recorded before a key existed keep the behaviour of that time: without
+  /// `fallback` none, without `step` the cut of `steps` levels at the narrowest one.
   static merge_tree_segmenter from_parameters(std::string_view text) {
-    return {options_from<options>(text, "merge_tree_segmenter")};
+    options base{};
+    if (!text.empty()) {
+      const auto pairs = parameter_pairs(text);
+      const auto has = [&](std::string_view key) {
+        return std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == key; });
+      };
+      if (!has("fallback")) base.fallback = 0;
+      if (!has("step")) {
+        base.step = 0;
+        base.narrowest = true;
+      }
+    }
+    return {options_from<options>(text, "merge_tree_segmenter", base)};
   }
 
   segmentation operator()(const topology& t) const;
@@ -140,7 +165,7 @@ struct merge_tree_segmenter {
   // no step shrinks by min_ratio.
   double jump_level(const topology& t, std::span<const double> pf,
                     const std::vector<int>& region_of, int g, double low, double high,
-                    std::vector<double>& perimeter) const;
+                    double floor_pf, std::vector<double>& perimeter) const;
 };
 
 static_assert(segmentation_policy<merge_tree_segmenter>);

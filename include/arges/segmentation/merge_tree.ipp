@@ -169,14 +169,14 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     for (index_t v : r) s.core.in_core[v] = 0;
   }
 
-  std::vector<double> perimeter(static_cast<std::size_t>(std::max(opt.steps, 1)) + 1);
+  std::vector<double> perimeter;
   for (std::size_t g = 0; g < region_branch.size(); ++g) {
     const index_t top = s.salient.representatives[g];
     const double high = pf[top];
     const double low = pf[meet[region_branch[g]]];
     double level = low;
     if (opt.cut == limb_cut::jump && opt.steps > 1 && high > low)
-      level = jump_level(t, pf, region_of, static_cast<int>(g), low, high, perimeter);
+      level = jump_level(t, pf, region_of, static_cast<int>(g), low, high, floor_pf, perimeter);
     partition_boundary b;
     b.group = static_cast<int>(g);
     b.representative = b.source = top;
@@ -261,27 +261,34 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
 
 ARGES_INLINE double merge_tree_segmenter::jump_level(const topology& t, std::span<const double> pf,
                                                      const std::vector<int>& region_of, int g,
-                                                     double low, double high,
+                                                     double low, double high, double floor_pf,
                                                      std::vector<double>& perimeter) const {
-  const int k_count = opt.steps;
-  const double step = (high - low) / k_count;
-  std::fill(perimeter.begin(), perimeter.end(), 0.0);
+  // The levels: `steps` of them from the saddle to the tip, or, with `step`, levels `step`
+  // times the body's size apart from the saddle up, which do not move when the tip does (a
+  // hole there lowers it).
+  int k_count = opt.steps;
+  double step = (high - low) / k_count;
+  if (opt.step > 0 && floor_pf > 0) {
+    step = opt.step * floor_pf;
+    k_count = static_cast<int>(std::clamp(std::ceil((high - low) / step), 2.0, 4096.0));
+  }
+  perimeter.assign(static_cast<std::size_t>(k_count), 0.0);
   // Level k = low + k step, k = 0..k_count - 1; the isoline's piece in each face of the region.
+  std::vector<index_t> faces;
   for (std::size_t f = 0; f < t.face_count(); ++f) {
     const auto& q = t.faces[f];
     if (region_of[q[0]] != g || region_of[q[1]] != g || region_of[q[2]] != g) continue;
+    faces.push_back(static_cast<index_t>(f));
     const double lo = std::min({pf[q[0]], pf[q[1]], pf[q[2]]});
     const double hi = std::max({pf[q[0]], pf[q[1]], pf[q[2]]});
     const int k0 = std::max(0, static_cast<int>(std::ceil((lo - low) / step)));
     const int k1 = std::min(k_count - 1, static_cast<int>(std::floor((hi - low) / step)));
-    for (int k = k0; k <= k1; ++k) {
-      perimeter[k] += iso_segment_length(t, q, pf, low + k * step);
-    }
+    for (int k = k0; k <= k1; ++k) perimeter[k] += iso_segment_length(t, q, pf, low + k * step);
   }
   // Level 0 is the region's own border, where the isoline leaves the region's faces.
   const int w = std::max(1, opt.window);
-  const int last =
-      std::min(k_count - 1, static_cast<int>(std::floor(opt.search_fraction * k_count)));
+  const int last = std::min(
+      k_count - 1, static_cast<int>(std::floor(opt.search_fraction * (high - low) / step)));
   int best = -1;
   double best_ratio = opt.min_ratio;
   for (int k = 1 + w; k <= last; ++k) {
@@ -292,12 +299,32 @@ ARGES_INLINE double merge_tree_segmenter::jump_level(const topology& t, std::spa
       best = k;
     }
   }
-  // Up to the narrowest section just above the jump (a neck, the wrist of a limb's base),
-  // within the searched share: a head or a tail narrows all the way to its tip.
-  if (best >= 0)
+  if (best < 0) return low;
+  if (opt.narrowest) {
+    // Up to the narrowest level just above the jump (a neck, the wrist of a limb's base),
+    // within the searched share: a head or a tail narrows all the way to its tip.
     while (best + 1 <= last && perimeter[best + 1] > 0 && perimeter[best + 1] < perimeter[best])
       ++best;
-  return best < 0 ? low : low + best * step;
+    return low + best * step;
+  }
+  // The limb's base: the section narrows between the wide level best - w and best, to the
+  // limb's own section (the least there); the cut is the lowest level whose section is at
+  // most `base_tolerance` times the limb's, on the grid and then by bisection between two of
+  // its levels, so that it does not move with the grid.
+  double limb = perimeter[best];
+  for (int k = best - w + 1; k < best; ++k)
+    if (perimeter[k] > 0) limb = std::min(limb, perimeter[k]);
+  const auto narrow = [&](double p) { return p > 0 && p <= opt.base_tolerance * limb; };
+  int j = best - w + 1;
+  while (j < best && !narrow(perimeter[j])) ++j;
+  double wide = low + (j - 1) * step, base = low + j * step;
+  for (int i = 0; i < 10; ++i) {
+    const double mid = 0.5 * (wide + base);
+    double p = 0;
+    for (index_t f : faces) p += iso_segment_length(t, t.faces[f], pf, mid);
+    (narrow(p) ? base : wide) = mid;
+  }
+  return base;
 }
 
 }  // namespace arges
