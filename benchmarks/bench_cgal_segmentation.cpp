@@ -92,6 +92,17 @@ void bm_segment_merge_tree(benchmark::State& state) {
   label(state, t);
 }
 
+// The merge tree with the previous cut (16 levels from the saddle to the tip, the narrowest
+// one above the jump), beside the default's (levels at the body's size, the bisected base).
+void bm_segment_merge_tree_narrowest(benchmark::State& state) {
+  const topology& t = mesh(static_cast<int>(state.range(0)));
+  merge_tree_segmenter seg;
+  seg.opt.step = 0;
+  seg.opt.narrowest = true;
+  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
+  label(state, t);
+}
+
 }  // namespace
 
 BENCHMARK(bm_protrusion)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
@@ -101,3 +112,4 @@ BENCHMARK(bm_boundary)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_refine)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree_narrowest)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
