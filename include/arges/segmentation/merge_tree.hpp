@@ -44,7 +44,7 @@
 //     at least `min_ratio` (a short thick limb, whose section never shrinks) the saddle is
 //     kept. Levels anchored at the body's size and a bisected base do not move when a hole
 //     at the tip lowers it or the grid falls elsewhere (README: the cut that moved with the
-//     grid, `narrowest`, up to the narrowest level above the jump, cost 0.01 of RI).
+//     grid, `narrowest`, up to the narrowest level above the jump, cost 0.01-0.02 of RI).
 //   - `paper`: the paper's core approximation, eq. 2 sweep (kept at D_coremin when it finds
 //     no jump) and Katz-Tal refinement on the limbs' maxima as the groups of salient points.
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
@@ -139,15 +139,16 @@ struct merge_tree_segmenter {
   /// Its name in database files (segmenter.hpp, `segmentation_policy`).
   static constexpr std::string_view name = "merge_tree";
   std::string parameters() const { return parameters_of(opt); }
-  /// The segmenter whose `parameters()` are `text` (absent keys keep their defaults).
-  /// Parameters recorded before a key existed keep the behaviour of that time: without
-  /// `fallback` none, without `step` the cut of `steps` levels at the narrowest one.
+  /// The segmenter whose `parameters()` are `text`. Absent keys keep their defaults, except
+  /// in parameters recorded before a key existed (a database's), which keep the behaviour of
+  /// that time: without `fallback` none, without `step` `steps` levels and the narrowest.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
       const auto pairs = parameter_pairs(text);
       const auto has = [&](std::string_view key) {
-        return std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == key; });
+        return std::any_of(pairs.begin(), pairs.end(),
+                           [&](const auto& p) { return p.first == key; });
       };
       if (!has("fallback")) base.fallback = 0;
       if (!has("step")) {

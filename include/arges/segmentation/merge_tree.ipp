@@ -175,7 +175,7 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     const double high = pf[top];
     const double low = pf[meet[region_branch[g]]];
     double level = low;
-    if (opt.cut == limb_cut::jump && opt.steps > 1 && high > low)
+    if (opt.cut == limb_cut::jump && (opt.step > 0 || opt.steps > 1) && high > low)
       level = jump_level(t, pf, region_of, static_cast<int>(g), low, high, floor_pf, perimeter);
     partition_boundary b;
     b.group = static_cast<int>(g);
