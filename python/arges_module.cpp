@@ -448,6 +448,9 @@ class py_database {
     }
     const retrieval_evaluation ev = run_cancellable([&] {
       const Eigen::MatrixXd all = db_->distance_matrix(amplifier);
+      // Stopped: the matrix is partial and the result is discarded, so the evaluation (a
+      // second or more of sorting on thousands of objects) is not run.
+      if (tbb::is_current_task_group_canceling()) return retrieval_evaluation{};
       const auto n = static_cast<Eigen::Index>(keep.size());
       Eigen::MatrixXd d(n, n);
       std::vector<std::string> sub;
