@@ -497,6 +497,30 @@ TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
     }
 }
 
+// The cut at the limb's base is bisected between the sweep's levels: the same parts whatever
+// the spacing of the levels. (The narrowest level, `narrowest`, moves with them: on these
+// creatures up to 5% of the faces change label between spacings, and 7 of these 24 checks
+// fail.)
+TEST_CASE("merge tree: the cut does not move with the sweep's levels") {
+  for (int i = 0; i < 24; i += 2) {
+    creature_options c;
+    c.limbs = 3 + i % 5;
+    c.bend = 0.3 * (i % 3);
+    c.jitter = 0.15;
+    c.seed = static_cast<unsigned>(i + 1);
+    c.vertices = 6000;
+    const topology t = make_topology(make_creature(c).mesh);
+    std::vector<std::vector<int>> labels;
+    for (double step : {0.02, 0.03, 0.04}) {
+      merge_tree_segmenter seg;
+      seg.opt.step = step;
+      labels.push_back(seg(t).labels);
+    }
+    CAPTURE(i);
+    for (std::size_t k = 1; k < labels.size(); ++k) CHECK(agreement(labels[k], labels[0]) >= 0.995);
+  }
+}
+
 TEST_CASE("merge tree: a body with only short protrusions falls back to the range") {
   // Stubs of a fifth of the body's radius (a bust's head, a machine part's bosses): too short
   // against the body's size to be limbs, so the fallback takes them by the range alone.
