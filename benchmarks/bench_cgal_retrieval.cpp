@@ -27,11 +27,20 @@ namespace {
 using policy = arges::attributes::crsp_profile;
 using db_type = arges::database<policy>;
 
+// Why psb() is null: no ARGES_PSB_DB, or the error that loading it gave (a database built with
+// other policies than the defaults is refused by the typed database).
+std::string psb_missing = "ARGES_PSB_DB names no database of the PSB";
+
 const db_type* psb() {
   static const std::unique_ptr<db_type> db = []() -> std::unique_ptr<db_type> {
     const char* file = std::getenv("ARGES_PSB_DB");
     if (!file || !*file) return nullptr;
-    return std::make_unique<db_type>(arges::load_database<policy>(file));
+    try {
+      return std::make_unique<db_type>(arges::load_database<policy>(file));
+    } catch (const std::exception& e) {
+      psb_missing = e.what();
+      return nullptr;
+    }
   }();
   return db.get();
 }
@@ -76,7 +85,7 @@ struct unbounded {
 
 template <bool Pruned>
 void run(benchmark::State& state) {
-  if (!psb()) return state.SkipWithError("ARGES_PSB_DB names no database of the PSB");
+  if (!psb()) return state.SkipWithError(psb_missing.c_str());
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(state.range(1)));
   const auto& db = collection(static_cast<int>(state.range(0)));
