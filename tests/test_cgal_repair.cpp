@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "creature_cases.hpp"
 #include "shapes.hpp"
 #include "skip.hpp"
 
@@ -276,13 +277,7 @@ const creature_errors& creature_scores() {
     std::vector<std::vector<hole_site>> sites(24);
     tbb::parallel_for(0, 24, [&](int i) {
       const auto u = static_cast<std::size_t>(i);
-      creature_options c;
-      c.limbs = 3 + i % 5;
-      c.bend = 0.3 * (i % 3);
-      c.jitter = 0.15;
-      c.seed = static_cast<unsigned>(i + 1);
-      c.vertices = 6000;
-      const creature k = make_creature(c);
+      const creature k = make_creature(test::varied_creature(i));
       const topology t = make_topology(k.mesh);
       const auto closed = segment(t).labels;
       const holed_mesh holed = cut_holes(t, {.seed = static_cast<std::uint64_t>(100 + i)});

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "creature_cases.hpp"
 #include "shapes.hpp"
 #include "skip.hpp"
 
@@ -503,13 +504,7 @@ TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
 // fail.)
 TEST_CASE("merge tree: the cut does not move with the sweep's levels") {
   for (int i = 0; i < 24; i += 2) {
-    creature_options c;
-    c.limbs = 3 + i % 5;
-    c.bend = 0.3 * (i % 3);
-    c.jitter = 0.15;
-    c.seed = static_cast<unsigned>(i + 1);
-    c.vertices = 6000;
-    const topology t = make_topology(make_creature(c).mesh);
+    const topology t = make_topology(make_creature(test::varied_creature(i)).mesh);
     std::vector<std::vector<int>> labels;
     for (double step : {0.02, 0.03, 0.04}) {
       merge_tree_segmenter seg;
