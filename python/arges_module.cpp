@@ -120,10 +120,10 @@ py::tuple read_mesh(const fs::path& path, bool repair, const py::kwargs& options
 struct segmentation_result {
   py::array_t<std::int32_t> labels;
   py::list parts;
-  std::size_t salient_points = 0, groups = 0;
+  std::size_t salient_points = 0, groups = 0, protrusions = 0;
   py::dict timings_ms;
   std::size_t part_count() const { return parts.size(); }
-  std::size_t protrusion_count() const { return parts.empty() ? 0 : parts.size() - 1; }
+  std::size_t protrusion_count() const { return protrusions; }
 };
 
 segmentation_result segment(const py::handle& v, const py::handle& f, const std::string& method,
@@ -135,8 +135,9 @@ segmentation_result segment(const py::handle& v, const py::handle& f, const std:
   const segmentation s = run_interruptible([&] { return pipeline(t); });
   segmentation_result out;
   out.labels = to_numpy(s.labels);
+  out.protrusions = s.protrusion_count();
   for (const auto& p : s.parts) {
-    py::dict d("label"_a = p.label, "kind"_a = p.label == 0 ? "core" : "protrusion",
+    py::dict d("label"_a = p.label, "kind"_a = part_kind(p),
                "faces"_a = p.faces, "area_fraction"_a = p.area_fraction);
     if (p.label > 0) {
       d["representative"] = p.representative;
@@ -575,7 +576,7 @@ validated or repaired (its message names the file and the defect).)");
       .def_property_readonly("part_count", &segmentation_result::part_count,
                              "The number of parts, the core included")
       .def_property_readonly("protrusion_count", &segmentation_result::protrusion_count,
-                             "The number of protrusions (parts but the core)")
+                             "The number of protrusions (the parts but the core and a body)")
       .def("__repr__", [](const segmentation_result& s) {
         return "<arges.Segmentation: " + std::to_string(s.part_count()) + " parts, " +
                std::to_string(s.labels.size()) + " faces>";

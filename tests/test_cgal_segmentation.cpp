@@ -435,24 +435,41 @@ TEST_CASE("merge tree: a limb forked at its end is one part, long prongs are two
         label_at(long_prongs, l, long_prongs.tips[1]));
 }
 
-// A core that is two bodies joined by a neck (core_neck.hpp, `neck`): a pair of glasses,
-// whose lenses the humans cut apart at the bridge (PSB 41), against a quadruped's body,
-// which has no neck.
-TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped's body") {
-  merge_tree_segmenter necks;
-  necks.opt.neck = 2.0;
-  const creature c = make_creature(quadruped(1));
-  CHECK(necks(make_topology(c.mesh)).protrusion_count() == 6);
+// A core that is two bodies joined by a neck (core_neck.hpp, `neck`, on by default): a pair of
+// glasses, whose lenses the humans cut apart at the bridge (PSB 41), against a quadruped's
+// body, which has no neck, and a table's long top, whose middle is as wide as the top
+// (PSB 152: cut in two without the narrowing test). The lens is a body: a part of the labels,
+// part of the core in the object's ARG.
+TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped or a table") {
+  merge_tree_segmenter plain, any_width;
+  plain.opt.neck = 0;
+  any_width.opt.neck_narrowing = 0;
+  const segmentation animal =
+      merge_tree_segmenter{}(make_topology(make_creature(quadruped(1)).mesh));
+  CHECK(animal.protrusion_count() == 6);
+  CHECK(animal.body_count() == 0);
   if (test::psb_folder().empty()) ARGES_SKIP(test::psb_missing);
   const topology t = read_topology(test::psb_folder() / "off" / "41.off");
-  const segmentation plain = merge_tree_segmenter{}(t), cut = necks(t);
-  REQUIRE(cut.protrusion_count() == plain.protrusion_count() + 1);
-  const double core = cut.parts[0].area_fraction, lens = cut.parts.back().area_fraction;
+  const segmentation before = plain(t), cut = merge_tree_segmenter{}(t);
+  REQUIRE(cut.body_count() == 1);
+  CHECK(cut.protrusion_count() == before.protrusion_count());
+  REQUIRE(cut.parts.size() == before.parts.size() + 1);
+  const segment_part& lens = cut.parts.back();
+  CHECK(lens.body);
+  CHECK(std::string(part_kind(lens)) == "body");
+  const double core = cut.parts[0].area_fraction;
   CAPTURE(core);
-  CAPTURE(lens);
-  CHECK(std::abs(core + lens - plain.parts[0].area_fraction) < 1e-9);  // the core, in two
-  CHECK(lens >= 0.25 * plain.parts[0].area_fraction);
-  CHECK(lens <= core);
+  CAPTURE(lens.area_fraction);
+  CHECK(std::abs(core + lens.area_fraction - before.parts[0].area_fraction) < 1e-9);
+  CHECK(lens.area_fraction >= 0.25 * before.parts[0].area_fraction);
+  CHECK(lens.area_fraction <= core);
+  // The ARG's labels: the lens back in the core, the protrusions as before.
+  CHECK(arg_labels(cut) == before.labels);
+  CHECK(arg_labels(before) == before.labels);
+
+  const topology table = read_topology(test::psb_folder() / "off" / "152.off");
+  CHECK(merge_tree_segmenter{}(table).body_count() == 0);
+  CHECK(any_width(table).body_count() == 1);
 }
 
 namespace {
@@ -574,8 +591,16 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(old.opt.fallback == 0);
   CHECK(old.opt.step == 0);
   CHECK(old.opt.narrowest);
+  CHECK(old.opt.neck == 0);  // and no neck
   CHECK(b.opt.step == merge_tree_segmenter{}.opt.step);
   CHECK(!b.opt.narrowest);
+  // One recorded with a neck before its narrowing keeps that neck.
+  const merge_tree_segmenter necked =
+      merge_tree_segmenter::from_parameters("B=64 step=0.03 neck=2 neck_balance=0.25");
+  CHECK(necked.opt.neck == 2);
+  CHECK(necked.opt.neck_narrowing == 0);
+  CHECK(necked.opt.neck_persistence == 1);
+  CHECK(b.opt.neck_narrowing == merge_tree_segmenter{}.opt.neck_narrowing);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

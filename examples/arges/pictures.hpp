@@ -91,11 +91,13 @@ struct drawn_object {
   std::string problem;  // empty when drawn
 };
 
-/// The picture of `t` segmented as `s`, simplified to `cells` (0: not).
+/// The picture of `t` segmented as `s`, its parts those of its ARG (`arg_labels`: a body cut
+/// at a neck is the core's colour), simplified to `cells` (0: not).
 inline drawn_object draw_segmented(const topology& t, const segmentation& s, int cells) {
   drawn_object d;
-  d.parts = s.parts.size();
-  d.mesh = cluster_vertices(picture_mesh::of(t, s.labels), cells);
+  const std::vector<int> labels = arg_labels(s);
+  d.parts = labels.empty() ? 0 : static_cast<std::size_t>(std::ranges::max(labels)) + 1;
+  d.mesh = cluster_vertices(picture_mesh::of(t, labels), cells);
   return d;
 }
 
@@ -109,13 +111,12 @@ drawn_object draw_object(const std::filesystem::path& path, const Segmentation& 
   drawn_object d;
   try {
     const topology t = strict ? read_topology(path) : read_repaired(path, repair).topo;
-    const segmentation s = segment(t);
-    if (expected_parts && s.parts.size() != expected_parts) {
-      d.problem = path.string() + ": " + std::to_string(s.parts.size()) + " parts now, " +
+    d = draw_segmented(t, segment(t), cells);
+    if (expected_parts && d.parts != expected_parts) {
+      d.problem = path.string() + ": " + std::to_string(d.parts) + " parts now, " +
                   std::to_string(expected_parts) + " when indexed (the mesh changed?)";
-      return d;
+      d.mesh = {};
     }
-    d = draw_segmented(t, s, cells);
   } catch (const std::exception& e) {
     d.problem = e.what();
   }

@@ -117,7 +117,7 @@ inline int run_segment(int argc, char** argv) {
       for (std::size_t i = 0; i < s.parts.size(); ++i) {
         const auto& p = s.parts[i];
         std::cout << (i ? ", " : "") << "{\"label\": " << p.label
-                  << ", \"kind\": " << (p.label == 0 ? "\"core\"" : "\"protrusion\"")
+                  << ", \"kind\": \"" << part_kind(p) << '"'
                   << ", \"faces\": " << p.faces << ", \"area_fraction\": " << p.area_fraction;
         if (p.label > 0)
           std::cout << ", \"representative\": " << p.representative << ", \"source\": " << p.source;
@@ -132,12 +132,14 @@ inline int run_segment(int argc, char** argv) {
       std::cout << "}}\n";
       return exit_ok;
     }
-    std::printf("%s: %zu vertices, %zu faces, %zu salient points in %zu groups, %zu protrusions\n",
+    std::printf("%s: %zu vertices, %zu faces, %zu salient points in %zu groups, "
+                "%zu protrusions%s\n",
                 pos[0].c_str(), t.vertex_count(), t.face_count(), s.salient.points.size(),
-                s.salient.group_count(), s.protrusion_count());
+                s.salient.group_count(), s.protrusion_count(),
+                s.body_count() ? ", a body cut at a neck" : "");
     std::printf("  part  kind        faces   area  representative\n");
     for (const auto& p : s.parts)
-      std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, p.label == 0 ? "core" : "protrusion",
+      std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, part_kind(p),
                   p.faces, 100 * p.area_fraction,
                   p.label == 0 ? "" : std::to_string(p.representative).c_str());
     std::printf("  time:  read %.1f ms", read_ms);

@@ -96,10 +96,13 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          persistence X of pf's range and Y of the least pf (defaults 0.2 and
                          0.05; --fallback 0: such a mesh is a core alone)
   --nested               merge_tree: an absorbed limb stays a part too, inside its elder's
-  --neck R, --neck-balance X   merge_tree: cut a core that is two bodies joined by a neck
-                         shorter than R sqrt(the smaller body's area), that body holding X of
-                         the core (segmentation/core_neck.hpp; defaults 0: never, and 0.25;
-                         --neck 2 was measured best for RI, README)
+  --neck R, --neck-balance X, --neck-narrowing N, --neck-persistence P   merge_tree: cut a
+                         core that is two bodies joined by a neck shorter than R sqrt(the
+                         smaller body's area), that body holding X of the core, the neck at
+                         most N times the body's widest section, the core's ends of P times a
+                         limb's persistence (segmentation/core_neck.hpp; defaults 2, 0.25, 1,
+                         0.5; --neck 0: never); the smaller body is a part of kind "body",
+                         and in a database part of the core
   --cut saddle|jump|paper   merge_tree: cut a limb at its saddle, where its section shrinks
                          most along the sweep from the saddle to the tip (default jump), or
                          by the paper's stages (core, eq. 2 sweep without a jump kept at
@@ -169,6 +172,8 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--fallback-min-height", mt.opt.fallback_min_height);
   set("--neck", mt.opt.neck);
   set("--neck-balance", mt.opt.neck_balance);
+  set("--neck-narrowing", mt.opt.neck_narrowing);
+  set("--neck-persistence", mt.opt.neck_persistence);
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle, jump or paper, not " + *c);

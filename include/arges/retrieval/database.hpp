@@ -90,16 +90,15 @@ typename P::unary_type whole_attributes(const topology& t, const P& policy) {
   return build_arg(t, whole_object{}(t).labels, policy).unary[0];
 }
 
-/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then `build_arg`;
-/// with `whole`, also its `whole_attributes`, which a database that fuses needs
-/// (retrieval/fusion.hpp).
+/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then `build_arg` on
+/// its `arg_labels` (a body cut at a neck is part of the core); with `whole`, also its
+/// `whole_attributes`, which a database that fuses needs (retrieval/fusion.hpp).
 template <segmentation_policy S, attribute_policy P>
 arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
                                                                 const S& segmenter,
                                                                 const P& policy,
                                                                 bool whole = false) {
-  const segmentation s = segmenter(t);
-  auto g = build_arg(t, s.labels, policy);
+  auto g = build_arg(t, arg_labels(segmenter(t)), policy);
   if (whole) g.whole.push_back(whole_attributes(t, policy));
   return g;
 }

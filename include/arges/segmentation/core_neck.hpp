@@ -12,8 +12,10 @@
 // saddle's level set across the core is short against them: its length below `ratio` times
 // the square root of the smaller body's area, and the smaller body holding at least `balance`
 // of the core's area, so that a small end of the core (where a limb was cut off) is not a
-// body. The smaller body is returned. README: the ratio measured by two-fold
-// cross-validation on the PSB.
+// body; and the neck no longer than `narrowing` times the widest level set of the branch's
+// body (8 levels from the saddle to its maximum), so that the middle of a long board (a
+// table's top), as wide as the board, is no neck. The smaller body is returned. README: the
+// ratio and the narrowing measured by two-fold cross-validation on the PSB.
 // Definitions: core_neck.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
@@ -29,6 +31,7 @@ namespace arges {
 struct core_neck_options {
   double ratio = 2.0;     // the neck's length against sqrt(the smaller body's area)
   double balance = 0.25;  // the smaller body's least share of the core's area
+  double narrowing = 1.0;  // the neck at most this share of the body's widest section (0: any)
 };
 
 /// The smaller of the two bodies the core is cut into at its neck, as ascending faces, and the

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -71,6 +72,21 @@ ARGES_INLINE std::optional<core_neck_cut> core_neck(const topology& t, std::span
   const double smaller = std::min(side_area, core_area - side_area);
   if (!(smaller >= opt.balance * core_area) || !(neck < opt.ratio * std::sqrt(smaller)))
     return std::nullopt;
+  if (opt.narrowing > 0) {
+    // The body's own sections, at levels between the saddle and its maximum: a neck is
+    // narrower than the body it holds (a board's middle is as wide as the board).
+    constexpr int levels = 8;
+    std::array<double, levels> section{};
+    const double top = f[b.maximum];
+    for (index_t fi : side_faces) {
+      const auto& q = t.faces[fi];
+      if (!(side[q[0]] && side[q[1]] && side[q[2]])) continue;
+      for (int k = 1; k < levels; ++k)
+        section[k] += iso_segment_length(t, q, f, c + (top - c) * k / levels);
+    }
+    if (!(neck <= opt.narrowing * *std::max_element(section.begin(), section.end())))
+      return std::nullopt;
+  }
   core_neck_cut cut;
   cut.faces = side_area <= core_area - side_area ? std::move(side_faces) : std::move(rest_faces);
   cut.maximum = t.faces[cut.faces.front()][0];  // the highest pf of the smaller body

@@ -50,9 +50,11 @@
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
 // (refine.hpp, 3.1.4) in the band [0.9, 1.1] of the limb's own field, pf below its tip, at the
 // contour's level: a band along the level sets. Without, the part is the faces with two
-// vertices in the region above the level. With `neck` > 0 a core that is two bodies joined by a
-// neck (a pair of glasses' lenses) is cut in two there (core_neck.hpp); off by default, since
-// it costs retrieval (README). The merge tree itself is superlevel_branches.hpp's. Labels
+// vertices in the region above the level. With `neck` > 0 (default 2) a core that is two bodies
+// joined by a neck (a pair of glasses' lenses) is cut in two there (core_neck.hpp): the smaller
+// body is a part of the labels, marked `body`, and part of the core in the object's ARG
+// (`arg_labels`: as a protrusion it cost retrieval, README). The merge tree itself is
+// superlevel_branches.hpp's. Labels
 // follow the paper's pipeline (segmenter.hpp, `assign_labels`); limbs are numbered by
 // decreasing pf of their maximum. README: the measured choices (two-fold cross-validation on
 // the PSB).
@@ -106,8 +108,10 @@ struct merge_tree_segmenter {
     double base_tolerance = 1.2;  // the cut: the first section this close to the limb's
     bool narrowest = false;     // the cut: the narrowest level above the jump instead
     bool refine = true;         // Katz-Tal minimum cut around the chosen contour
-    double neck = 0;            // a core with a neck shorter than this is cut (core_neck.hpp)
+    double neck = 2;            // a core with a neck shorter than this is cut (core_neck.hpp)
     double neck_balance = 0.25;  // ... when its smaller body holds this share of the core
+    double neck_narrowing = 1;   // ... and the neck is no wider than that body's sections
+    double neck_persistence = 0.5;  // the core's ends: this share of the limbs' persistence
     refine::katz_tal::options katz_tal{};
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
@@ -131,6 +135,8 @@ struct merge_tree_segmenter {
       visit("refine", o.refine);
       visit("neck", o.neck);
       visit("neck_balance", o.neck_balance);
+      visit("neck_narrowing", o.neck_narrowing);
+      visit("neck_persistence", o.neck_persistence);
       refine::katz_tal::options::fields(o.katz_tal, visit);
     }
   };
@@ -141,7 +147,8 @@ struct merge_tree_segmenter {
   std::string parameters() const { return parameters_of(opt); }
   /// The segmenter whose `parameters()` are `text`. Absent keys keep their defaults, except
   /// in parameters recorded before a key existed (a database's), which keep the behaviour of
-  /// that time: without `fallback` none, without `step` `steps` levels and the narrowest.
+  /// that time: without `fallback` none, without `step` `steps` levels and the narrowest,
+  /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
@@ -154,6 +161,11 @@ struct merge_tree_segmenter {
       if (!has("step")) {
         base.step = 0;
         base.narrowest = true;
+      }
+      if (!has("neck")) base.neck = 0;
+      if (!has("neck_narrowing")) {
+        base.neck_narrowing = 0;
+        base.neck_persistence = 1;
       }
     }
     return {options_from<options>(text, "merge_tree_segmenter", base)};

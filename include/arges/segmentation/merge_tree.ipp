@@ -231,15 +231,18 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     s.refined.push_back(std::move(part));
   }
   lap("refine");
+  int neck_group = -1;
   if (opt.neck > 0) {
-    // The core the limbs leave, cut in two at a neck: one more part, the smaller body; its
-    // ends count as a limb would.
+    // The core the limbs leave, cut in two at a neck: one more part, the smaller body. Its
+    // ends need `neck_persistence` of a limb's least persistence: a lens of a pair of glasses
+    // can stand less above the bridge than a temple above the frame (PSB 42, 47: 0.99 of it).
     std::vector<char> in_part(t.face_count(), 0);
     for (const auto& p : s.refined)
       if (p.valid)
         for (index_t f : p.faces) in_part[f] = 1;
-    if (auto cut = core_neck(t, pf, in_part, least, {opt.neck, opt.neck_balance})) {
-      const int g = static_cast<int>(s.boundaries.size());
+    const core_neck_options neck{opt.neck, opt.neck_balance, opt.neck_narrowing};
+    if (auto cut = core_neck(t, pf, in_part, opt.neck_persistence * least, neck)) {
+      const int g = neck_group = static_cast<int>(s.boundaries.size());
       s.salient.group.push_back(g);
       s.salient.points.push_back(cut->maximum);
       s.salient.representatives.push_back(cut->maximum);
@@ -255,6 +258,8 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     lap("neck");
   }
   segmenter<>::assign_labels(t, s);
+  if (neck_group >= 0 && s.group_label[neck_group] > 0)
+    s.parts[s.group_label[neck_group]].body = true;
   lap("labels");
   return s;
 }

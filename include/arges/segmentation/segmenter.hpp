@@ -45,7 +45,15 @@ struct segment_part {
   double area_fraction = 0;
   index_t representative = -1;   // protrusions: the representative salient point
   index_t source = -1;           // protrusions: the refined source
+  // A second body the core was cut into at a neck (merge_tree.hpp's `neck`), not a protrusion:
+  // its own part in the labels, but part of the core in an object's ARG (database.hpp).
+  bool body = false;
 };
+
+/// "core", "protrusion" or "body": what the tool and the bindings print as a part's kind.
+inline const char* part_kind(const segment_part& p) {
+  return p.label == 0 ? "core" : p.body ? "body" : "protrusion";
+}
 
 /// The output of a segmenter: per-face labels, the parts, and every stage's output for
 /// inspection and drawing. `boundaries[i]` and `refined[i]` belong to group i of `salient`;
@@ -61,8 +69,30 @@ struct segmentation {
   std::vector<int> group_label;
   std::vector<std::pair<std::string, double>> timings_ms;  // stage, milliseconds
 
-  std::size_t protrusion_count() const { return parts.empty() ? 0 : parts.size() - 1; }
+  /// The protrusions: the parts besides the core and the bodies cut at a neck.
+  std::size_t protrusion_count() const {
+    return parts.empty() ? 0 : parts.size() - 1 - body_count();
+  }
+  /// The bodies cut at a neck (merge_tree.hpp's `neck`).
+  std::size_t body_count() const {
+    return static_cast<std::size_t>(std::ranges::count_if(parts, &segment_part::body));
+  }
 };
+
+/// The labels an object's ARG is built from: `s.labels` with every body (a second body cut at
+/// a neck) joined to the core and the protrusions numbered 1..k in their order. The paper's ARG
+/// is a star of one core and its protrusions; a body is not a protrusion of the other, and as
+/// one it cost retrieval on the PSB (README, "A core with a neck").
+inline std::vector<int> arg_labels(const segmentation& s) {
+  std::vector<int> to(s.parts.size(), 0);
+  int next = 1;
+  for (std::size_t l = 1; l < s.parts.size(); ++l)
+    if (!s.parts[l].body) to[l] = next++;
+  if (next == static_cast<int>(s.parts.size())) return s.labels;
+  std::vector<int> labels(s.labels.size());
+  for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = to[s.labels[f]];
+  return labels;
+}
 
 /// Records the stages of a segmentation in its `timings_ms`: `lap("stage")` adds the time since
 /// the previous lap (or the timer's start) under that name.
