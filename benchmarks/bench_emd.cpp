@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <arges/emd/arg_ground_distance.hpp>
 #include <arges/emd/emd.hpp>
+#include <arges/emd/weighted_arg_distance.hpp>
 #include <random>
 #include <vector>
 
@@ -122,6 +123,30 @@ void match_pairs(benchmark::State& state,
 template <class Solver, bool padded = false, class D = arg_ground_distance<>>
 void arg_match(benchmark::State& state) {
   match_pairs<Solver, padded, D>(state, arg_pool(static_cast<std::size_t>(state.range(0))));
+}
+
+// arg_match's pairs with random area shares (their own generator: the attributes stay
+// arg_match's), matched by weighted_arg_distance under `weights`: uniform (the paper's path,
+// what it costs to go through weighted_arg_distance) or from the areas (the simplex on the
+// (p + 1) x (q + 1) problem).
+void weighted_match(benchmark::State& state, const node_weights& weights) {
+  auto pairs = arg_pool(static_cast<std::size_t>(state.range(0)));
+  std::mt19937_64 rng(state.range(0) + 1);
+  std::uniform_real_distribution<double> share(0.01, 1);
+  for (auto& [g, h] : pairs)
+    for (mpeg7_like* x : {&g, &h}) {
+      double total = 0;
+      for (std::size_t i = 0; i < x->node_count(); ++i) total += x->area.emplace_back(share(rng));
+      for (double& a : x->area) a /= total;
+    }
+  const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};
+  weighted_arg_workspace<> ws;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [g, h] = pairs[k++ % pairs.size()];
+    benchmark::DoNotOptimize(weighted_arg_distance(g, h, d, weights, ws).distance);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
 // Pairs of unequal sizes, as in a collection: 13 nodes against range(0) nodes. The shapes
@@ -250,7 +275,9 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 // (arg_assignment: the structured path; arg_assignment_padded: the same solver on the padded
 // problem, as arg_lemon and arg_simplex; arg_part_costs and arg_part_solve: the two parts of
 // arg_assignment; arg_part_costs_crsp: the costs of CRSP attributes; arg_uneven_solver/n: 13
-// nodes against n; arg_solve_solver: the solver alone on the padded problem, costs given).
+// nodes against n; arg_solve_solver: the solver alone on the padded problem, costs given;
+// arg_weighted_uniform and arg_weighted_area: weighted_arg_distance with uniform and area
+// node weights on the same pairs, side by side).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
@@ -265,6 +292,8 @@ void arg_uneven_assignment(benchmark::State& s) { arg_uneven<assignment>(s); }
 void arg_uneven_lemon(benchmark::State& s) { arg_uneven<lemon_network_simplex>(s); }
 void arg_solve_assignment(benchmark::State& s) { arg_solve<assignment>(s); }
 void arg_solve_lemon(benchmark::State& s) { arg_solve<lemon_network_simplex>(s); }
+void arg_weighted_uniform(benchmark::State& s) { weighted_match(s, {}); }
+void arg_weighted_area(benchmark::State& s) { weighted_match(s, {1.0}); }
 
 BENCHMARK(assignment_uniform)->Apply(sizes);
 BENCHMARK(simplex_uniform)->Apply(sizes);
@@ -283,3 +312,5 @@ BENCHMARK(arg_uneven_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_uneven_lemon)->Apply(arg_sizes);
 BENCHMARK(arg_solve_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_solve_lemon)->Apply(arg_sizes);
+BENCHMARK(arg_weighted_uniform)->Apply(arg_sizes);
+BENCHMARK(arg_weighted_area)->Apply(arg_sizes);

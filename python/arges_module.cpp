@@ -187,11 +187,12 @@ py::dict pair_dict(const part_pair& p) {
 }
 
 py::object distance(const arg_handle& g, const arg_handle& h, bool with_pairs,
-                    const std::string& amplifier) {
+                    const std::string& amplifier, const std::string& weights) {
+  const node_weights w = node_weights::from_name(weights);
   std::pair<double, std::optional<correspondence>> r;
   {
     py::gil_scoped_release release;
-    r = g->distance(*h, with_pairs, amplifier);
+    r = g->distance(*h, with_pairs, amplifier, w);
   }
   if (!with_pairs) return py::float_(r.first);
   py::list matched, deleted;
@@ -404,17 +405,19 @@ class py_database {
   }
 
   py::list query(const py::handle& v, const py::handle& f, std::size_t k,
-                 const std::string& amplifier, std::size_t threads) const {
+                 const std::string& amplifier, const std::string& weights,
+                 std::size_t threads) const {
     const auto limit = thread_limit(threads);  // the query's segmentation too
     const arg_handle g = describe(v, f);
-    return query_arg(g, k, amplifier, threads);
+    return query_arg(g, k, amplifier, weights, threads);
   }
 
   py::list query_arg(const arg_handle& g, std::size_t k, const std::string& amplifier,
-                     std::size_t threads) const {
+                     const std::string& weights, std::size_t threads) const {
     check_idle();
+    const node_weights w = node_weights::from_name(weights);
     const auto limit = thread_limit(threads);
-    const auto answers = run_cancellable([&] { return db_->query(*g, k, amplifier); });
+    const auto answers = run_cancellable([&] { return db_->query(*g, k, amplifier, w); });
     const auto names = db_->names(), labels = db_->labels();
     py::list out;
     for (const match& a : answers)
@@ -422,15 +425,18 @@ class py_database {
     return out;
   }
 
-  py::array_t<double> distance_matrix(const std::string& amplifier, std::size_t threads) const {
+  py::array_t<double> distance_matrix(const std::string& amplifier, const std::string& weights,
+                                      std::size_t threads) const {
     check_idle();
+    const node_weights w = node_weights::from_name(weights);
     const auto limit = thread_limit(threads);
-    return to_numpy(run_cancellable([&] { return db_->distance_matrix(amplifier); }));
+    return to_numpy(run_cancellable([&] { return db_->distance_matrix(amplifier, w); }));
   }
 
   py::dict evaluate(const py::object& classes, const std::string& amplifier,
-                    std::size_t threads) const {
+                    const std::string& weights, std::size_t threads) const {
     check_idle();
+    const node_weights w = node_weights::from_name(weights);
     const auto limit = thread_limit(threads);
     const std::vector<std::string> labels = db_->labels();
     // The sub-collection of `classes`, as `arges eval --classes`: each pair's distance does
@@ -447,7 +453,7 @@ class py_database {
         if (std::find(wanted.begin(), wanted.end(), labels[i]) != wanted.end()) keep.push_back(i);
     }
     const retrieval_evaluation ev = run_cancellable([&] {
-      const Eigen::MatrixXd all = db_->distance_matrix(amplifier);
+      const Eigen::MatrixXd all = db_->distance_matrix(amplifier, w);
       // Stopped: the matrix is partial and the result is discarded, so the evaluation (a
       // second or more of sorting on thousands of objects) is not run.
       if (tbb::is_current_task_group_canceling()) return retrieval_evaluation{};
@@ -463,7 +469,7 @@ class py_database {
       return evaluate_retrieval(d, sub);
     });
     py::dict out = evaluation_dict(ev);
-    out["method"] = tool::detail::method_name(db_->header());
+    out["method"] = tool::detail::method_name(db_->header()) + (w.uniform() ? "" : " nw=" + w.name());
     return out;
   }
 
@@ -646,12 +652,14 @@ attribute_options: the policy's parameters as `arges index --attribute-options` 
 defaults. The GIL is released.)");
 
   m.def("distance", &distance, "g"_a, "h"_a, "correspondence"_a = false,
-        "amplifier"_a = "power",
-        R"(distance(g, h, correspondence=False, amplifier="power") -> float | (float, dict)
+        "amplifier"_a = "power", "node_weights"_a = "uniform",
+        R"(distance(g, h, correspondence=False, amplifier="power", node_weights="uniform") -> float | (float, dict)
 
 The Earth Mover's Distance between two ARGs of the same attributes (eq. 3), under the ground
 distance of their policy (eqs. 4-5, amplifier "power" or "coefficient" as `arges query
---amplifier`). With correspondence=True, also the part pairs of the match (arges::correspond):
+--amplifier`) with node weights "uniform" (the paper), "area", "sqrt_area" or "area^E" (as
+`arges query --node-weights`). With correspondence=True (uniform weights only), also the
+part pairs of the match (arges::correspond):
 {"distance", "matched": [{"a", "b", "flow", "cost", "share"}, ...], "deleted": [...]}, a or b
 None for a part matched to a delete node. Raises ValueError for ARGs of different attributes.)");
 
@@ -767,27 +775,29 @@ save_to): indexing again continues with the others.
 Returns {"requested", "already_present", "indexed", "skipped": [(name, class, reason)],
 "skipped_before"}.)")
       .def("query", &py_database::query, "V"_a, "F"_a, "k"_a = 10, py::kw_only(),
-           "amplifier"_a = "power", "threads"_a = 0,
-           R"(query(V, F, k=10, *, amplifier="power", threads=0) -> [(name, class, distance), ...]
+           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+           R"(query(V, F, k=10, *, amplifier="power", node_weights="uniform", threads=0) -> [(name, class, distance), ...]
 
 The k objects nearest to the mesh V, F, best first (ties by index), as `arges query DB MESH
--k K`: the mesh repaired with the database's repair options, segmented and described with its
-policies. The GIL is released; Ctrl-C cancels the query (KeyboardInterrupt).)")
+-k K --node-weights W`: the mesh repaired with the database's repair options, segmented and
+described with its policies. The GIL is released; Ctrl-C cancels the query (KeyboardInterrupt).)")
       .def("query_arg", &py_database::query_arg, "g"_a, "k"_a = 10, py::kw_only(),
-           "amplifier"_a = "power", "threads"_a = 0,
-           "query_arg(g, k=10, *, amplifier=\"power\", threads=0) -> [(name, class, distance)]: "
+           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+           "query_arg(g, k=10, *, amplifier=\"power\", node_weights=\"uniform\", threads=0) -> "
+           "[(name, class, distance)]: "
            "query() with an ARG already built (arg_of() or graph()).")
       .def("arg_of", &py_database::describe, "V"_a, "F"_a,
            "arg_of(V, F) -> ARG: the mesh's ARG as the database builds its objects' (repaired, "
            "segmented and described with its policies).")
       .def("distance_matrix", &py_database::distance_matrix, py::kw_only(),
-           "amplifier"_a = "power", "threads"_a = 0,
-           "distance_matrix(*, amplifier=\"power\", threads=0) -> numpy float64 (n, n): the EMD "
+           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+           "distance_matrix(*, amplifier=\"power\", node_weights=\"uniform\", threads=0) -> "
+           "numpy float64 (n, n): the EMD "
            "of every pair of objects, symmetric with a zero diagonal. The GIL is released; "
            "Ctrl-C cancels it (KeyboardInterrupt).")
       .def("evaluate", &py_database::evaluate, py::kw_only(), "classes"_a = py::none(),
-           "amplifier"_a = "power", "threads"_a = 0,
-           R"(evaluate(*, classes=None, amplifier="power", threads=0) -> dict
+           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+           R"(evaluate(*, classes=None, amplifier="power", node_weights="uniform", threads=0) -> dict
 
 Every object a query against the others, as `arges eval DB --json`: NN, FT, ST, E (first 32)
 and DCG in percent for "all" and per class ("classes"), with "method" (EMD-CRSP+PROFILE/MT,

@@ -39,10 +39,12 @@ class any_arg {
   /// and for a policy without binary attributes).
   virtual std::vector<std::vector<double>> unary() const = 0;
   virtual std::vector<std::vector<double>> binary() const = 0;
-  /// The EMD to `other` under the policy's ground distance with the amplifier `amplifier`, and
-  /// its part pairs (`correspond`) when `pairs`.
+  /// The EMD to `other` under the policy's ground distance with the amplifier `amplifier` and
+  /// the node weights `weights` (emd/weighted_arg_distance.hpp), and its part pairs
+  /// (`correspond`, uniform weights only) when `pairs`.
   virtual std::pair<double, std::optional<correspondence>> distance(
-      const any_arg& other, bool pairs, const std::string& amplifier) const = 0;
+      const any_arg& other, bool pairs, const std::string& amplifier,
+      const node_weights& weights) const = 0;
   virtual bool equals(const any_arg& other) const = 0;
 
  protected:
@@ -72,13 +74,17 @@ class arg_of final : public any_arg {
       return values(g_.binary);
   }
   std::pair<double, std::optional<correspondence>> distance(
-      const any_arg& other, bool pairs, const std::string& amplifier) const override {
+      const any_arg& other, bool pairs, const std::string& amplifier,
+      const node_weights& weights) const override {
     check_same(other);
+    if (pairs && !weights.uniform())
+      throw invalid_argument("distance: the correspondence is that of uniform node weights, not " +
+                             weights.name());
     const auto& h = static_cast<const arg_of&>(other).g_;  // same name: same type
     std::pair<double, std::optional<correspondence>> out;
     tool::detail::with_amplifier(amplifier, [&]<class A>(A) {
       const auto d = policy_ground_distance<A>(policy_);
-      const emd_result r = arg_distance(g_, h, d);
+      const emd_result r = weighted_arg_distance(g_, h, d, weights);
       out.first = r.distance;
       if (pairs) out.second = correspond(g_, h, d, r);
       return 0;
@@ -141,9 +147,12 @@ class any_database {
                              const build_options& options) = 0;
   /// The ARG of `t` as the database builds its objects' (its segmentation and attributes).
   virtual std::unique_ptr<any_arg> describe(const topology& t) const = 0;
-  virtual std::vector<match> query(const any_arg& g, std::size_t k,
-                                   const std::string& amplifier) const = 0;
-  virtual Eigen::MatrixXd distance_matrix(const std::string& amplifier) const = 0;
+  /// `query` and `distance_matrix` under the node weights `weights`, which the database keeps
+  /// until the next call (`database::set_weights`: measured again only when they change).
+  virtual std::vector<match> query(const any_arg& g, std::size_t k, const std::string& amplifier,
+                                   const node_weights& weights) = 0;
+  virtual Eigen::MatrixXd distance_matrix(const std::string& amplifier,
+                                          const node_weights& weights) = 0;
   /// `merge` of this database with `others` (the same policies and parameters).
   virtual std::unique_ptr<any_database> merged(std::span<const any_database* const> others) const = 0;
 };
@@ -200,13 +209,14 @@ class database_of final : public any_database {
   std::unique_ptr<any_arg> describe(const topology& t) const override {
     return std::make_unique<arg_of<P>>(db_.policy(), db_.describe(t));
   }
-  std::vector<match> query(const any_arg& g, std::size_t k,
-                           const std::string& amplifier) const override {
+  std::vector<match> query(const any_arg& g, std::size_t k, const std::string& amplifier,
+                           const node_weights& weights) override {
     if (g.attributes() != P::name || g.parameters() != db_.policy().parameters())
       throw invalid_argument("a query ARG of the attributes " + g.attributes() + " (" +
                              g.parameters() + ") against a database of " + std::string(P::name) +
                              " (" + db_.policy().parameters() + ")");
     const auto& arg = static_cast<const arg_of<P>&>(g).graph();  // same name: same type
+    db_.set_weights(weights);
     std::vector<match> out;
     tool::detail::with_amplifier(amplifier, [&]<class A>(A) {
       out = db_.query(arg, k, policy_ground_distance<A>(db_.policy()));
@@ -214,7 +224,9 @@ class database_of final : public any_database {
     });
     return out;
   }
-  Eigen::MatrixXd distance_matrix(const std::string& amplifier) const override {
+  Eigen::MatrixXd distance_matrix(const std::string& amplifier,
+                                  const node_weights& weights) override {
+    db_.set_weights(weights);
     Eigen::MatrixXd out;
     tool::detail::with_amplifier(amplifier, [&]<class A>(A) {
       out = db_.distance_matrix(policy_ground_distance<A>(db_.policy()));

@@ -66,6 +66,14 @@ grep -q "built with the global weight 0, not 0.3" again.txt || fail "index: $(ca
   fail "eval --fuse-weight --html: not a section of worst queries per row"
 "$arges" eval db.arges --half odd --json >half.json || fail "eval --half odd"
 grep -q '"queries": 4' half.json || fail "eval --half odd: not 4 queries: $(cat half.json)"
+# Node weights: a row per rule; a query under area weights matches every object in full.
+"$arges" eval db.arges --node-weights uniform,area --json >nw.json 2>/dev/null ||
+  fail "eval --node-weights uniform,area"
+grep -q '"db.arges nw=area": {"method": "[^"]*+G nw=area"' nw.json ||
+  fail "eval --node-weights: no row of area weights: $(cat nw.json)"
+"$arges" query db.arges c2_1.off -k 2 --node-weights sqrt_area --json >nwq.json 2>/dev/null ||
+  fail "query --node-weights sqrt_area"
+grep -q '"matched": 6' nwq.json || fail "query --node-weights: not a full scan: $(cat nwq.json)"
 
 # Two shards merged are the single run's database, byte for byte (labels order kept).
 "$arges" index labels.tsv -o s0.arges --shard 0/2 >/dev/null 2>&1 || fail "index --shard 0/2"
@@ -325,6 +333,7 @@ for command in $commands; do
     query)
       expect 2 query db.arges c2_1.off -k
       expect 2 query db.arges c2_1.off --amplifier cube
+      expect 2 query db.arges c2_1.off --node-weights volume
       expect 2 query db.arges c2_1.off --labels labels.tsv
       expect 1 query db.arges no-such.off
       expect 1 query no-such.arges c2_1.off ;;
@@ -336,6 +345,7 @@ for command in $commands; do
       expect 1 match c5_1.off no-such.off
       expect 1 match --db db.arges c5_1.off no-such ;;
     eval)
+      expect 2 eval db.arges --node-weights area^-1
       expect 2 eval db.arges --labels labels.tsv
       expect 2 eval db.arges --pr
       expect 2 eval db.arges --classes ,

@@ -9,6 +9,7 @@
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
 #include <arges/cgal/sdf_segmentation.hpp>
+#include <arges/emd/weighted_arg_distance.hpp>
 #include <arges/graph/crsp.hpp>
 #include <arges/graph/mpeg7.hpp>
 #include <arges/retrieval/database.hpp>
@@ -116,8 +117,8 @@ void write_bytes(const fs::path& p, const std::string& s) {
 }
 
 // Rewrites `file`, which save_database wrote for `db` (MPEG-7, not fused), as the older
-// `version` wrote it: 5 had no fusion after the labels file and no whole count after each ARG;
-// 4 had no labels file either.
+// `version` wrote it: 6 had no area shares after each ARG's whole attributes; 5 had no fusion
+// after the labels file and no whole count after each ARG either; 4 had no labels file either.
 void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t version) {
   std::string bytes = read_bytes(file);
   bytes.resize(bytes.size() - sizeof(std::uint64_t));  // the checksum
@@ -131,8 +132,9 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
   for (int field = 0; field < 5; ++field) at += string_size();
   if (version < 5) bytes.erase(at, string_size());  // the labels file
   else at += string_size();
-  bytes.erase(at, string_size());  // the fusion
-  at += sizeof(std::uint64_t);     // the object count
+  if (version < 6) bytes.erase(at, string_size());  // the fusion
+  else at += string_size();
+  at += sizeof(std::uint64_t);  // the object count
   for (std::size_t i = 0; i < db.size(); ++i) {
     at += string_size();  // name
     at += string_size();  // class
@@ -140,7 +142,13 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
     // MPEG-7's ARG: the node count, then 4 unary and 3 binary doubles a node.
     at += sizeof(std::uint32_t) + db[i].graph.node_count() * 7 * sizeof(double);
     REQUIRE(bytes[at] == 0);  // no whole attributes
-    bytes.erase(at, 1);
+    if (version < 6) bytes.erase(at, 1);
+    else at += 1;
+    // The area shares: their count, then a double a node.
+    std::uint32_t areas = 0;
+    std::memcpy(&areas, bytes.data() + at, sizeof areas);
+    REQUIRE(areas == db[i].graph.node_count());
+    bytes.erase(at, sizeof areas + areas * sizeof(double));
   }
   std::memcpy(bytes.data() + 8, &version, sizeof version);
   const std::uint64_t sum = detail::fnv1a(bytes);
@@ -149,14 +157,18 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
 }
 
 // `db` saved to `file` as the older `version` wrote it (rewrite_as_version), loaded back:
-// the file says its version, and every object is db's.
+// the file says its version, and every object is db's without its area shares.
 mpeg7_db loaded_as_version(const mpeg7_db& db, const fs::path& file, std::uint32_t version) {
   save_database(db, file);
   rewrite_as_version(file, db, version);
   CHECK(read_database_header(file).version == version);
   mpeg7_db old = load_database<attributes::mpeg7>(file);
   REQUIRE(old.size() == db.size());
-  for (std::size_t i = 0; i < db.size(); ++i) CHECK(old[i] == db[i]);
+  for (std::size_t i = 0; i < db.size(); ++i) {
+    auto e = db[i];
+    e.graph.area.clear();
+    CHECK(old[i] == e);
+  }
   return old;
 }
 
@@ -430,9 +442,9 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "labels.tsv"); })
             .find("bad magic") != std::string::npos);
   std::string other_version = bytes;
-  other_version[8] = 7;
+  other_version[8] = 8;
   write_bytes(bad, other_version);
-  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 7") !=
+  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 8") !=
         std::string::npos);
   // Mismatched attribute policy: other parameters, other name.
   CHECK(format_error_of([&] { load_database<mpeg7_other_parameters>(file); })
@@ -991,4 +1003,63 @@ TEST_CASE("a database that fuses: whole attributes, its own scales, the fused ra
 TEST_CASE("a version-5 file, before fusion, loads as a database that does not fuse") {
   const fs::path file = shared_collection().folder / "v5.arges";
   CHECK_FALSE(loaded_as_version(shared_database(), file, 5).fusion().fuses());
+}
+
+TEST_CASE("node weights from areas: recorded shares, a version-6 file refused by name, full "
+          "scans, the fusion's own part scale") {
+  const auto& c = shared_collection();
+  const mpeg7_db& db = shared_database();
+  // Each ARG records its parts' shares of the surface: the segmentation's area fractions.
+  const topology t = read_topology(c.items[0].path);
+  const segmentation s = default_segmentation{}(t);
+  const auto g = db.describe(t);
+  REQUIRE(g.area.size() == s.parts.size());
+  for (std::size_t i = 0; i < s.parts.size(); ++i)
+    CHECK(g.area[i] == doctest::Approx(s.parts[i].area_fraction).epsilon(1e-12));
+  CHECK(std::accumulate(g.area.begin(), g.area.end(), 0.0) == doctest::Approx(1).epsilon(1e-12));
+
+  // Under area weights the matrix is the weighted EMD's, and a query its row, scanning all.
+  mpeg7_db area = db;
+  const node_weights w = node_weights::from_name("area");
+  area.set_weights(w);
+  const auto d = policy_ground_distance(area.policy());
+  const Eigen::MatrixXd m = area.distance_matrix();
+  CHECK(m(0, 1) == weighted_arg_distance(db[0].graph, db[1].graph, d, w).distance);
+  CHECK((m - db.distance_matrix()).cwiseAbs().maxCoeff() > 1e-3);
+  query_stats stats;
+  const auto answers = area.query(g, 3, d, &stats);
+  CHECK(stats.matched == area.size());
+  for (const auto& a : answers)
+    CHECK(a.distance == weighted_arg_distance(g, area[a.index].graph, d, w).distance);
+  // Back to uniform: the paper's distances, to the bit.
+  area.set_weights({});
+  CHECK((area.distance_matrix() - db.distance_matrix()).cwiseAbs().maxCoeff() == 0);
+
+  // A version-6 file loads, its ARGs without areas; area weights then name an object.
+  const fs::path file = c.folder / "v6.arges";
+  mpeg7_db old = loaded_as_version(db, file, 6);
+  CHECK(old.distance_matrix() == db.distance_matrix());
+  const std::string named = old[0].name + " has no area";
+  CHECK_THROWS_WITH_AS(old.set_weights(w), doctest::Contains(named.c_str()), invalid_argument);
+  CHECK(old.weights().uniform());
+  auto no_area = g;
+  no_area.area.clear();
+  area.set_weights(w);
+  CHECK_THROWS_WITH_AS(area.query(no_area, 3), doctest::Contains("the query has no area"),
+                       invalid_argument);
+  // Merged with a file of areas: refused, naming both.
+  CHECK_THROWS_WITH_AS(merge<attributes::mpeg7>(std::vector{old, mpeg7_db(db)}),
+                       doctest::Contains("re-index the older one"), invalid_argument);
+
+  // A database that fuses keeps the recorded (uniform) scales and applies its own part scale
+  // under area weights: the mean of the weighted part distances.
+  mpeg7_db fused({}, {}, {.weight = 0.5});
+  fused.add_meshes(c.items, read_topology);
+  const global_fusion recorded = fused.fusion();
+  fused.set_weights(w);
+  CHECK(fused.fusion().parameters() == recorded.parameters());
+  CHECK(fused.applied_fusion().part_scale == doctest::Approx(detail::off_diagonal_mean(m)));
+  CHECK(fused.applied_fusion().whole_scale == recorded.whole_scale);
+  fused.set_weights({});
+  CHECK(fused.applied_fusion().parameters() == recorded.parameters());
 }

@@ -9,6 +9,7 @@
 #include <arges/emd/block_sketch.hpp>
 #include <arges/emd/emd.hpp>
 #include <arges/emd/ground_distance.hpp>
+#include <arges/emd/weighted_arg_distance.hpp>
 #include <arges/retrieval/sketch_index.hpp>
 #include <cmath>
 #include <limits>
@@ -890,4 +891,199 @@ TEST_CASE("sketch_index: every bound is at most the ARG distance, and close on b
   SUBCASE("L1, blocks with noise") { check_sketch_bounds<norm::l1>(0.5); }
   SUBCASE("L2, blocks of equal values") { check_sketch_bounds<norm::l2>(0); }
   SUBCASE("L2, blocks with noise") { check_sketch_bounds<norm::l2>(0.5); }
+}
+
+namespace {
+
+// `g` with area shares: the core's `core`, the protrusions' from `parts` (in node order).
+template <class G>
+G with_areas(G g, double core, std::vector<double> parts) {
+  g.area = {core};
+  g.area.insert(g.area.end(), parts.begin(), parts.end());
+  return g;
+}
+
+// A random MPEG-7-like ARG with random area shares summing to 1.
+mpeg7_like random_arg_with_areas(std::mt19937_64& rng, std::size_t nodes) {
+  mpeg7_like g = random_arg(rng, nodes);
+  std::uniform_real_distribution<double> u(0.01, 1);
+  double total = 0;
+  for (std::size_t i = 0; i < nodes; ++i) total += g.area.emplace_back(u(rng));
+  for (double& a : g.area) a /= total;
+  return g;
+}
+
+// The weighted EMD written as the header comment states it, with none of its code: the
+// (p + 2) x (q + 2) signatures (core, protrusions, delete node) through emd() and the simplex,
+// the cost over the mass moved without the delete nodes' exchange.
+double weighted_by_signatures(const mpeg7_like& g, const mpeg7_like& h, double e,
+                              const users_paper_distance& d) {
+  const std::size_t p = g.node_count() - 1, q = h.node_count() - 1;
+  const double c = 1.0 / static_cast<double>(std::max(p, q) + 1);
+  const auto masses = [&](const mpeg7_like& x) {
+    std::vector<double> m;
+    double total = 0;
+    for (std::size_t i = 1; i < x.node_count(); ++i) total += std::pow(x.area[i], e);
+    for (std::size_t i = 1; i < x.node_count(); ++i)
+      m.push_back((1 - c) * std::pow(x.area[i], e) / total);
+    return m;
+  };
+  const auto mg = masses(g), mh = masses(h);
+  const double sg = std::accumulate(mg.begin(), mg.end(), 0.0);
+  const double sh = std::accumulate(mh.begin(), mh.end(), 0.0);
+  std::vector<double> a{c}, b{c};
+  a.insert(a.end(), mg.begin(), mg.end());
+  a.push_back(sh);
+  b.insert(b.end(), mh.begin(), mh.end());
+  b.push_back(sg);
+  const auto cost = [&](std::size_t i, std::size_t j) {
+    const bool gd = i == p + 1, hd = j == q + 1;
+    if (i == 0 || j == 0)
+      return i == 0 && j == 0 ? d.core_cost(g.unary[0], h.unary[0])
+                              : std::numeric_limits<double>::infinity();
+    if (gd && hd) return 0.0;
+    if (gd) return d.delete_cost(h.unary[j]);
+    if (hd) return d.delete_cost(g.unary[i]);
+    return d.protrusion_cost(g.unary[i], g.binary[i], h.unary[j], h.binary[j]);
+  };
+  signature<std::size_t> sa, sb;
+  for (std::size_t i = 0; i < a.size(); ++i) sa.features.push_back(i);
+  for (std::size_t j = 0; j < b.size(); ++j) sb.features.push_back(j);
+  sa.weights = a;
+  sb.weights = b;
+  const emd_result r = emd(sa, sb, by_index{cost});
+  double exchanged = 0;
+  for (const flow& f : r.flows)
+    if (f.from == static_cast<index_t>(p + 1) && f.to == static_cast<index_t>(q + 1))
+      exchanged += f.amount;
+  return r.total_cost / (r.total_flow - exchanged);
+}
+
+// Costs of a user's own, simple enough to solve by hand: cores 0, protrusions |u - v|, a
+// deletion 0.1 whatever the part.
+struct hand_distance {
+  double core_cost(const std::array<double, 1>&, const std::array<double, 1>&) const { return 0; }
+  double protrusion_cost(const std::array<double, 1>& u, no_binary, const std::array<double, 1>& v,
+                         no_binary) const {
+    return std::abs(u[0] - v[0]);
+  }
+  double delete_cost(const std::array<double, 1>&) const { return 0.1; }
+};
+
+}  // namespace
+
+TEST_CASE("node weights: names, and the rules refused") {
+  CHECK(node_weights{}.uniform());
+  for (const char* name : {"uniform", "area", "sqrt_area", "area^0.25", "area^0"})
+    CHECK(node_weights::from_name(name).name() == name);
+  CHECK(node_weights::from_name("area^1") == node_weights::from_name("area"));
+  CHECK(*node_weights::from_name("area^0.25").area_exponent == 0.25);
+  for (const char* bad : {"", "areas", "area^", "area^-1", "area^x", "area^inf", "area^1 "})
+    CHECK_THROWS_AS((void)node_weights::from_name(bad), invalid_argument);
+}
+
+TEST_CASE("weighted_arg_distance by hand: a large part matched to a small one pays the deletion "
+          "of the excess") {
+  using g1 = arg<std::array<double, 1>, no_binary>;
+  // g: one protrusion (u = 0, area 0.5); h: a small one like it (u = 0, area 0.05) and a
+  // large unlike one (u = 10, area 0.45). c = 1/3; g's protrusion weighs 2/3, h's 1/15 and 0.6.
+  const g1 g = with_areas(g1{{{0.0}, {0.0}}, {{}, {}}, {}, {}}, 0.5, {0.5});
+  const g1 h = with_areas(g1{{{0.0}, {0.0}, {10.0}}, {{}, {}, {}}, {}, {}}, 0.5, {0.05, 0.45});
+  const hand_distance d;
+  // Uniform (the paper): the two like parts match for free, h's other one is deleted: 0.1 / 3.
+  CHECK(weighted_arg_distance(g, h, d, node_weights{}).distance == doctest::Approx(0.1 / 3));
+  // Area: 1/15 of g's part matches h's small one for free; its other 0.6 is deleted (0.1),
+  // and so is h's large part (0.1), cheaper than matching them (10). Cost 0.12 over the mass
+  // moved: 1/3 + 1/15 + 0.6 + 0.6 = 1.6.
+  const emd_result r = weighted_arg_distance(g, h, d, node_weights{1.0});
+  CHECK(r.status == emd_status::optimal);
+  CHECK(r.total_cost == doctest::Approx(0.12));
+  CHECK(r.total_flow == doctest::Approx(1.6));
+  CHECK(r.distance == doctest::Approx(0.075));
+  // The flows: g's part to h's delete node (node 3), g's delete node (node 2) to h's large
+  // part, none between the delete nodes.
+  double to_delete = 0, from_delete = 0;
+  for (const flow& f : r.flows) {
+    CHECK_FALSE((f.from == 2 && f.to == 3));
+    if (f.from == 1 && f.to == 3) to_delete += f.amount;
+    if (f.from == 2 && f.to == 2) from_delete += f.amount;
+  }
+  CHECK(to_delete == doctest::Approx(0.6));
+  CHECK(from_delete == doctest::Approx(0.6));
+  // Symmetric. The square root of the areas gives h's parts the shares 0.25 and 0.75: 0.75 of
+  // 2/3 of each side is deleted instead.
+  CHECK(weighted_arg_distance(h, g, d, node_weights{1.0}).distance == doctest::Approx(0.075));
+  const double s = std::sqrt(0.05) / (std::sqrt(0.05) + std::sqrt(0.45));
+  const double deleted = (1 - s) * 2.0 / 3;
+  CHECK(weighted_arg_distance(g, h, d, node_weights{0.5}).distance ==
+        doctest::Approx(2 * 0.1 * deleted / (1.0 / 3 + s * 2.0 / 3 + 2 * deleted)));
+  // Without protrusions on one side, all of the other's is deleted: the paper's for e = 0.
+  const g1 core_only = with_areas(g1{{{0.0}}, {{}}, {}, {}}, 1, {});
+  CHECK(weighted_arg_distance(core_only, h, d, node_weights{1.0}).distance ==
+        doctest::Approx(2.0 / 3 * 0.1));
+  CHECK(weighted_arg_distance(core_only, core_only, d, node_weights{1.0}).distance == 0);
+  // ARGs without area shares are refused, naming the rule.
+  g1 unknown = h;
+  unknown.area.clear();
+  CHECK_THROWS_WITH_AS((void)weighted_arg_distance(g, unknown, d, node_weights{1.0}),
+                       doctest::Contains("\"area\" need the area share"), invalid_argument);
+  CHECK(weighted_arg_distance(g, unknown, d, node_weights{}).distance ==
+        doctest::Approx(0.1 / 3));
+}
+
+TEST_CASE("weighted_arg_distance: uniform weights are the paper's to the bit, others the "
+          "balanced problem of the header comment") {
+  std::mt19937_64 rng(23);
+  std::uniform_int_distribution<std::size_t> nodes(1, 12);
+  const arg_ground_distance<> paper{.delete_unary = {0, 1, 1, 1}};
+  weighted_arg_workspace<> ws;
+  weighted_arg_workspace<lemon_network_simplex> lemon;
+  emd_workspace<assignment> fast;
+  for (int t = 0; t < 300; ++t) {
+    const auto g = random_arg_with_areas(rng, nodes(rng));
+    const auto h = random_arg_with_areas(rng, nodes(rng));
+    CAPTURE(t);
+    CHECK(weighted_arg_distance(g, h, paper, node_weights{}, ws).distance ==
+          arg_distance(g, h, paper, fast).distance);
+    for (const double e : {1.0, 0.5, 0.0}) {
+      CAPTURE(e);
+      const double gh = weighted_arg_distance(g, h, paper, node_weights{e}, ws).distance;
+      CHECK(gh == doctest::Approx(weighted_by_signatures(g, h, e, users_paper_distance{}))
+                      .epsilon(1e-9));
+      CHECK(weighted_arg_distance(h, g, paper, node_weights{e}, ws).distance ==
+            doctest::Approx(gh).epsilon(1e-9));
+      CHECK(std::abs(weighted_arg_distance(g, h, paper, node_weights{e}, lemon).distance - gh) <=
+            1e-8);
+      CHECK(weighted_arg_distance(g, g, paper, node_weights{e}, ws).distance <= 1e-15);
+      // Equal shares of as many protrusions on both sides: every node weighs 1/n, the paper's.
+      if (g.node_count() == h.node_count() && e == 0)
+        CHECK(gh == doctest::Approx(arg_distance(g, h, paper, fast).distance).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("weighted_arg_distance: an object of slivers is near every object under uniform "
+          "weights, not under area weights") {
+  using g1 = arg<std::array<double, 1>, no_binary>;
+  const arg_ground_distance<> d;  // u_delete = 0: a sliver (u = 0.01) is deleted for ~nothing
+  // Pairs of a class: two protrusions (u = s, 2s), and (u = 1.6 s, 2.6 s), shares 0.2 each.
+  // The sliver object: one part (u = 1, share 0.3) and ten slivers (u = 0.01, share 0.001).
+  g1 slivers{{{0.0}, {1.0}}, {{}, {}}, {}, {0.69, 0.3}};
+  for (int k = 0; k < 10; ++k) {
+    slivers.unary.push_back({0.01});
+    slivers.binary.push_back({});
+    slivers.area.push_back(0.001);
+  }
+  for (const double s : {1.0, 0.8, 1.2}) {
+    CAPTURE(s);
+    const g1 x{{{0.0}, {s}, {2 * s}}, {{}, {}, {}}, {}, {0.6, 0.2, 0.2}};
+    const g1 y{{{0.0}, {1.6 * s}, {2.6 * s}}, {{}, {}, {}}, {}, {0.6, 0.2, 0.2}};
+    const auto at = [&](const g1& a, const g1& b, node_weights w) {
+      return weighted_arg_distance(a, b, d, w).distance;
+    };
+    CHECK(at(x, slivers, {}) < at(x, y, {}));  // uniform: the slivers are nearer than y
+    CHECK(at(x, y, {1.0}) < at(x, slivers, {1.0}));
+    CHECK(at(x, y, {0.5}) < at(x, slivers, {0.5}));
+    CHECK(at(x, y, {1.0}) == doctest::Approx(at(x, y, {})));  // equal shares: the paper's
+  }
 }

@@ -187,6 +187,36 @@ int with_amplifier(const std::string& name, F&& f) {
   throw usage_error("--amplifier is coefficient or power, not \"" + name + "\"");
 }
 
+// The node weights named `text` (emd/weighted_arg_distance.hpp), or a usage error of `option`.
+inline node_weights node_weights_named(const std::string& option, const std::string& text) {
+  try {
+    return node_weights::from_name(text);
+  } catch (const invalid_argument& e) {
+    throw usage_error(option + ": " + e.what());
+  }
+}
+
+// Sets the node weights `w` on `db`, read from `file`: an object without area shares (a file
+// before version 7) is an error in the input naming the file.
+template <class Database>
+void set_weights(Database& db, const node_weights& w, const std::string& file) {
+  try {
+    db.set_weights(w);
+  } catch (const invalid_argument& e) {
+    throw format_error(file + ": " + e.what());
+  }
+}
+
+// The help of --node-weights (query and eval).
+inline constexpr const char* node_weights_help =
+    "  --node-weights R  how the nodes weigh in the EMD: uniform (default: the paper, every\n"
+    "                    node 1/n), area (each core 1/n, the protrusions share the rest by\n"
+    "                    their area, a large part matched to a small one pays the delete cost\n"
+    "                    for the excess), sqrt_area (by the square root of their area), or\n"
+    "                    area^E; from areas, DB must be of version 7 (re-index an older one),\n"
+    "                    queries match every object in full (the sketches bound the uniform\n"
+    "                    EMD only) and a fused DB measures its part scale under R\n";
+
 // Set by Ctrl-C (SIGINT) or SIGTERM while `arges index` runs: no mesh is started after it.
 inline std::atomic<bool> interrupted{false};
 extern "C" inline void on_interrupt(int) { interrupted = true; }
@@ -614,13 +644,14 @@ inline int run_merge(int argc, char** argv) {
 
 inline constexpr const char* query_usage =
     "arges query DB MESH [-k 10] [--json] [--html OUT.html [--labels LABELS]] "
-    "[--amplifier power|coefficient] [--threads N] [--strict]";
+    "[--amplifier power|coefficient] [--node-weights R] [--threads N] [--strict]";
 
 /// `arges query`: the objects of a database nearest to a mesh.
 inline int run_query(int argc, char** argv) {
-  static constexpr const char* help =
+  static const std::string help = std::string(
       "usage: arges query DB MESH [-k 10] [--json] [--html OUT.html [--labels LABELS]]\n"
-      "                   [--amplifier power|coefficient] [--threads N] [--strict]\n"
+      "                   [--amplifier power|coefficient] [--node-weights R] [--threads N]\n"
+      "                   [--strict]\n"
       "\n"
       "Segments MESH (OFF, OBJ, PLY or STL) as DB's objects were segmented, builds its graph\n"
       "with DB's attributes and prints the k objects of DB nearest to it by the Earth Mover's\n"
@@ -640,7 +671,9 @@ inline int run_query(int argc, char** argv) {
       "                    indexed from, as arges index recorded it); a mesh not found gets a\n"
       "                    note in its cell\n"
       "  --strict          validate MESH without repairing it (default: DB's repair options)\n"
-      "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
+      "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n") +
+      detail::node_weights_help +
+      "                    (--html pictures the part pairs of the uniform match)\n"
       "  --threads N       worker threads (default: all cores)\n";
   if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
   return cli::run_command("query", query_usage, [&] {
@@ -649,10 +682,12 @@ inline int run_query(int argc, char** argv) {
     std::size_t k = 10, threads = 0;
     bool json = false, strict = false;
     std::string amplifier = "power";
+    node_weights weights;
     std::optional<std::filesystem::path> html, labels;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "-k") k = detail::positive(a, args.value(a));
+      else if (a == "--node-weights") weights = detail::node_weights_named(a, args.value(a));
       else if (a == "--json") json = true;
       else if (a == "--html") html = args.value(a);
       else if (a == "--labels") labels = args.value(a);
@@ -667,7 +702,8 @@ inline int run_query(int argc, char** argv) {
     const auto limit = detail::thread_limit(threads);
     const database_header h = read_database_header(positional[0]);
     return detail::with_policies(positional[0], h, [&]<class P, class S>(P policy, S segmentation) {
-      const database<P, S> db = load_database<P, S>(positional[0], policy, segmentation);
+      database<P, S> db = load_database<P, S>(positional[0], policy, segmentation);
+      detail::set_weights(db, weights, positional[0]);
       const auto t0 = std::chrono::steady_clock::now();
       // The query is repaired as DB's meshes were (its recorded repair options).
       const bool recorded_strict = db.repair_parameters() == "strict";
@@ -725,7 +761,8 @@ inline int run_query(int argc, char** argv) {
         }
         std::cout << positional[1] << ": " << g.protrusion_count() << " protrusions; "
                   << answers.size() << " nearest of " << db.size() << " ("
-                  << detail::method_name(h) << ", " << amplifier << ")\n";
+                  << detail::method_name(h) << ", " << amplifier << ", node weights "
+                  << weights.name() << ")\n";
         std::cout << "rank    distance  class             name\n";
         for (std::size_t i = 0; i < answers.size(); ++i) {
           const auto& e = db[answers[i].index];
@@ -745,17 +782,17 @@ inline int run_query(int argc, char** argv) {
 
 inline constexpr const char* eval_usage =
     "arges eval DB... [--classes C1,C2,...] [--half odd|even] [--fuse-weight W[,W...]] "
-    "[--json] [--pr OUT.svg] [--pr-classes] [--html OUT.html [--labels LABELS]] "
-    "[--amplifier power|coefficient] [--threads N]";
+    "[--node-weights R[,R...]] [--json] [--pr OUT.svg] [--pr-classes] "
+    "[--html OUT.html [--labels LABELS]] [--amplifier power|coefficient] [--threads N]";
 
 /// `arges eval`: the Princeton Shape Benchmark measures of databases side by side (the layout
 /// of the paper's Table 1: per class, one row per method).
 inline int run_eval(int argc, char** argv) {
-  static constexpr const char* help =
+  static const std::string help = std::string(
       "usage: arges eval DB... [--classes C1,C2,...] [--half odd|even]\n"
-      "                  [--fuse-weight W[,W...]] [--json] [--pr OUT.svg] [--pr-classes]\n"
-      "                  [--html OUT.html [--labels LABELS]] [--amplifier power|coefficient]\n"
-      "                  [--threads N]\n"
+      "                  [--fuse-weight W[,W...]] [--node-weights R[,R...]] [--json]\n"
+      "                  [--pr OUT.svg] [--pr-classes] [--html OUT.html [--labels LABELS]]\n"
+      "                  [--amplifier power|coefficient] [--threads N]\n"
       "\n"
       "Every object of each DB is a query against all the others; prints Nearest Neighbour,\n"
       "First Tier, Second Tier, E-Measure (first 32) and DCG in percent, per class and for the\n"
@@ -781,7 +818,10 @@ inline int run_eval(int argc, char** argv) {
       "                    First Tier) with its first three answers, pictured as query --html\n"
       "                    draws them\n"
       "  --labels LABELS   where the meshes are (default: the labels file each DB recorded)\n"
-      "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n"
+      "  --amplifier A     the reading of the paper's eq. 4: power (default) or coefficient\n") +
+      detail::node_weights_help +
+      "                    Several, comma-separated: a row per rule (and weight), keyed\n"
+      "                    \"DB nw=R\" in --json; matrix_seconds is each rule's\n"
       "  --threads N       worker threads (default: all cores)\n";
   if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
   return cli::run_command("eval", eval_usage, [&] {
@@ -795,9 +835,13 @@ inline int run_eval(int argc, char** argv) {
     std::optional<std::filesystem::path> html, labels;
     std::optional<std::string> half;
     std::vector<double> fuse_weights;
+    std::vector<node_weights> rules;
     while (!args.empty()) {
       const std::string a = args.take();
       if (a == "--json") json = true;
+      else if (a == "--node-weights")
+        for (const auto& r : cli::comma_list(a, args.value(a)))
+          rules.push_back(detail::node_weights_named(a, r));
       else if (a == "--half") half = args.value(a);
       else if (a == "--fuse-weight")
         for (const auto& w : cli::comma_list(a, args.value(a)))
@@ -816,6 +860,7 @@ inline int run_eval(int argc, char** argv) {
     if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
     if (half && *half != "odd" && *half != "even")
       throw detail::usage_error("--half wants odd or even, not " + *half);
+    if (rules.empty()) rules.emplace_back();
     const auto limit = detail::thread_limit(threads);
 
     struct method_result {
@@ -829,7 +874,7 @@ inline int run_eval(int argc, char** argv) {
     for (const auto& file : files) {
       const database_header h = read_database_header(file);
       detail::with_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
-        const database<P, S> loaded = load_database<P, S>(file, policy, segmentation);
+        database<P, S> loaded = load_database<P, S>(file, policy, segmentation);
         // The sub-collection of the chosen classes, so that only its pairs are computed.
         for (const auto& c : classes)
           if (std::ranges::none_of(loaded.entries(), [&](const auto& e) { return e.label == c; }))
@@ -842,14 +887,11 @@ inline int run_eval(int argc, char** argv) {
           if (classes.empty() || std::ranges::find(classes, e.label) != classes.end()) db.add(e);
         }
         return detail::with_amplifier(amplifier, [&]<class A>(A) {
-          const auto t0 = std::chrono::steady_clock::now();
           const auto ground = policy_ground_distance<A>(db.policy());
-          // The fusion's scales are the whole DB's, so a sub-collection ranks as the whole DB.
           const std::vector<double> weights =
               fuse_weights.empty() ? std::vector<double>{loaded.fusion().weight} : fuse_weights;
           const bool fusing = std::ranges::any_of(weights, [](double w) { return w > 0; });
-          // db fuses nothing: its matrix is the parts', to be fused with the global one.
-          const Eigen::MatrixXd parts = db.distance_matrix(ground);
+          const auto t0 = std::chrono::steady_clock::now();
           Eigen::MatrixXd whole;
           if (fusing) {
             try {
@@ -859,29 +901,43 @@ inline int run_eval(int argc, char** argv) {
                                  "; index it with --global-weight above 0 to fuse");
             }
           }
-          const double matrix_seconds = detail::seconds_since(t0);
-          std::cerr << file << ": distance matrix of " << db.size() << " objects in "
-                    << std::fixed << std::setprecision(2) << matrix_seconds << " s\n";
-          for (const double w : weights) {
-            global_fusion f = loaded.fusion();
-            f.weight = w;
-            const Eigen::MatrixXd d =
-                w > 0 ? Eigen::MatrixXd(parts.binaryExpr(whole, f)) : parts;
-            method_result r;
-            r.file = weights.size() > 1 ? file + " w=" + shortest_text(w) : file;
-            r.method = detail::method_name(h, w);
-            r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
-                           " parts, " + amplifier + " amplifier";
-            if (w > 0)
-              r.indexed_as += ", fused with the global distance at weight " + shortest_text(w);
-            r.matrix_seconds = matrix_seconds;
-            r.skipped = loaded.skipped().size();
-            r.ev = evaluate_retrieval(d, db.labels());
-            if (html)
-              r.worst_queries = detail::worst_queries_html(
-                  db, d, r.ev, mesh_finder(labels ? *labels : loaded.labels_file()), ground,
-                  mesh_reading::recorded(loaded.repair_parameters()));
-            results.push_back(std::move(r));
+          const double whole_seconds = detail::seconds_since(t0);
+          for (const node_weights& rule : rules) {
+            const auto t1 = std::chrono::steady_clock::now();
+            detail::set_weights(db, rule, file);
+            // db fuses nothing: its matrix is the parts', to be fused with the global one.
+            const Eigen::MatrixXd parts = db.distance_matrix(ground);
+            const double matrix_seconds = whole_seconds + detail::seconds_since(t1);
+            std::cerr << file << ": distance matrix of " << db.size() << " objects, node weights "
+                      << rule.name() << ", in " << std::fixed << std::setprecision(2)
+                      << matrix_seconds << " s\n";
+            // The fusion's scales are the whole DB's, so a sub-collection ranks as the whole
+            // DB; its part scale measured under the rule (not counted in matrix_seconds).
+            if (fusing) detail::set_weights(loaded, rule, file);
+            for (const double w : weights) {
+              global_fusion f = loaded.applied_fusion();
+              f.weight = w;
+              const Eigen::MatrixXd d =
+                  w > 0 ? Eigen::MatrixXd(parts.binaryExpr(whole, f)) : parts;
+              method_result r;
+              r.file = file;
+              if (weights.size() > 1) r.file += " w=" + shortest_text(w);
+              if (rules.size() > 1) r.file += " nw=" + rule.name();
+              r.method = detail::method_name(h, w);
+              if (!rule.uniform()) r.method += " nw=" + rule.name();
+              r.indexed_as = std::string(P::name) + " attributes, " + std::string(S::name) +
+                             " parts, " + amplifier + " amplifier, node weights " + rule.name();
+              if (w > 0)
+                r.indexed_as += ", fused with the global distance at weight " + shortest_text(w);
+              r.matrix_seconds = matrix_seconds;
+              r.skipped = loaded.skipped().size();
+              r.ev = evaluate_retrieval(d, db.labels());
+              if (html)
+                r.worst_queries = detail::worst_queries_html(
+                    db, d, r.ev, mesh_finder(labels ? *labels : loaded.labels_file()), ground,
+                    mesh_reading::recorded(loaded.repair_parameters()));
+              results.push_back(std::move(r));
+            }
           }
           return 0;
         });

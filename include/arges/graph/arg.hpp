@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <string>
@@ -52,7 +53,10 @@ concept binary_attributes = unary_attributes<T> || std::same_as<T, no_binary>;
 /// attributes of the edge from the core to protrusion i. Invariant: both have the same size,
 /// at least 1. `whole`, a graph attribute: empty, or the attributes of the whole object
 /// unsegmented (one value), which a database that fuses the part distance with a global one
-/// compares (retrieval/fusion.hpp); the EMD of two ARGs does not look at it.
+/// compares (retrieval/fusion.hpp); the EMD of two ARGs does not look at it. `area`: empty
+/// (unknown: an ARG of a database file before version 7), or one value per node, the share of
+/// the object's surface area that node's part covers (`build_arg` records it); the EMD with
+/// node weights from the areas reads it (emd/weighted_arg_distance.hpp), the paper's does not.
 template <unary_attributes Unary, binary_attributes Binary>
 struct arg {
   using unary_type = Unary;
@@ -61,6 +65,7 @@ struct arg {
   std::vector<Unary> unary;
   std::vector<Binary> binary;
   std::vector<Unary> whole;
+  std::vector<double> area{};
 
   std::size_t node_count() const { return unary.size(); }
   std::size_t protrusion_count() const { return unary.empty() ? 0 : unary.size() - 1; }
@@ -124,8 +129,14 @@ struct attribute_io<no_binary> {
 
 }  // namespace detail
 
+/// What a stream of `write` holds after the nodes, each value with the fields of those before:
+/// the formats of earlier arges, which database files of versions 5 (`nodes`) and 6 (`whole`)
+/// hold.
+enum class arg_fields : std::uint8_t { nodes, whole, area };
+
 /// Writes `g` in binary (native endianness): node count (uint32), then per node its unary and
-/// binary attributes, then the count of `whole` (uint8, 0 or 1) and its attributes.
+/// binary attributes, then the count of `whole` (uint8, 0 or 1) and its attributes, then the
+/// count of `area` (uint32, 0 or the node count) and its values (doubles).
 template <class U, class B>
 void write(std::ostream& out, const arg<U, B>& g) {
   const auto n = static_cast<std::uint32_t>(g.node_count());
@@ -137,16 +148,23 @@ void write(std::ostream& out, const arg<U, B>& g) {
   if (g.whole.size() > 1)
     throw invalid_argument("ARG: " + std::to_string(g.whole.size()) +
                            " whole-object attributes, not 0 or 1");
+  if (!g.area.empty() && g.area.size() != g.node_count())
+    throw invalid_argument("ARG: " + std::to_string(g.area.size()) + " area shares for " +
+                           std::to_string(g.node_count()) + " nodes");
   const auto w = static_cast<std::uint8_t>(g.whole.size());
   out.write(reinterpret_cast<const char*>(&w), sizeof w);
   for (const U& u : g.whole) detail::attribute_io<U>::write(out, u);
+  const auto a = static_cast<std::uint32_t>(g.area.size());
+  out.write(reinterpret_cast<const char*>(&a), sizeof a);
+  out.write(reinterpret_cast<const char*>(g.area.data()),
+            static_cast<std::streamsize>(sizeof(double) * a));
 }
 
-/// Reads what `write` wrote; throws `format_error` on a truncated or corrupt stream.
-/// `with_whole` false reads the format of arges before `arg::whole` (database files of
-/// version 5), which ended after the nodes.
+/// Reads what `write` wrote; throws `format_error` on a truncated or corrupt stream (an area
+/// share that is negative or not finite is corrupt). `fields` reads the format of an earlier
+/// arges, which ended after them (see `arg_fields`); the fields it lacks are left empty.
 template <class U, class B>
-void read(std::istream& in, arg<U, B>& g, bool with_whole = true) {
+void read(std::istream& in, arg<U, B>& g, arg_fields fields = arg_fields::area) {
   std::uint32_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
   // An object has at most a few dozen parts; a larger count is corruption, not data.
@@ -159,16 +177,31 @@ void read(std::istream& in, arg<U, B>& g, bool with_whole = true) {
   }
   if (!in) throw format_error("ARG: truncated after " + std::to_string(n) + " nodes announced");
   g.whole.clear();
-  if (!with_whole) return;
+  g.area.clear();
+  if (fields < arg_fields::whole) return;
   std::uint8_t w = 0;
   in.read(reinterpret_cast<char*>(&w), sizeof w);
   if (!in || w > 1) throw format_error("ARG: corrupt whole-object count " + std::to_string(w));
   g.whole.assign(w, U{});
   for (U& u : g.whole) detail::attribute_io<U>::read(in, u);
   if (!in) throw format_error("ARG: truncated in its whole-object attributes");
+  if (fields < arg_fields::area) return;
+  std::uint32_t a = 0;
+  in.read(reinterpret_cast<char*>(&a), sizeof a);
+  if (!in || (a != 0 && a != n))
+    throw format_error("ARG: corrupt area count " + std::to_string(a) + " for " +
+                       std::to_string(n) + " nodes");
+  g.area.assign(a, 0.0);
+  in.read(reinterpret_cast<char*>(g.area.data()), static_cast<std::streamsize>(sizeof(double) * a));
+  if (!in) throw format_error("ARG: truncated in its area shares");
+  for (std::size_t i = 0; i < a; ++i)
+    if (!(g.area[i] >= 0) || !std::isfinite(g.area[i]))
+      throw format_error("ARG: corrupt area share " + std::to_string(g.area[i]) + " of node " +
+                         std::to_string(i));
 }
 
-/// Prints `g` one node per line: "0 core u=[...]", "1 protrusion u=[...] b=[...]", then
+/// Prints `g` one node per line: "0 core u=[...]", "1 protrusion u=[...] b=[...]" (and
+/// " area=S" when its area shares are known), then
 /// "whole u=[...]" when it has whole-object attributes.
 template <class U, class B>
 std::ostream& operator<<(std::ostream& out, const arg<U, B>& g) {
@@ -179,6 +212,7 @@ std::ostream& operator<<(std::ostream& out, const arg<U, B>& g) {
       out << " b=";
       detail::attribute_io<B>::print(out, g.binary[i]);
     }
+    if (!g.area.empty()) out << " area=" << g.area[i];
     out << '\n';
   }
   for (const U& u : g.whole) {

@@ -42,7 +42,9 @@ concept attribute_policy = requires(const P& p, const part_geometry& part,
 
 /// The ARG of `t` segmented by `labels` (one per face: 0 = core, 1..k = protrusions, every
 /// label of 0..k used): node i is label i, `binary[i]` the edge core - i, `binary[0]`
-/// value-initialised. Throws `invalid_argument` on bad labels.
+/// value-initialised, `area[i]` the share of the object's surface area of part i's faces (the
+/// segmentation's `segment_part::area_fraction`; node weights may follow it,
+/// emd/weighted_arg_distance.hpp). Throws `invalid_argument` on bad labels.
 /// (The return type is deduced, so that a policy that is not an `attribute_policy` is rejected
 /// by that concept rather than by `arg`'s.)
 template <attribute_policy P>
@@ -51,10 +53,12 @@ auto build_arg(const topology& t, std::span<const int> labels, const P& policy) 
   arg<typename P::unary_type, typename P::binary_type> g;
   g.unary.reserve(s.parts.size());
   g.binary.reserve(s.parts.size());
+  g.area.reserve(s.parts.size());
   for (std::size_t i = 0; i < s.parts.size(); ++i) {
     g.unary.push_back(policy.unary(s.parts[i], s.object));
     g.binary.push_back(i == 0 ? typename P::binary_type{}
                               : policy.binary(s.parts[0], s.parts[i], s.object));
+    g.area.push_back(s.parts[i].area / s.object.area);
   }
   return g;
 }

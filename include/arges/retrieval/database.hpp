@@ -38,7 +38,12 @@
 // objects' whole attributes (`arg::whole`, their core cost): each ARG it builds then holds
 // them, and every object it is given must. A query of a policy with `sketch_blocks()` (CRSP,
 // the default crsp+profile) matches in full only the objects that lower bounds from their
-// sketches cannot rule out (retrieval/sketch_index.hpp), with the answers of matching all. Queries and the
+// sketches cannot rule out (retrieval/sketch_index.hpp), with the answers of matching all.
+// Node weights, a choice of the moment rather than of the file (`set_weights`,
+// emd/weighted_arg_distance.hpp): the paper's uniform ones by default, or the parts' areas,
+// which the ARGs of database files from version 7 hold; a query under them matches every
+// object (the sketches bound the uniform distance only), and a database that fuses measures
+// its part scale under them. Queries and the
 // distance matrix run in parallel with one EMD workspace per thread; each distance is computed
 // by the same code whatever the thread, so the results are deterministic, and ties rank by
 // object index.
@@ -71,6 +76,7 @@
 #include "arges/emd/arg_ground_distance.hpp"
 #include "arges/emd/block_sketch.hpp"
 #include "arges/emd/policy_ground_distance.hpp"
+#include "arges/emd/weighted_arg_distance.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/build_arg.hpp"
 #include "arges/mesh/topology.hpp"
@@ -215,6 +221,7 @@ class database {
       for (const auto& e : entries_) check_whole(e.name, e.graph);
     const bool was = fusion_.fuses();
     fusion_ = global_fusion::checked(f);
+    apply_weights_to_fusion(policy_ground_distance(policy_));
     if constexpr (prunes)
       if (was != fusion_.fuses()) {
         whole_sketches_ = make_sketches(policy_);
@@ -228,24 +235,44 @@ class database {
   /// evenly over it (by index), so that the cost stays bounded in a large database. Scales of
   /// 1 when there are fewer than 2 objects or a mean is 0. Deterministic. `add_meshes` and
   /// `merge` call it when the database fuses; a database filled by `add` needs it called.
+  /// The part scale is that of the paper's uniform weights, which the file records; under
+  /// other `weights()` the one `applied_fusion()` holds is measured under them too.
   template <class D>
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
   void calibrate_fusion(const D& d) {
-    const std::size_t n = entries_.size(), m = std::min(n, calibration_objects);
     global_fusion f = fusion_;
     f.part_scale = f.whole_scale = 1;
-    if (m >= 2) {
-      std::vector<std::size_t> pick(m);
-      for (std::size_t i = 0; i < m; ++i) pick[i] = i * n / m;
+    if (entries_.size() >= 2) {
       const auto scale = [](double mean) { return mean > 0 && std::isfinite(mean) ? mean : 1.0; };
-      f.part_scale = scale(detail::off_diagonal_mean(pair_matrix(pick, parts_cost(d))));
-      f.whole_scale = scale(detail::off_diagonal_mean(pair_matrix(pick, whole_cost(d))));
+      f.part_scale = scale(mean_part_distance(d, node_weights{}));
+      f.whole_scale =
+          scale(detail::off_diagonal_mean(pair_matrix(calibration_pick(), whole_cost(d))));
     }
     fusion_ = f;
+    apply_weights_to_fusion(d);
   }
   void calibrate_fusion() { calibrate_fusion(policy_ground_distance(policy_)); }
   /// The objects `calibrate_fusion` measures at most.
   static constexpr std::size_t calibration_objects = 400;
+
+  /// The node weights of the EMD (emd/weighted_arg_distance.hpp): uniform (the paper's), the
+  /// default, or from the parts' areas. Not recorded in the file: chosen per query or
+  /// evaluation.
+  const node_weights& weights() const { return weights_; }
+  /// Sets the node weights; throws `invalid_argument` naming an object without area shares
+  /// (`arg::area`: a database file before version 7) when `w` needs them, and then changes
+  /// nothing. When the database fuses, measures the part scale of `applied_fusion()` under
+  /// `w` (as `calibrate_fusion` does, with the policy's ground distance).
+  void set_weights(const node_weights& w) {
+    if (w == weights_) return;
+    if (!w.uniform())
+      for (const auto& e : entries_) check_area(e.name, e.graph, w);
+    weights_ = w;
+    apply_weights_to_fusion(policy_ground_distance(policy_));
+  }
+  /// The fusion `distance` applies: `fusion()`, its part scale measured under `weights()`
+  /// when they are not uniform (the part distances of other weights have another mean).
+  const global_fusion& applied_fusion() const { return applied_fusion_; }
 
   /// The ARG of a mesh as the database builds its objects' (`object_arg` with its segmentation
   /// and attributes, and the whole attributes when it fuses): what `query` takes.
@@ -253,16 +280,17 @@ class database {
     return object_arg(t, segmentation_, policy_, fusion_.fuses());
   }
 
-  /// The distance of the ARGs `g` and `h` under the ground distance `d`: their EMD, fused with
-  /// the ground distance of their whole attributes when the database fuses (then both must
-  /// have them). `ws`, an EMD workspace, is reused from call to call.
+  /// The distance of the ARGs `g` and `h` under the ground distance `d`: their EMD under the
+  /// database's `weights()`, fused with the ground distance of their whole attributes when the
+  /// database fuses (`applied_fusion()`; then both must have them). `ws`, an EMD workspace,
+  /// is reused from call to call.
   template <class D>
     requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
   double distance(const arg_type& g, const arg_type& h, const D& d,
-                  emd_workspace<assignment>& ws) const {
-    const double parts = arg_distance(g, h, d, ws).distance;
+                  weighted_arg_workspace<>& ws) const {
+    const double parts = weighted_arg_distance(g, h, d, weights_, ws).distance;
     if (!fusion_.fuses()) return parts;
-    return fusion_(parts, d.core_cost(g.whole.at(0), h.whole.at(0)));
+    return applied_fusion_(parts, d.core_cost(g.whole.at(0), h.whole.at(0)));
   }
   std::size_t size() const { return entries_.size(); }
   std::span<const entry> entries() const { return entries_; }
@@ -281,10 +309,12 @@ class database {
   /// True when an object or a skipped mesh is called `name`.
   bool contains(const std::string& name) const { return names_.contains(name); }
 
-  /// Adds an indexed object; throws `invalid_argument` when its name is present, or when the
-  /// database fuses and its ARG has no whole attributes (then nothing is added).
+  /// Adds an indexed object; throws `invalid_argument` when its name is present, when the
+  /// database fuses and its ARG has no whole attributes, or when its `weights()` need area
+  /// shares and it has none (then nothing is added).
   void add(entry e) {
     if (fusion_.fuses()) check_whole(e.name, e.graph);
+    check_area(e.name, e.graph, weights_);
     claim(e.name);
     const auto at = std::upper_bound(entries_.begin(), entries_.end(), e, entry_before);
     if constexpr (prunes) {
@@ -390,10 +420,12 @@ class database {
   /// The `k` objects nearest to `g` (all when k >= size()), best first, ties by index, by
   /// `distance` under the ground distance `d` (an `arg_node_distance`; default:
   /// `policy_ground_distance(policy())`). When the database fuses, `g` must have whole
-  /// attributes (`describe` gives them): otherwise `invalid_argument`.
+  /// attributes (`describe` gives them), and under `weights()` from areas its area shares:
+  /// otherwise `invalid_argument`.
   /// Parallel scan. When the policy gives `sketch_blocks()` (`sketched_policy`: CRSP and the
-  /// default crsp+profile) and `d` is the paper's ground distance with the policy's norm, the
-  /// scan first bounds every distance from below by the objects' sketches
+  /// default crsp+profile), `d` is the paper's ground distance with the policy's norm and the
+  /// weights are uniform (the sketches bound that EMD only: other weights match every object),
+  /// the scan first bounds every distance from below by the objects' sketches
   /// (emd/block_sketch.hpp) and matches in full only the objects whose bound does not exceed
   /// the k-th best distance found so far, in increasing order of their bounds: the same answers,
   /// to the bit, as matching all. `stats`, if given, receives how many were matched.
@@ -402,6 +434,7 @@ class database {
   std::vector<match> query(const arg_type& g, std::size_t k, const D& d,
                            query_stats* stats = nullptr) const {
     if (fusion_.fuses()) check_whole("the query", g);
+    check_area("the query", g, weights_);
     k = std::min(k, entries_.size());
     if (stats) *stats = {entries_.size(), k == 0 ? 0 : entries_.size()};
     if (k == 0) return {};
@@ -410,7 +443,7 @@ class database {
       const auto del = policy_.delete_unary();
       const auto ours = detail::attribute_values(del);
       const auto theirs = d.delete_values(ours.size());
-      if (k < entries_.size() && std::ranges::equal(ours, theirs))
+      if (k < entries_.size() && weights_.uniform() && std::ranges::equal(ours, theirs))
         return pruned_query(g, k, d, stats);
     }
     std::vector<match> all(entries_.size());
@@ -485,7 +518,7 @@ class database {
   // The full distance from `g` to the object of each `m[i].index`, i >= from, in parallel.
   template <class D>
   void matches(const arg_type& g, const D& d, std::vector<match>& m, std::size_t from = 0) const {
-    tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
+    tbb::enumerable_thread_specific<weighted_arg_workspace<>> workspaces;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(from, m.size(), 64), [&](const auto& r) {
       auto& ws = workspaces.local();
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
@@ -507,7 +540,7 @@ class database {
   Eigen::MatrixXd pair_matrix(std::span<const std::size_t> objects, const Cost& cost) const {
     const auto n = static_cast<Eigen::Index>(objects.size());
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
-    tbb::enumerable_thread_specific<emd_workspace<assignment>> workspaces;
+    tbb::enumerable_thread_specific<weighted_arg_workspace<>> workspaces;
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1), [&](const auto& r) {
       auto& ws = workspaces.local();
       for (Eigen::Index i = r.begin(); i != r.end(); ++i)
@@ -525,19 +558,43 @@ class database {
     std::iota(out.begin(), out.end(), std::size_t{0});
     return out;
   }
-  // The two terms of `distance`: the parts' EMD, and the core cost of the whole attributes
-  // (0 when either has none, as `calibrate_fusion` may meet before the database fuses).
+  // The two terms of `distance`: the parts' EMD under node weights `w`, and the core cost of
+  // the whole attributes (0 when either has none, as `calibrate_fusion` may meet before the
+  // database fuses).
   template <class D>
-  static auto parts_cost(const D& d) {
-    return [&d](const arg_type& g, const arg_type& h, emd_workspace<assignment>& ws) {
-      return arg_distance(g, h, d, ws).distance;
+  static auto parts_cost(const D& d, const node_weights& w) {
+    return [&d, &w](const arg_type& g, const arg_type& h, weighted_arg_workspace<>& ws) {
+      return weighted_arg_distance(g, h, d, w, ws).distance;
     };
   }
   template <class D>
   static auto whole_cost(const D& d) {
-    return [&d](const arg_type& g, const arg_type& h, emd_workspace<assignment>&) {
+    return [&d](const arg_type& g, const arg_type& h, weighted_arg_workspace<>&) {
       return g.whole.empty() || h.whole.empty() ? 0.0 : d.core_cost(g.whole[0], h.whole[0]);
     };
+  }
+
+  // The objects calibrate_fusion measures: up to calibration_objects spread evenly by index.
+  std::vector<std::size_t> calibration_pick() const {
+    const std::size_t n = entries_.size(), m = std::min(n, calibration_objects);
+    std::vector<std::size_t> pick(m);
+    for (std::size_t i = 0; i < m; ++i) pick[i] = i * n / m;
+    return pick;
+  }
+  // The mean part distance under `d` and node weights `w` between different objects of
+  // calibration_pick() (at least 2).
+  template <class D>
+  double mean_part_distance(const D& d, const node_weights& w) const {
+    return detail::off_diagonal_mean(pair_matrix(calibration_pick(), parts_cost(d, w)));
+  }
+  // applied_fusion_ from fusion_: its part scale measured under d and weights_ when they are
+  // not uniform and the database fuses (as calibrate_fusion measures fusion_'s).
+  template <class D>
+  void apply_weights_to_fusion(const D& d) {
+    applied_fusion_ = fusion_;
+    if (weights_.uniform() || !fusion_.fuses() || entries_.size() < 2) return;
+    const double mean = mean_part_distance(d, weights_);
+    if (mean > 0 && std::isfinite(mean)) applied_fusion_.part_scale = mean;
   }
 
   // query() with the sketches' lower bounds (see there); 0 < k < size().
@@ -572,7 +629,7 @@ class database {
       // The fusion grows with both distances, so the fusion of their bounds is a bound.
       std::vector<double> whole(n);
       whole_sketches_.bounds(whole_node(g), d, whole);
-      for (std::size_t i = 0; i < n; ++i) bound[i] = fusion_(bound[i], whole[i]);
+      for (std::size_t i = 0; i < n; ++i) bound[i] = applied_fusion_(bound[i], whole[i]);
     }
     // The first objects by bound set t; then the others whose bound is within t, in order of
     // their bounds, a chunk at a time, as t falls.
@@ -606,9 +663,18 @@ class database {
                              " has no whole-object attributes (arg::whole), which a database "
                              "that fuses compares (object_arg with whole, database::describe)");
   }
+  // Throws `invalid_argument` unless `g`, of the object `what`, has the area shares that the
+  // node weights `w` need (none for uniform weights).
+  static void check_area(const std::string& what, const arg_type& g, const node_weights& w) {
+    if (!w.uniform() && g.area.size() != g.node_count())
+      throw invalid_argument("database: " + what +
+                             " has no area shares of its parts (arg::area, recorded from "
+                             "database files of version 7), which node weights \"" + w.name() +
+                             "\" need; re-index it with this arges");
+  }
   // The one-node ARG of g's whole attributes, its core: its bound bounds their core cost.
   static arg_type whole_node(const arg_type& g) {
-    return {{g.whole.at(0)}, {typename Policy::binary_type{}}, {}};
+    return {{g.whole.at(0)}, {typename Policy::binary_type{}}, {}, {}};
   }
   void claim(const std::string& name) {
     if (!names_.emplace(name).second)
@@ -618,6 +684,8 @@ class database {
   Policy policy_;
   Segmentation segmentation_;
   global_fusion fusion_;
+  node_weights weights_;
+  global_fusion applied_fusion_ = fusion_;  // fusion_, its part scale under weights_
   std::vector<entry> entries_;
   sketch_type sketches_;  // the objects' sketches, in entries_' order (when the policy prunes)
   sketch_type whole_sketches_;  // those of their whole attributes (whole_node), when it fuses
@@ -630,7 +698,9 @@ class database {
 /// Joins databases of the same policies (the shards of `arges index --shard`): their objects and
 /// skipped meshes, kept in (ordinal, name) order. An object present in two of them with the same
 /// class and ARG is kept once; with different ones it is an `invalid_argument` naming it. A name
-/// indexed in one and skipped in another keeps the indexed object.
+/// indexed in one and skipped in another keeps the indexed object. Objects with area shares
+/// (`arg::area`, files from version 7) and objects without (older files) do not mix: an
+/// `invalid_argument` naming one of each, as node weights from areas could not rank the join.
 /// `merge<P>(parts)` or `merge<P, S>(parts)`: the policies are named, so a vector converts.
 template <attribute_policy P, segmentation_policy S = default_segmentation>
 database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts) {
@@ -650,8 +720,15 @@ database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts
       throw invalid_argument("merge: databases of different repair parameters (\"" +
                              out.repair_parameters() + "\", \"" + db.repair_parameters() + "\")");
   std::map<std::string, const typename database<P, S>::entry*> indexed;
+  const typename database<P, S>::entry* with_area = nullptr;
+  const typename database<P, S>::entry* without_area = nullptr;
   for (const auto& db : parts)
     for (const auto& e : db.entries()) {
+      (e.graph.area.empty() ? without_area : with_area) = &e;
+      if (with_area && without_area)
+        throw invalid_argument("merge: \"" + with_area->name + "\" has the area shares of its " +
+                               "parts and \"" + without_area->name + "\" none (a database " +
+                               "file before version 7): re-index the older one");
       const auto [at, fresh] = indexed.emplace(e.name, &e);
       if (fresh) {
         out.add(e);

@@ -17,7 +17,8 @@
 //   fusion           string (`database::fusion().parameters()`, retrieval/fusion.hpp: its
 //                    weight and scales)
 //   objects          uint64 n, then per object: name, class (strings), ordinal (uint64),
-//                    its ARG (graph/arg.hpp `write`, with its whole attributes)
+//                    its ARG (graph/arg.hpp `write`, with its whole attributes and the
+//                    area shares of its nodes)
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
 //   checksum         uint64 FNV-1a of every byte before it
 // A file that is truncated, corrupt (checksum), of another version or byte order, or built with
@@ -52,8 +53,11 @@ namespace arges {
 /// paper's band as "band=low,high"; sdf without min_area_fraction when it was 0; crsp's
 /// outer_radius at 6 decimals). Version 3 had no repair parameters. Version 4 had no labels
 /// file; it is still read (the labels file is then unknown). Version 5 had no fusion and no
-/// whole attributes in its ARGs; it is still read (a database that does not fuse).
-inline constexpr std::uint32_t database_file_version = 6;
+/// whole attributes in its ARGs; it is still read (a database that does not fuse). Version 6
+/// had no area shares in its ARGs (`arg::area`); it is still read, its ARGs' areas unknown
+/// (empty), so that node weights other than uniform refuse it (database::set_node_weights:
+/// re-index it).
+inline constexpr std::uint32_t database_file_version = 7;
 inline constexpr std::uint32_t oldest_database_file_version = 4;
 
 /// The policies a database file was built with.
@@ -297,7 +301,10 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
     detail::memory_buffer buffer(rest.substr(0, rest.size() - sizeof(std::uint64_t)));
     std::istream in(&buffer);
     try {
-      read(in, e.graph, h.version >= 6);
+      read(in, e.graph,
+           h.version >= 7   ? arg_fields::area
+           : h.version >= 6 ? arg_fields::whole
+                            : arg_fields::nodes);
     } catch (const format_error& x) {
       r.fail("object " + std::to_string(i) + " (\"" + e.name + "\"): " + x.what());
     }
