@@ -924,8 +924,9 @@ double weighted_by_signatures(const mpeg7_like& g, const mpeg7_like& h, double e
     std::vector<double> m;
     double total = 0;
     for (std::size_t i = 1; i < x.node_count(); ++i) total += std::pow(x.area[i], e);
+    const double protrusions = c * static_cast<double>(x.node_count() - 1);
     for (std::size_t i = 1; i < x.node_count(); ++i)
-      m.push_back((1 - c) * std::pow(x.area[i], e) / total);
+      m.push_back(protrusions * std::pow(x.area[i], e) / total);
     return m;
   };
   const auto mg = masses(g), mh = masses(h);
@@ -986,20 +987,21 @@ TEST_CASE("weighted_arg_distance by hand: a large part matched to a small one pa
           "of the excess") {
   using g1 = arg<std::array<double, 1>, no_binary>;
   // g: one protrusion (u = 0, area 0.5); h: a small one like it (u = 0, area 0.05) and a
-  // large unlike one (u = 10, area 0.45). c = 1/3; g's protrusion weighs 2/3, h's 1/15 and 0.6.
+  // large unlike one (u = 10, area 0.45). Nodes of 1/3: g's protrusion weighs 1/3, h's two
+  // share 2/3 by area: 1/15 and 0.6.
   const g1 g = with_areas(g1{{{0.0}, {0.0}}, {{}, {}}, {}, {}}, 0.5, {0.5});
   const g1 h = with_areas(g1{{{0.0}, {0.0}, {10.0}}, {{}, {}, {}}, {}, {}}, 0.5, {0.05, 0.45});
   const hand_distance d;
   // Uniform (the paper): the two like parts match for free, h's other one is deleted: 0.1 / 3.
   CHECK(weighted_arg_distance(g, h, d, node_weights{}).distance == doctest::Approx(0.1 / 3));
-  // Area: 1/15 of g's part matches h's small one for free; its other 0.6 is deleted (0.1),
-  // and so is h's large part (0.1), cheaper than matching them (10). Cost 0.12 over the mass
-  // moved: 1/3 + 1/15 + 0.6 + 0.6 = 1.6.
+  // Area: 1/15 of g's part matches h's small one for free; its other 4/15 is deleted (0.1),
+  // and so is h's large part (0.1), cheaper than matching them (10). Cost 0.1 (4/15 + 0.6)
+  // over the mass moved: 1/3 + 1/15 + 4/15 + 0.6 = 19/15.
   const emd_result r = weighted_arg_distance(g, h, d, node_weights{1.0});
   CHECK(r.status == emd_status::optimal);
-  CHECK(r.total_cost == doctest::Approx(0.12));
-  CHECK(r.total_flow == doctest::Approx(1.6));
-  CHECK(r.distance == doctest::Approx(0.075));
+  CHECK(r.total_cost == doctest::Approx(0.1 * (4.0 / 15 + 0.6)));
+  CHECK(r.total_flow == doctest::Approx(19.0 / 15));
+  CHECK(r.distance == doctest::Approx(0.1 * (4.0 / 15 + 0.6) * 15 / 19));
   // The flows: g's part to h's delete node (node 3), g's delete node (node 2) to h's large
   // part, none between the delete nodes.
   double to_delete = 0, from_delete = 0;
@@ -1008,15 +1010,13 @@ TEST_CASE("weighted_arg_distance by hand: a large part matched to a small one pa
     if (f.from == 1 && f.to == 3) to_delete += f.amount;
     if (f.from == 2 && f.to == 2) from_delete += f.amount;
   }
-  CHECK(to_delete == doctest::Approx(0.6));
+  CHECK(to_delete == doctest::Approx(4.0 / 15));
   CHECK(from_delete == doctest::Approx(0.6));
-  // Symmetric. The square root of the areas gives h's parts the shares 0.25 and 0.75: 0.75 of
-  // 2/3 of each side is deleted instead.
-  CHECK(weighted_arg_distance(h, g, d, node_weights{1.0}).distance == doctest::Approx(0.075));
-  const double s = std::sqrt(0.05) / (std::sqrt(0.05) + std::sqrt(0.45));
-  const double deleted = (1 - s) * 2.0 / 3;
+  // Symmetric. The square root of the areas gives h's parts the shares 0.25 and 0.75 of 2/3:
+  // 1/6 of g's part is deleted, and h's large one, 0.5.
+  CHECK(weighted_arg_distance(h, g, d, node_weights{1.0}).distance == doctest::Approx(r.distance));
   CHECK(weighted_arg_distance(g, h, d, node_weights{0.5}).distance ==
-        doctest::Approx(2 * 0.1 * deleted / (1.0 / 3 + s * 2.0 / 3 + 2 * deleted)));
+        doctest::Approx(0.1 * (1.0 / 6 + 0.5) / (1.0 / 3 + 1.0 / 6 + 1.0 / 6 + 0.5)));
   // Without protrusions on one side, all of the other's is deleted: the paper's for e = 0.
   const g1 core_only = with_areas(g1{{{0.0}}, {{}}, {}, {}}, 1, {});
   CHECK(weighted_arg_distance(core_only, h, d, node_weights{1.0}).distance ==
@@ -1043,8 +1043,8 @@ TEST_CASE("weighted_arg_distance: uniform weights are the paper's to the bit, ot
     const auto g = random_arg_with_areas(rng, nodes(rng));
     const auto h = random_arg_with_areas(rng, nodes(rng));
     CAPTURE(t);
-    CHECK(weighted_arg_distance(g, h, paper, node_weights{}, ws).distance ==
-          arg_distance(g, h, paper, fast).distance);
+    const double uniform = arg_distance(g, h, paper, fast).distance;
+    CHECK(weighted_arg_distance(g, h, paper, node_weights{}, ws).distance == uniform);
     for (const double e : {1.0, 0.5, 0.0}) {
       CAPTURE(e);
       const double gh = weighted_arg_distance(g, h, paper, node_weights{e}, ws).distance;
@@ -1055,9 +1055,9 @@ TEST_CASE("weighted_arg_distance: uniform weights are the paper's to the bit, ot
       CHECK(std::abs(weighted_arg_distance(g, h, paper, node_weights{e}, lemon).distance - gh) <=
             1e-8);
       CHECK(weighted_arg_distance(g, g, paper, node_weights{e}, ws).distance <= 1e-15);
-      // Equal shares of as many protrusions on both sides: every node weighs 1/n, the paper's.
-      if (g.node_count() == h.node_count() && e == 0)
-        CHECK(gh == doctest::Approx(arg_distance(g, h, paper, fast).distance).epsilon(1e-9));
+      // Equal shares: every node weighs 1/n, the paper's weights. Deleting a part of each
+      // graph, which the paper's padding cannot, never pays with eq. 4's amplifiers here.
+      if (e == 0) CHECK(gh == doctest::Approx(uniform).epsilon(1e-9));
     }
   }
 }

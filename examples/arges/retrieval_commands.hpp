@@ -210,10 +210,11 @@ void set_weights(Database& db, const node_weights& w, const std::string& file) {
 // The help of --node-weights (query and eval).
 inline constexpr const char* node_weights_help =
     "  --node-weights R  how the nodes weigh in the EMD: uniform (default: the paper, every\n"
-    "                    node 1/n), area (each core 1/n, the protrusions share the rest by\n"
-    "                    their area, a large part matched to a small one pays the delete cost\n"
-    "                    for the excess), sqrt_area (by the square root of their area), or\n"
-    "                    area^E; from areas, DB must be of version 7 (re-index an older one),\n"
+    "                    node 1/n, n the larger node count), area (the protrusions of a graph\n"
+    "                    of p keep the paper's p/n in all, shared by their area: a large part\n"
+    "                    matched to a small one pays the delete cost for the excess),\n"
+    "                    sqrt_area (by the square root of their area), or area^E;\n"
+    "                    from areas, DB must be of version 7 (re-index an older one),\n"
     "                    queries match every object in full (the sketches bound the uniform\n"
     "                    EMD only) and a fused DB measures its part scale under R\n";
 

@@ -111,6 +111,32 @@ def test_evaluate_equals_the_tool(tool, py_db):
         db.evaluate(classes=["limbs7"])
 
 
+def test_node_weights_equal_the_tool(tool, creatures, py_db, two):
+    db, path = py_db
+    ours = db.evaluate(node_weights="area")
+    theirs = tool("eval", path, "--json", "--node-weights", "area")
+    assert ours["method"] == theirs["method"] == "EMD-CRSP+PROFILE/MT+G nw=area"
+    for key in ("NN", "FT", "ST", "E", "DCG"):
+        assert ours["all"][key] == pytest.approx(theirs["all"][key], abs=1e-4)
+    V, F, _ = arges.read_mesh(creatures / "c5_3.off")
+    mine = db.query(V, F, k=5, node_weights="sqrt_area")
+    tools = tool("query", path, creatures / "c5_3.off", "-k", 5, "--json",
+                 "--node-weights", "sqrt_area")
+    assert [(n, c) for n, c, _ in mine] == [(r["name"], r["class"]) for r in tools["results"]]
+    assert [d for *_, d in mine] == pytest.approx([r["distance"] for r in tools["results"]],
+                                                 rel=1e-8)
+    assert tools["matched"] == len(db)  # no sketch bounds under area weights: all matched
+    assert not np.array_equal(db.distance_matrix(node_weights="area"), db.distance_matrix())
+    (Va, Fa, la), (Vb, Fb, lb) = two
+    g, h = arges.arg(Va, Fa, la), arges.arg(Vb, Fb, lb)
+    assert arges.distance(g, h, node_weights="uniform") == arges.distance(g, h)
+    assert arges.distance(g, h, node_weights="area") != arges.distance(g, h)
+    with pytest.raises(ValueError, match="uniform, area, sqrt_area"):
+        db.evaluate(node_weights="volume")
+    with pytest.raises(ValueError, match="uniform node weights"):
+        arges.distance(g, h, correspondence=True, node_weights="area")
+
+
 def test_distance_matrix_and_evaluate_retrieval(py_db):
     db, _ = py_db
     d = db.distance_matrix()

@@ -8,29 +8,33 @@
 // and is near every object. Weighing the protrusions by their area makes a sliver move little
 // mass, and a large part has to find a large counterpart or pay B(D_delete) for what is left.
 //
-// Formulation, for ARGs g (p protrusions, area shares a_i) and h (q protrusions, b_j):
-//   - each core weighs c = 1/n, n the larger node count, as in the paper: the cores match only
-//     each other (eq. 4), so the core term weighs the same as with uniform weights;
-//   - each side's protrusions share P = 1 - c (0 for a side without protrusions) in
-//     proportion to area^e (`node_weights::area_exponent` e: 1 the area, 0.5 its square root,
-//     0 equal shares): w_i = P a_i^e / sum_k a_k^e;
-//   - each side gets one delete node carrying the other side's protrusion mass, S_h = sum w_j
-//     for g's and S_g for h's, so that both sides total c + S_g + S_h (a balanced problem:
-//     the uniform case pads the smaller graph only, which would leave the larger one's mass
-//     unbalanced once a large part meets a small one);
+// Formulation, for ARGs g (p protrusions, area shares a_i) and h (q protrusions, b_j), n the
+// larger node count:
+//   - each core weighs 1/n, as in the paper: the cores match only each other (eq. 4);
+//   - g's protrusions weigh p/n in all, as in the paper, shared in proportion to area^e
+//     (`node_weights::area_exponent` e: 1 the area, 0.5 its square root):
+//     w_i = (p/n) a_i^e / sum_k a_k^e; h's likewise, q/n in all. Keeping the paper's totals
+//     keeps what uniform weights tell by the count of parts: the larger graph's surplus mass
+//     pays B(D_delete), where shares normalised to one total per graph match a graph of 3
+//     parts to one of 9 without a deletion (measured on the PSB: 3 points of First Tier lost
+//     with equal shares so normalised, none with these);
+//   - each graph gets one delete node carrying the other's protrusion mass (S_h = sum w_j for
+//     g's, S_g for h's), so that both sides total 1/n + S_g + S_h: a balanced problem, in which
+//     a protrusion of mass w matched to one of mass v < w moves v at A(D_normal) and pays
+//     B(D_delete) for w - v, which the other graph's delete node takes;
 //   - costs: A(D_fixed) core-core, A(D_normal) protrusion-protrusion, B(D_delete) protrusion-
-//     delete on either side, 0 delete-delete (the mass both sides' delete nodes exchange where
+//     delete on either side, 0 delete-delete (the mass both delete nodes keep where
 //     protrusions matched protrusions), +infinity otherwise.
-// A protrusion of mass w matched to one of mass v < w moves v at A and pays B(D_delete) for
-// the other w - v, which the other side's delete node takes.
-// The cores' flow c is forced (their only finite arc on either side), so the solve is the
-// (p + 1) x (q + 1) transportation problem of the protrusions and delete nodes, by an exact
+// With e = 0 every node weighs 1/n, the paper's weights; the problem differs from the paper's
+// padding only in that a protrusion of the smaller graph may also be deleted, which an optimum
+// does only where deleting both of two parts costs less than matching them.
+// The cores' flow 1/n is forced (their only finite arc on either side), so the solve is the
+// (p + 1) x (q + 1) transportation problem of the protrusions and the delete nodes, by an exact
 // solver of the workspace's type (`transportation_simplex` by default). Distance = total cost /
-// mass moved, the delete-delete mass excluded (it is no matching, only the balance): eq. 3's
-// cost per unit of flow, so a weighted distance lies in the range of the paper's (between the
-// smallest and the largest ground cost), and a match of every protrusion mass moves 1, as the
-// paper's does. With e = 0 and p = q the problem is the paper's; otherwise even e = 0 differs
-// from it (the smaller graph's protrusions weigh more than 1/n).
+// mass moved, the delete nodes' exchange left out (no matching, only the balance): eq. 3's cost
+// per unit of flow. The mass moved is 1, as the paper's, unless parts of both graphs are
+// deleted (then the mean cost per unit moved, still within the range of the ground costs; the
+// PSB's rankings are the same, to the 0.1 point, as with the total cost alone).
 //
 // Uniform weights (`node_weights{}`, the default) are the paper's: `arg_distance` with
 // `assignment`, to the bit.
@@ -40,8 +44,8 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <span>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -104,8 +108,8 @@ struct weighted_arg_workspace {
 
 namespace detail {
 
-// The masses of g's protrusions under area exponent e into `mass` (p values, total P = 1 - c,
-// or none without protrusions); their sum, added in order, is the returned value.
+// The masses of g's protrusions under area exponent e into `mass` (p values, total p c, c the
+// weight of a node under uniform weights); their sum, added in order, is the returned value.
 template <class U, class B>
 double protrusion_masses(const arg<U, B>& g, double e, double c, std::vector<double>& mass) {
   const std::size_t p = g.protrusion_count();
@@ -116,8 +120,9 @@ double protrusion_masses(const arg<U, B>& g, double e, double c, std::vector<dou
     throw invalid_argument("weighted_arg_distance: protrusions of total area^" +
                            shortest_text(e) + " " + std::to_string(total) +
                            " (their area shares are all 0?)");
+  const double share = static_cast<double>(p) * c;
   double sum = 0;
-  for (double& m : mass) sum += m = (1 - c) * m / total;
+  for (double& m : mass) sum += m = share * m / total;
   return sum;
 }
 
