@@ -127,8 +127,9 @@ void arg_match(benchmark::State& state) {
 
 // arg_match's pairs with random area shares (their own generator: the attributes stay
 // arg_match's), matched by weighted_arg_distance under `weights`: uniform (the paper's path,
-// what it costs to go through weighted_arg_distance) or from the areas (the simplex on the
-// (p + 1) x (q + 1) problem).
+// what it costs to go through weighted_arg_distance) or from the areas (the (p + 1) x (q + 1)
+// problem, by the simplex or LEMON).
+template <class Solver = transportation_simplex>
 void weighted_match(benchmark::State& state, const node_weights& weights) {
   auto pairs = arg_pool(static_cast<std::size_t>(state.range(0)));
   std::mt19937_64 rng(state.range(0) + 1);
@@ -140,7 +141,7 @@ void weighted_match(benchmark::State& state, const node_weights& weights) {
       for (double& a : x->area) a /= total;
     }
   const arg_ground_distance<> d{.delete_unary = {0, 1, 1, 1}};
-  weighted_arg_workspace<> ws;
+  weighted_arg_workspace<Solver> ws;
   std::size_t k = 0;
   for (auto _ : state) {
     const auto& [g, h] = pairs[k++ % pairs.size()];
@@ -277,7 +278,7 @@ void arg_sizes(benchmark::internal::Benchmark* b) {
 // arg_assignment; arg_part_costs_crsp: the costs of CRSP attributes; arg_uneven_solver/n: 13
 // nodes against n; arg_solve_solver: the solver alone on the padded problem, costs given;
 // arg_weighted_uniform and arg_weighted_area: weighted_arg_distance with uniform and area
-// node weights on the same pairs, side by side).
+// node weights on the same pairs, side by side; arg_weighted_area_lemon: LEMON's solve).
 void assignment_uniform(benchmark::State& s) { dense<assignment>(s, true); }
 void simplex_uniform(benchmark::State& s) { dense<transportation_simplex>(s, true); }
 void lemon_uniform(benchmark::State& s) { dense<lemon_network_simplex>(s, true); }
@@ -294,6 +295,9 @@ void arg_solve_assignment(benchmark::State& s) { arg_solve<assignment>(s); }
 void arg_solve_lemon(benchmark::State& s) { arg_solve<lemon_network_simplex>(s); }
 void arg_weighted_uniform(benchmark::State& s) { weighted_match(s, {}); }
 void arg_weighted_area(benchmark::State& s) { weighted_match(s, {1.0}); }
+void arg_weighted_area_lemon(benchmark::State& s) {
+  weighted_match<lemon_network_simplex>(s, {1.0});
+}
 
 BENCHMARK(assignment_uniform)->Apply(sizes);
 BENCHMARK(simplex_uniform)->Apply(sizes);
@@ -314,3 +318,4 @@ BENCHMARK(arg_solve_assignment)->Apply(arg_sizes);
 BENCHMARK(arg_solve_lemon)->Apply(arg_sizes);
 BENCHMARK(arg_weighted_uniform)->Apply(arg_sizes);
 BENCHMARK(arg_weighted_area)->Apply(arg_sizes);
+BENCHMARK(arg_weighted_area_lemon)->Apply(arg_sizes);
