@@ -143,9 +143,8 @@ auto side_from_mesh(const std::string& path, const Segmentation& segment, const 
                     const mesh_reading& reading, bool draw, bool whole = false) {
   const topology t = read_input(path, reading.strict, reading.repair);
   const segmentation s = segment(t);
-  match_side<decltype(build_arg(t, s.labels, policy))> side{
-      std::filesystem::path(path).filename().string(), build_arg(t, arg_labels(s), policy), {}};
-  if (whole) side.graph.whole.push_back(whole_attributes(t, policy));
+  match_side<decltype(object_arg(t, s, policy))> side{
+      std::filesystem::path(path).filename().string(), object_arg(t, s, policy, whole), {}};
   if (draw) side.object = draw_segmented(t, s, match_picture_cells);
   return side;
 }

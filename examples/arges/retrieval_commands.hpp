@@ -713,8 +713,7 @@ inline int run_query(int argc, char** argv) {
                           : repair_options::from_parameters(db.repair_parameters());
       const topology t = detail::read_input(positional[1], strict, repair_opts);
       const arges::segmentation s = db.segmentation()(t);
-      auto g = build_arg(t, arg_labels(s), db.policy());
-      if (db.fusion().fuses()) g.whole.push_back(whole_attributes(t, db.policy()));
+      const auto g = object_arg(t, s, db.policy(), db.fusion().fuses());
       const double build_ms = 1000 * detail::seconds_since(t0);
       return detail::with_amplifier(amplifier, [&]<class A>(A) {
         const auto t1 = std::chrono::steady_clock::now();
