@@ -103,6 +103,15 @@ void bm_segment_merge_tree_narrowest(benchmark::State& state) {
   label(state, t);
 }
 
+// The merge tree without the thin-wall rule (the previous default), beside the default's.
+void bm_segment_merge_tree_no_wall(benchmark::State& state) {
+  const topology& t = mesh(static_cast<int>(state.range(0)));
+  merge_tree_segmenter seg;
+  seg.opt.wall = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
+  label(state, t);
+}
+
 }  // namespace
 
 BENCHMARK(bm_protrusion)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
@@ -113,3 +122,4 @@ BENCHMARK(bm_refine)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_narrowest)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree_no_wall)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

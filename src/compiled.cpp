@@ -21,3 +21,4 @@
 #include "arges/segmentation/seg_file.ipp"
 #include "arges/segmentation/segment.ipp"
 #include "arges/segmentation/superlevel_branches.ipp"
+#include "arges/segmentation/thin_wall.ipp"

@@ -3,7 +3,9 @@
 
 #include <Eigen/Geometry>
 #include <arges/mesh/eigen_mesh.hpp>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <random>
@@ -64,6 +66,55 @@ inline eigen_mesh icosphere(int levels) {
     }
     f = std::move(g);
   }
+  eigen_mesh m;
+  m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
+  for (std::size_t i = 0; i < v.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+  m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    m.F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+  return m;
+}
+
+/// A closed vessel: the surface of revolution about z of a cup's wall, `wall` thick, with an
+/// outer radius 1 and height `height`: the inner bottom, the inner wall, a round rim, the outer
+/// wall and the outer bottom, `around` segments around and about `wall / 2` along the profile.
+inline eigen_mesh vessel(double height = 1.6, double wall = 0.06, int around = 64) {
+  std::vector<Eigen::Vector2d> profile;  // (r, z) from the inner bottom's centre to the outer's
+  const double step = wall / 2, inner = 1 - wall;
+  const auto line = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int i = 0; i < n; ++i) profile.push_back(a + (b - a) * (static_cast<double>(i) / n));
+  };
+  line({0, wall}, {inner, wall});
+  line({inner, wall}, {inner, height});
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < 8; ++i) {  // the rim: a half circle from the inner wall to the outer
+    const double a = pi - pi * i / 8;
+    profile.push_back({1 - wall / 2 + wall / 2 * std::cos(a), height + wall / 2 * std::sin(a)});
+  }
+  line({1, height}, {1, 0});
+  line({1, 0}, {0, 0});
+  profile.push_back({0, 0});
+  // Vertices: the two poles (profile's ends on the axis) and a ring per inner profile point.
+  const int rings = static_cast<int>(profile.size()) - 2;
+  std::vector<Eigen::Vector3d> v{{0, 0, profile.front().y()}};
+  for (int k = 1; k <= rings; ++k)
+    for (int j = 0; j < around; ++j) {
+      const double a = 2 * pi * j / around;
+      v.push_back({profile[k].x() * std::cos(a), profile[k].x() * std::sin(a), profile[k].y()});
+    }
+  v.push_back({0, 0, profile.back().y()});
+  const auto ring = [&](int k, int j) { return 1 + (k - 1) * around + (j % around); };
+  const int last = static_cast<int>(v.size()) - 1;
+  std::vector<std::array<int, 3>> f;
+  // Seen from the inside of the cup the inner bottom faces up (+z): counter-clockwise from above.
+  for (int j = 0; j < around; ++j) f.push_back({0, ring(1, j), ring(1, j + 1)});
+  for (int k = 1; k < rings; ++k)
+    for (int j = 0; j < around; ++j) {
+      f.push_back({ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)});
+      f.push_back({ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)});
+    }
+  for (int j = 0; j < around; ++j) f.push_back({last, ring(rings, j + 1), ring(rings, j)});
   eigen_mesh m;
   m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
   for (std::size_t i = 0; i < v.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();

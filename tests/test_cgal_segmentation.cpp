@@ -13,6 +13,7 @@
 #include <arges/segmentation/refine.hpp>
 #include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
+#include <arges/segmentation/thin_wall.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -472,6 +473,38 @@ TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped 
   CHECK(any_width(table).body_count() == 1);
 }
 
+// A vessel's inside and outside are two maxima of pf, the bottoms, and the merge tree sees
+// two limbs, each a third of the cup (PSB's cups: Cup 0.455 RI error); they are the two sides
+// of a thin wall (thin_wall.hpp, `wall`, on by default) and part of the core. A quadruped's
+// limbs face the air: the same parts with and without the rule.
+TEST_CASE("merge tree: a vessel's inside and outside are its core, not limbs") {
+  merge_tree_segmenter no_wall;
+  no_wall.opt.wall = 0;
+  for (double wall : {0.03, 0.1}) {
+    CAPTURE(wall);
+    const topology t = make_topology(test::vessel(1.6, wall));
+    const segmentation before = no_wall(t);
+    CHECK(before.protrusion_count() >= 1);
+    const segmentation s = merge_tree_segmenter{}(t);
+    CHECK(s.protrusion_count() == 0);
+    CHECK(s.parts.size() == 1);
+    // The inner wall lies against the outer within the wall's thickness, not within half.
+    std::vector<int> inner(t.vertex_count(), -1);
+    for (std::size_t v = 0; v < t.vertex_count(); ++v) {
+      const Eigen::Vector3d& p = t.positions[v];
+      if (p.z() > 0.5 && p.z() < 1.4 && p.head<2>().norm() < 1 - wall + 1e-9) inner[v] = 0;
+    }
+    CHECK(thin_wall_shares(t, inner, 1, 1.5 * wall)[0] > 0.95);
+    CHECK(thin_wall_shares(t, inner, 1, 0.5 * wall)[0] == 0);
+  }
+  const topology animal = make_topology(make_creature(quadruped(1)).mesh);
+  CHECK(merge_tree_segmenter{}(animal).labels == no_wall(animal).labels);
+  if (test::psb_folder().empty()) ARGES_SKIP(test::psb_missing);
+  const topology cup = read_topology(test::psb_folder() / "off" / "26.off");
+  CHECK(no_wall(cup).protrusion_count() == 2);
+  CHECK(merge_tree_segmenter{}(cup).protrusion_count() == 0);
+}
+
 namespace {
 
 // A creature of `limbs` straight limbs, each `length` long and `radius` thick, blended wide.
@@ -601,6 +634,8 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(necked.opt.neck_narrowing == 0);
   CHECK(necked.opt.neck_persistence == 1);
   CHECK(b.opt.neck_narrowing == merge_tree_segmenter{}.opt.neck_narrowing);
+  CHECK(necked.opt.wall == 0);  // and, recorded before the wall rule, none
+  CHECK(b.opt.wall == merge_tree_segmenter{}.opt.wall);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

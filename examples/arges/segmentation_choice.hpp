@@ -103,6 +103,11 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          limb's persistence (segmentation/core_neck.hpp; defaults 2, 0.25, 1,
                          0.5; --neck 0: never); the smaller body is a part of kind "body",
                          and in a database part of the core
+  --wall X, --wall-share S, --wall-min-area A   merge_tree: a limb of at least A of the
+                         surface with S of its area within X sqrt(area) of surface facing it
+                         from outside the limb is one side of a thin wall (a cup's inside
+                         against its outside) and part of the core (segmentation/thin_wall.hpp;
+                         defaults 0.06, 0.7, 0.05; --wall 0: never)
   --cut saddle|jump|paper   merge_tree: cut a limb at its saddle, where its section shrinks
                          most along the sweep from the saddle to the tip (default jump), or
                          by the paper's stages (core, eq. 2 sweep without a jump kept at
@@ -174,6 +179,9 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--neck-balance", mt.opt.neck_balance);
   set("--neck-narrowing", mt.opt.neck_narrowing);
   set("--neck-persistence", mt.opt.neck_persistence);
+  set("--wall", mt.opt.wall);
+  set("--wall-share", mt.opt.wall_share);
+  set("--wall-min-area", mt.opt.wall_min_area);
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle, jump or paper, not " + *c);

@@ -53,7 +53,12 @@
 // vertices in the region above the level. With `neck` > 0 (default 2) a core that is two bodies
 // joined by a neck (a pair of glasses' lenses) is cut in two there (core_neck.hpp): the smaller
 // body is a part of the labels, marked `body`, and part of the core in the object's ARG
-// (`arg_labels`: as a protrusion it cost retrieval, README). The merge tree itself is
+// (`arg_labels`: as a protrusion it cost retrieval, README). With `wall` > 0 (default 0.06) a
+// limb's region of at least `wall_min_area` (0.05) of the surface that lies over `wall_share`
+// (0.7) of its area within `wall` sqrt(area) of surface facing it from outside the region is
+// one side of a thin wall (a cup's inside against its outside, thin_wall.hpp): it is part of
+// the core, and so is a body cut at a neck that is such a side (the rim of a cup is a neck by
+// its length). The merge tree itself is
 // superlevel_branches.hpp's. Labels
 // follow the paper's pipeline (segmenter.hpp, `assign_labels`); limbs are numbered by
 // decreasing pf of their maximum. README: the measured choices (two-fold cross-validation on
@@ -112,6 +117,9 @@ struct merge_tree_segmenter {
     double neck_balance = 0.25;  // ... when its smaller body holds this share of the core
     double neck_narrowing = 1;   // ... and the neck is no wider than that body's sections
     double neck_persistence = 0.5;  // the core's ends: this share of the limbs' persistence
+    double wall = 0.06;         // a limb against other surface within this share of sqrt(area)
+    double wall_share = 0.7;    // ... over this share of its area is a wall's side (thin_wall.hpp)
+    double wall_min_area = 0.05;  // ... when it holds this share of the surface
     refine::katz_tal::options katz_tal{};
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
@@ -137,6 +145,9 @@ struct merge_tree_segmenter {
       visit("neck_balance", o.neck_balance);
       visit("neck_narrowing", o.neck_narrowing);
       visit("neck_persistence", o.neck_persistence);
+      visit("wall", o.wall);
+      visit("wall_share", o.wall_share);
+      visit("wall_min_area", o.wall_min_area);
       refine::katz_tal::options::fields(o.katz_tal, visit);
     }
   };
@@ -148,7 +159,8 @@ struct merge_tree_segmenter {
   /// The segmenter whose `parameters()` are `text`. Absent keys keep their defaults, except
   /// in parameters recorded before a key existed (a database's), which keep the behaviour of
   /// that time: without `fallback` none, without `step` `steps` levels and the narrowest,
-  /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence.
+  /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence,
+  /// without `wall` no wall.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
@@ -167,6 +179,7 @@ struct merge_tree_segmenter {
         base.neck_narrowing = 0;
         base.neck_persistence = 1;
       }
+      if (!has("wall")) base.wall = 0;
     }
     return {options_from<options>(text, "merge_tree_segmenter", base)};
   }

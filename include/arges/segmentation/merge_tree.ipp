@@ -15,6 +15,7 @@
 #include "arges/segmentation/merge_tree.hpp"
 #include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/superlevel_branches.hpp"
+#include "arges/segmentation/thin_wall.hpp"
 
 namespace arges {
 
@@ -101,14 +102,17 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     if (j < 0 || meet[j] < 0 || meet[i] < 0) continue;
     if (rank[b.saddle] < rank[meet[j]]) meet[i] = -1;
   }
-  s.salient.points.clear();
-  for (int i : limbs)
-    if (meet[i] >= 0) {
-      s.salient.group.push_back(static_cast<int>(s.salient.points.size()));
-      s.salient.points.push_back(branches[i].maximum);
-      s.salient.representatives.push_back(branches[i].maximum);
-    }
-  s.salient.group_distance = least;  // the limbs' threshold, for inspection
+  const auto set_salient = [&] {
+    s.salient = {};
+    for (int i : limbs)
+      if (meet[i] >= 0) {
+        s.salient.group.push_back(static_cast<int>(s.salient.points.size()));
+        s.salient.points.push_back(branches[i].maximum);
+        s.salient.representatives.push_back(branches[i].maximum);
+      }
+    s.salient.group_distance = least;  // the limbs' threshold, for inspection
+  };
+  set_salient();
   lap("merge tree");
 
   if (opt.cut == limb_cut::paper) {
@@ -143,30 +147,57 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   // Each limb's region: its component above its meeting vertex (a search that stays on
   // vertices of smaller rank), the limbs that meet first searched first, so that a part
   // inside another's region (a finger kept apart inside an absorbing hand) keeps its own.
-  s.core.in_core.assign(n, 1);
   std::vector<int> region_branch;  // the branch of each region, by decreasing pf of its max
-  for (int i : limbs)
-    if (meet[i] >= 0) region_branch.push_back(i);
-  std::vector<std::size_t> search_order(region_branch.size());
-  std::iota(search_order.begin(), search_order.end(), 0);
-  std::sort(search_order.begin(), search_order.end(), [&](std::size_t a, std::size_t b) {
-    return rank[meet[region_branch[a]]] < rank[meet[region_branch[b]]];
-  });
   std::vector<int> region_of(n, -1);
   std::vector<index_t> r;
-  for (std::size_t g : search_order) {
-    const int i = region_branch[g];
-    const index_t top = branches[i].maximum, limit = rank[meet[i]];
-    const int id = static_cast<int>(g);
-    if (region_of[top] >= 0) continue;  // cannot happen: maxima lie in their own regions
-    region_of[top] = id;
-    const auto claim = [&](index_t w) {
-      if (region_of[w] >= 0) return false;  // another limb's region
-      region_of[w] = id;
-      return true;
-    };
-    superlevel_component(t, rank, top, limit, claim, r);
-    for (index_t v : r) s.core.in_core[v] = 0;
+  const auto find_regions = [&] {
+    s.core.in_core.assign(n, 1);
+    region_branch.clear();
+    for (int i : limbs)
+      if (meet[i] >= 0) region_branch.push_back(i);
+    std::vector<std::size_t> search_order(region_branch.size());
+    std::iota(search_order.begin(), search_order.end(), 0);
+    std::sort(search_order.begin(), search_order.end(), [&](std::size_t a, std::size_t b) {
+      return rank[meet[region_branch[a]]] < rank[meet[region_branch[b]]];
+    });
+    std::fill(region_of.begin(), region_of.end(), -1);
+    for (std::size_t g : search_order) {
+      const int i = region_branch[g];
+      const index_t top = branches[i].maximum, limit = rank[meet[i]];
+      const int id = static_cast<int>(g);
+      if (region_of[top] >= 0) continue;  // cannot happen: maxima lie in their own regions
+      region_of[top] = id;
+      const auto claim = [&](index_t w) {
+        if (region_of[w] >= 0) return false;  // another limb's region
+        region_of[w] = id;
+        return true;
+      };
+      superlevel_component(t, rank, top, limit, claim, r);
+      for (index_t v : r) s.core.in_core[v] = 0;
+    }
+  };
+  find_regions();
+  if (opt.wall > 0 && !region_branch.empty()) {
+    // A region that lies against other surface over most of its area is one side of a thin
+    // wall (a cup's inside against its outside, thin_wall.hpp): part of the core, not a limb.
+    // A wall's side is a large share of the surface: a small limb (an ear, a tail) may lie
+    // against the body over most of its area (Armadillo's, on the PSB).
+    const auto share = thin_wall_shares(t, region_of, static_cast<int>(region_branch.size()),
+                                        opt.wall * std::sqrt(t.area));
+    std::vector<double> area(region_branch.size(), 0.0);
+    for (index_t v = 0; v < n; ++v)
+      if (region_of[v] >= 0) area[region_of[v]] += t.vertex_areas[v] / t.area;
+    bool dropped = false;
+    for (std::size_t g = 0; g < region_branch.size(); ++g)
+      if (share[g] >= opt.wall_share && area[g] >= opt.wall_min_area) {
+        meet[region_branch[g]] = -1;
+        dropped = true;
+      }
+    if (dropped) {
+      find_regions();
+      set_salient();
+    }
+    lap("wall");
   }
 
   std::vector<double> perimeter;
@@ -241,7 +272,17 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       if (p.valid)
         for (index_t f : p.faces) in_part[f] = 1;
     const core_neck_options neck{opt.neck, opt.neck_balance, opt.neck_narrowing};
-    if (auto cut = core_neck(t, pf, in_part, opt.neck_persistence * least, neck)) {
+    auto cut = core_neck(t, pf, in_part, opt.neck_persistence * least, neck);
+    if (cut && opt.wall > 0) {
+      // A vessel's inside and outside meet at its rim, a neck by its length: the two sides of
+      // a thin wall are one body.
+      std::vector<int> body(n, -1);
+      for (index_t f : cut->faces)
+        for (index_t v : t.faces[f]) body[v] = 0;
+      if (thin_wall_shares(t, body, 1, opt.wall * std::sqrt(t.area))[0] >= opt.wall_share)
+        cut.reset();
+    }
+    if (cut) {
       const int g = neck_group = static_cast<int>(s.boundaries.size());
       s.salient.group.push_back(g);
       s.salient.points.push_back(cut->maximum);
