@@ -494,8 +494,9 @@ TEST_CASE("merge tree: a vessel's inside and outside are its core, not limbs") {
       const Eigen::Vector3d& p = t.positions[v];
       if (p.z() > 0.5 && p.z() < 1.4 && p.head<2>().norm() < 1 - wall + 1e-9) inner[v] = 0;
     }
-    CHECK(thin_wall_shares(t, inner, 1, 1.5 * wall)[0] > 0.95);
-    CHECK(thin_wall_shares(t, inner, 1, 0.5 * wall)[0] == 0);
+    CHECK(thin_wall_sides(t, inner, 1, {.thickness = 1.5 * wall, .share = 0.95})[0]);
+    CHECK(!thin_wall_sides(t, inner, 1, {.thickness = 0.5 * wall, .share = 0.01})[0]);
+    CHECK(!thin_wall_sides(t, inner, 1, {.thickness = 1.5 * wall, .min_area = 0.5})[0]);
   }
   const topology animal = make_topology(make_creature(quadruped(1)).mesh);
   CHECK(merge_tree_segmenter{}(animal).labels == no_wall(animal).labels);

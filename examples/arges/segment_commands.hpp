@@ -166,7 +166,8 @@ consistency errors (GCE, LCE), and Cut Discrepancy (CD, in units of the mesh's a
 radius). Lower is better. Averaged over a mesh's humans, then per class, then over all meshes.
 Prints per class one row per method (--method paper,sdf runs both on the same meshes), with
 the time per mesh of each, then per class and method the distribution of protrusion counts
-("count: meshes"; in --json, "protrusions": {"count": meshes}).
+("count: meshes"; in --json, "protrusions": {"count": meshes}; a body cut at a neck is not
+counted; with --labels, the highest label).
 
   --labels LDIR  score LDIR/N.seg instead of segmenting (a row named labels; --method and the
                  segmentation options are refused with it)
@@ -274,12 +275,15 @@ inline int run_seg_eval(int argc, char** argv) {
           const repaired_mesh input = read_for_segmentation(items[i].mesh, strict, repair_opts);
           const topology& t = input.topo;
           std::vector<int> labels;
-          if (labels_dir)
+          if (labels_dir) {
             labels = read_seg(fs::path(*labels_dir) / (items[i].name + ".seg"), t.face_count());
-          else
-            labels = pipeline(t).labels;
-          protrusions[i] = labels.empty() ? 0 : static_cast<std::size_t>(
-                                                    *std::max_element(labels.begin(), labels.end()));
+            protrusions[i] = labels.empty() ? 0 : static_cast<std::size_t>(*std::max_element(
+                                                      labels.begin(), labels.end()));
+          } else {
+            segmentation s = pipeline(t);
+            protrusions[i] = s.protrusion_count();  // a body cut at a neck is no protrusion
+            labels = std::move(s.labels);
+          }
           seconds[i] =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           std::vector<std::vector<int>> humans;

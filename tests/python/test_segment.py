@@ -39,6 +39,8 @@ def test_segment_equals_the_tool(tool, creatures, tmp_path, name):
      ["--group-factor", "0.4", "--keep-without-jump"]),
     ("merge_tree", {"persistence": 0.2, "refine": False, "cut": "saddle"},
      ["--persistence", "0.2", "--no-refine", "--cut", "saddle"]),
+    ("merge_tree", {"wall": 0.1, "wall_share": 0.5, "wall_min_area": 0.01},
+     ["--wall", "0.1", "--wall-share", "0.5", "--wall-min-area", "0.01"]),
     ("whole", {}, []),
 ])
 def test_methods_and_options_are_the_tools(tool, creatures, tmp_path, method, options, flags):

@@ -177,19 +177,16 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     }
   };
   find_regions();
+  const thin_wall_options wall{opt.wall * std::sqrt(t.area), opt.wall_share, opt.wall_min_area};
   if (opt.wall > 0 && !region_branch.empty()) {
     // A region that lies against other surface over most of its area is one side of a thin
     // wall (a cup's inside against its outside, thin_wall.hpp): part of the core, not a limb.
     // A wall's side is a large share of the surface: a small limb (an ear, a tail) may lie
     // against the body over most of its area (Armadillo's, on the PSB).
-    const auto share = thin_wall_shares(t, region_of, static_cast<int>(region_branch.size()),
-                                        opt.wall * std::sqrt(t.area));
-    std::vector<double> area(region_branch.size(), 0.0);
-    for (index_t v = 0; v < n; ++v)
-      if (region_of[v] >= 0) area[region_of[v]] += t.vertex_areas[v] / t.area;
+    const auto side = thin_wall_sides(t, region_of, static_cast<int>(region_branch.size()), wall);
     bool dropped = false;
     for (std::size_t g = 0; g < region_branch.size(); ++g)
-      if (share[g] >= opt.wall_share && area[g] >= opt.wall_min_area) {
+      if (side[g]) {
         meet[region_branch[g]] = -1;
         dropped = true;
       }
@@ -279,8 +276,7 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       std::vector<int> body(n, -1);
       for (index_t f : cut->faces)
         for (index_t v : t.faces[f]) body[v] = 0;
-      if (thin_wall_shares(t, body, 1, opt.wall * std::sqrt(t.area))[0] >= opt.wall_share)
-        cut.reset();
+      if (thin_wall_sides(t, body, 1, wall)[0]) cut.reset();
     }
     if (cut) {
       const int g = neck_group = static_cast<int>(s.boundaries.size());
