@@ -571,8 +571,8 @@ validated or repaired (its message names the file and the defect).)");
       .def_readonly("labels", &segmentation_result::labels,
                     "int32 array, one label per face: 0 the core, 1..k the protrusions")
       .def_readonly("parts", &segmentation_result::parts,
-                    "One dict per part, as `arges segment --json`: label, kind (core or "
-                    "protrusion), faces, area_fraction, and for protrusions representative "
+                    "One dict per part, as `arges segment --json`: label, kind (core, "
+                    "protrusion, body or handle), faces, area_fraction, and for protrusions representative "
                     "(the salient vertex) and source")
       .def_readonly("salient_points", &segmentation_result::salient_points,
                     "The number of salient points found")

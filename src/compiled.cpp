@@ -13,6 +13,7 @@
 #include "arges/segmentation/boundary.ipp"
 #include "arges/segmentation/core.ipp"
 #include "arges/segmentation/core_neck.ipp"
+#include "arges/segmentation/handles.ipp"
 #include "arges/segmentation/merge_tree.ipp"
 #include "arges/segmentation/protrusion.ipp"
 #include "arges/segmentation/refine.ipp"

@@ -124,6 +124,34 @@ inline eigen_mesh vessel(double height = 1.6, double wall = 0.06, int around = 6
   return m;
 }
 
+/// A torus about the axis `axis` through `centre`: major radius `R`, minor radius `r`,
+/// `around` x `section` quads split in two, oriented outward.
+inline eigen_mesh torus(double R, double r, const Eigen::Vector3d& centre = Eigen::Vector3d::Zero(),
+                        const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(), int around = 96,
+                        int section = 24) {
+  const double pi = 3.14159265358979323846;
+  const Eigen::Vector3d w = axis.normalized();
+  const Eigen::Vector3d u = w.unitOrthogonal(), v = w.cross(u);
+  eigen_mesh m;
+  m.V.resize(static_cast<Eigen::Index>(around) * section, 3);
+  m.F.resize(2 * static_cast<Eigen::Index>(around) * section, 3);
+  const auto id = [&](int i, int j) { return (i % around) * section + (j % section); };
+  for (int i = 0; i < around; ++i)
+    for (int j = 0; j < section; ++j) {
+      const double a = 2 * pi * i / around, b = 2 * pi * j / section;
+      const Eigen::Vector3d radial = std::cos(a) * u + std::sin(a) * v;
+      const Eigen::Vector3d p = centre + (R + r * std::cos(b)) * radial + r * std::sin(b) * w;
+      m.V.row(id(i, j)) = p.transpose();
+    }
+  Eigen::Index f = 0;
+  for (int i = 0; i < around; ++i)
+    for (int j = 0; j < section; ++j) {
+      m.F.row(f++) << id(i, j), id(i + 1, j), id(i + 1, j + 1);
+      m.F.row(f++) << id(i, j), id(i + 1, j + 1), id(i, j + 1);
+    }
+  return m;
+}
+
 /// `m` moved by a rigid rotation (random axis, fixed seed), uniform scale and translation.
 inline eigen_mesh transformed(const eigen_mesh& m, double scale, unsigned seed = 7) {
   std::mt19937 rng(seed);

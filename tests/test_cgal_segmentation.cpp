@@ -1,6 +1,7 @@
 // Tests of the segmentation (paper, section 3.1, and the merge tree of merge_tree.hpp) on
 // generated creatures with known parts.
 #include <doctest/doctest.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <tbb/global_control.h>
 
 #include <arges/arges.hpp>
@@ -9,6 +10,7 @@
 #include <arges/cgal/repair.hpp>
 #include <arges/geodesic/dijkstra.hpp>
 #include <arges/geodesic/iso_contour.hpp>
+#include <arges/segmentation/handles.hpp>
 #include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/refine.hpp>
 #include <arges/segmentation/segment.hpp>
@@ -504,6 +506,68 @@ TEST_CASE("merge tree: a vessel's inside and outside are its core, not limbs") {
   const topology cup = read_topology(test::psb_folder() / "off" / "26.off");
   CHECK(no_wall(cup).protrusion_count() == 2);
   CHECK(merge_tree_segmenter{}(cup).protrusion_count() == 0);
+}
+
+// A handle is a loop of the surface, no branch of the merge tree (handles.hpp). A sphere with a
+// handle (the union of a unit sphere and a torus whose ring passes through it, CGAL's
+// corefinement) has one: the faces outside the sphere but its foot. A ring alone (a bearing)
+// and the sphere have none. PSB 21's handle is a part of the default segmentation, of kind
+// "handle", and part of the core in its ARG.
+TEST_CASE("merge tree: a handle is a part, a ring and a sphere have none") {
+  auto sphere = to_surface_mesh(test::icosphere(4));
+  auto ring = to_surface_mesh(test::torus(0.7, 0.12, {1.1, 0, 0}, Eigen::Vector3d::UnitY()));
+  CGAL::Surface_mesh<cgal_point> union_mesh;
+  REQUIRE(CGAL::Polygon_mesh_processing::corefine_and_compute_union(sphere, ring, union_mesh));
+  union_mesh.collect_garbage();
+  polygon_soup soup;  // repaired: the corefinement leaves slivers of zero area
+  for (auto v : union_mesh.vertices()) soup.points.push_back(union_mesh.point(v));
+  for (auto f : union_mesh.faces()) {
+    std::vector<std::size_t> polygon;
+    for (auto h : CGAL::halfedges_around_face(union_mesh.halfedge(f), union_mesh))
+      polygon.push_back(static_cast<std::size_t>(union_mesh.target(h)));
+    soup.polygons.push_back(std::move(polygon));
+  }
+  const topology t = repair(soup).topo;
+  const std::vector<double> pf = protrusion::sampled{}(t);
+  const std::vector<char> none(t.face_count(), 0);
+  const auto found = core_handles(t, pf, none);
+  REQUIRE(found.size() == 1);
+  std::vector<char> in_handle(t.face_count(), 0);
+  for (index_t f : found[0].faces) in_handle[f] = 1;
+  double outside = 0, part = 0, both = 0;
+  for (std::size_t f = 0; f < t.face_count(); ++f) {
+    const auto& q = t.faces[f];
+    const Eigen::Vector3d c = (t.positions[q[0]] + t.positions[q[1]] + t.positions[q[2]]) / 3;
+    const bool out = c.norm() > 1.02;
+    outside += out * t.face_areas[f];
+    part += in_handle[f] * t.face_areas[f];
+    both += (out && in_handle[f]) * t.face_areas[f];
+  }
+  CAPTURE(part / outside);
+  CHECK(both > 0.95 * part);
+  CHECK(both > 0.7 * outside);
+
+  const topology torus = make_topology(test::torus(1.0, 0.3));
+  CHECK(core_handles(torus, protrusion::sampled{}(torus),
+                     std::vector<char>(torus.face_count(), 0)).empty());
+  const topology ball = make_topology(test::icosphere(4));
+  CHECK(core_handles(ball, protrusion::sampled{}(ball),
+                     std::vector<char>(ball.face_count(), 0)).empty());
+  if (test::psb_folder().empty()) ARGES_SKIP(test::psb_missing);
+  const topology mug = read_topology(test::psb_folder() / "off" / "21.off");
+  const segmentation s = merge_tree_segmenter{}(mug);
+  REQUIRE(s.parts.size() == 2);
+  CHECK(s.handle_count() == 1);
+  CHECK(s.protrusion_count() == 0);
+  CHECK(std::string(part_kind(s.parts[1])) == "handle");
+  CHECK(s.parts[1].area_fraction > 0.03);
+  CHECK(s.parts[1].area_fraction < 0.08);
+  // Without the handles the cup is one part; in the ARG the handle is part of the core.
+  merge_tree_segmenter no_handles;
+  no_handles.opt.handles = 0;
+  const segmentation plain = no_handles(mug);
+  CHECK(plain.parts.size() == 1);
+  CHECK(arg_labels(s) == plain.labels);
 }
 
 namespace {

@@ -133,10 +133,11 @@ inline int run_segment(int argc, char** argv) {
       return exit_ok;
     }
     std::printf("%s: %zu vertices, %zu faces, %zu salient points in %zu groups, "
-                "%zu protrusions%s\n",
+                "%zu protrusions%s%s\n",
                 pos[0].c_str(), t.vertex_count(), t.face_count(), s.salient.points.size(),
                 s.salient.group_count(), s.protrusion_count(),
-                s.body_count() ? ", a body cut at a neck" : "");
+                s.body_count() ? ", a body cut at a neck" : "",
+                s.handle_count() == 1 ? ", a handle" : s.handle_count() > 1 ? ", handles" : "");
     std::printf("  part  kind        faces   area  representative\n");
     for (const auto& p : s.parts)
       std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, part_kind(p),
@@ -166,8 +167,8 @@ consistency errors (GCE, LCE), and Cut Discrepancy (CD, in units of the mesh's a
 radius). Lower is better. Averaged over a mesh's humans, then per class, then over all meshes.
 Prints per class one row per method (--method paper,sdf runs both on the same meshes), with
 the time per mesh of each, then per class and method the distribution of protrusion counts
-("count: meshes"; in --json, "protrusions": {"count": meshes}; a body cut at a neck is not
-counted; with --labels, the highest label).
+("count: meshes"; in --json, "protrusions": {"count": meshes}; a body cut at a neck and a
+handle are not counted; with --labels, the highest label).
 
   --labels LDIR  score LDIR/N.seg instead of segmenting (a row named labels; --method and the
                  segmentation options are refused with it)
@@ -281,7 +282,7 @@ inline int run_seg_eval(int argc, char** argv) {
                                                       labels.begin(), labels.end()));
           } else {
             segmentation s = pipeline(t);
-            protrusions[i] = s.protrusion_count();  // a body cut at a neck is no protrusion
+            protrusions[i] = s.protrusion_count();  // nor a body cut at a neck nor a handle
             labels = std::move(s.labels);
           }
           seconds[i] =

@@ -108,6 +108,12 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          from outside the limb is one side of a thin wall (a cup's inside
                          against its outside) and part of the core (segmentation/thin_wall.hpp;
                          defaults 0.06, 0.7, 0.05; --wall 0: never)
+  --handles N, --handle-ratio R, --handle-min-area A   merge_tree: a handle of the core (a
+                         cup's, a vase's ears) is a part of kind "handle", in a database part
+                         of the core: found at N levels of pf by its
+                         meridian, a level set shorter than R times the level's longest that
+                         does not cut the surface in two, holding A of the surface or more
+                         (segmentation/handles.hpp; defaults 64, 0.3, 0.005; --handles 0: none)
   --cut saddle|jump|paper   merge_tree: cut a limb at its saddle, where its section shrinks
                          most along the sweep from the saddle to the tip (default jump), or
                          by the paper's stages (core, eq. 2 sweep without a jump kept at
@@ -182,6 +188,9 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--wall", mt.opt.wall);
   set("--wall-share", mt.opt.wall_share);
   set("--wall-min-area", mt.opt.wall_min_area);
+  set("--handles", mt.opt.handles);
+  set("--handle-ratio", mt.opt.handle_ratio);
+  set("--handle-min-area", mt.opt.handle_min_area);
   if (flag("--nested")) mt.opt.nested = true;
   if (const auto c = option("--cut"); c && !from_string(*c, mt.opt.cut))
     throw usage_error("--cut is saddle, jump or paper, not " + *c);

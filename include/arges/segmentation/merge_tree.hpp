@@ -58,7 +58,11 @@
 // (0.7) of its area within `wall` sqrt(area) of surface facing it from outside the region is
 // one side of a thin wall (a cup's inside against its outside, thin_wall.hpp): it is part of
 // the core, and so is a body cut at a neck that is such a side (the rim of a cup is a neck by
-// its length). The merge tree itself is
+// its length). With `handles` > 0 (default 64 levels) the core's handles (a cup's handle, a
+// vase's ears: loops of the surface, not branches of the merge tree) are found by their
+// meridians, short level sets of pf that do not cut the surface in two (handles.hpp): each is
+// a part of the labels, marked `handle`, and part of the core in the object's ARG (as a
+// protrusion it cost retrieval, README). The merge tree itself is
 // superlevel_branches.hpp's. Labels
 // follow the paper's pipeline (segmenter.hpp, `assign_labels`); limbs are numbered by
 // decreasing pf of their maximum. README: the measured choices (two-fold cross-validation on
@@ -120,6 +124,9 @@ struct merge_tree_segmenter {
     double wall = 0.06;         // a limb against other surface within this share of sqrt(area)
     double wall_share = 0.7;    // ... over this share of its area is a wall's side (thin_wall.hpp)
     double wall_min_area = 0.05;  // ... when it holds this share of the surface
+    int handles = 64;           // pf levels searched for the core's handles (handles.hpp; 0: none)
+    double handle_ratio = 0.3;  // a handle's meridian: below this share of its level's longest
+    double handle_min_area = 0.005;  // a handle's least share of the surface
     refine::katz_tal::options katz_tal{};
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
@@ -148,6 +155,9 @@ struct merge_tree_segmenter {
       visit("wall", o.wall);
       visit("wall_share", o.wall_share);
       visit("wall_min_area", o.wall_min_area);
+      visit("handles", o.handles);
+      visit("handle_ratio", o.handle_ratio);
+      visit("handle_min_area", o.handle_min_area);
       refine::katz_tal::options::fields(o.katz_tal, visit);
     }
   };
@@ -160,7 +170,7 @@ struct merge_tree_segmenter {
   /// in parameters recorded before a key existed (a database's), which keep the behaviour of
   /// that time: without `fallback` none, without `step` `steps` levels and the narrowest,
   /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence,
-  /// without `wall` no wall.
+  /// without `wall` no wall, without `handles` no handles.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
@@ -180,6 +190,7 @@ struct merge_tree_segmenter {
         base.neck_persistence = 1;
       }
       if (!has("wall")) base.wall = 0;
+      if (!has("handles")) base.handles = 0;
     }
     return {options_from<options>(text, "merge_tree_segmenter", base)};
   }

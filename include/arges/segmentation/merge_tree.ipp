@@ -12,6 +12,7 @@
 #include "arges/segmentation/boundary.hpp"
 #include "arges/segmentation/core.hpp"
 #include "arges/segmentation/core_neck.hpp"
+#include "arges/segmentation/handles.hpp"
 #include "arges/segmentation/merge_tree.hpp"
 #include "arges/segmentation/protrusion.hpp"
 #include "arges/segmentation/superlevel_branches.hpp"
@@ -259,7 +260,23 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     s.refined.push_back(std::move(part));
   }
   lap("refine");
-  int neck_group = -1;
+  // A part found on the core after the limbs (a body, a handle): its group, represented by
+  // `top`, and its faces.
+  const auto add_part = [&](index_t top, std::vector<index_t> faces) {
+    const int g = static_cast<int>(s.boundaries.size());
+    s.salient.group.push_back(g);
+    s.salient.points.push_back(top);
+    s.salient.representatives.push_back(top);
+    partition_boundary b;
+    b.group = g;
+    b.representative = b.source = top;
+    s.boundaries.push_back(std::move(b));
+    refined_part part;
+    part.faces = std::move(faces);
+    part.valid = true;
+    s.refined.push_back(std::move(part));
+  };
+  int neck_group = -1, handle_group = -1;  // the body's group, the first handle's
   if (opt.neck > 0) {
     // The core the limbs leave, cut in two at a neck: one more part, the smaller body. Its
     // ends need `neck_persistence` of a limb's least persistence: a lens of a pair of glasses
@@ -279,24 +296,28 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       if (thin_wall_sides(t, body, 1, wall)[0]) cut.reset();
     }
     if (cut) {
-      const int g = neck_group = static_cast<int>(s.boundaries.size());
-      s.salient.group.push_back(g);
-      s.salient.points.push_back(cut->maximum);
-      s.salient.representatives.push_back(cut->maximum);
-      partition_boundary b;
-      b.group = g;
-      b.representative = b.source = cut->maximum;
-      s.boundaries.push_back(std::move(b));
-      refined_part part;
-      part.faces = std::move(cut->faces);
-      part.valid = true;
-      s.refined.push_back(std::move(part));
+      neck_group = static_cast<int>(s.boundaries.size());
+      add_part(cut->maximum, std::move(cut->faces));
     }
     lap("neck");
+  }
+  if (opt.handles > 0) {
+    // The handles of the core the limbs and the body leave (a cup's handle: a loop of the
+    // surface, no limb of the merge tree), a part each (handles.hpp).
+    std::vector<char> in_part(t.face_count(), 0);
+    for (const auto& p : s.refined)
+      if (p.valid)
+        for (index_t f : p.faces) in_part[f] = 1;
+    const handle_options handle{opt.handles, opt.handle_ratio, opt.handle_min_area};
+    handle_group = static_cast<int>(s.boundaries.size());
+    for (auto& h : core_handles(t, pf, in_part, handle)) add_part(h.top, std::move(h.faces));
+    lap("handles");
   }
   segmenter<>::assign_labels(t, s);
   if (neck_group >= 0 && s.group_label[neck_group] > 0)
     s.parts[s.group_label[neck_group]].body = true;
+  for (int g = handle_group; g >= 0 && g < static_cast<int>(s.group_label.size()); ++g)
+    if (s.group_label[g] > 0) s.parts[s.group_label[g]].handle = true;
   lap("labels");
   return s;
 }

@@ -48,11 +48,15 @@ struct segment_part {
   // A second body the core was cut into at a neck (merge_tree.hpp's `neck`), not a protrusion:
   // its own part in the labels, but part of the core in an object's ARG (database.hpp).
   bool body = false;
+  // A handle of the core (merge_tree.hpp's `handles`: a cup's), not a protrusion either: its
+  // own part in the labels, part of the core in an object's ARG.
+  bool handle = false;
 };
 
-/// "core", "protrusion" or "body": what the tool and the bindings print as a part's kind.
+/// "core", "protrusion", "body" or "handle": what the tool and the bindings print as a part's
+/// kind.
 inline const char* part_kind(const segment_part& p) {
-  return p.label == 0 ? "core" : p.body ? "body" : "protrusion";
+  return p.label == 0 ? "core" : p.body ? "body" : p.handle ? "handle" : "protrusion";
 }
 
 /// The output of a segmenter: per-face labels, the parts, and every stage's output for
@@ -69,25 +73,30 @@ struct segmentation {
   std::vector<int> group_label;
   std::vector<std::pair<std::string, double>> timings_ms;  // stage, milliseconds
 
-  /// The protrusions: the parts besides the core and the bodies cut at a neck.
+  /// The protrusions: the parts besides the core, the bodies cut at a neck and the handles.
   std::size_t protrusion_count() const {
-    return parts.empty() ? 0 : parts.size() - 1 - body_count();
+    return parts.empty() ? 0 : parts.size() - 1 - body_count() - handle_count();
   }
   /// The bodies cut at a neck (merge_tree.hpp's `neck`).
   std::size_t body_count() const {
     return static_cast<std::size_t>(std::ranges::count_if(parts, &segment_part::body));
   }
+  /// The handles of the core (merge_tree.hpp's `handles`).
+  std::size_t handle_count() const {
+    return static_cast<std::size_t>(std::ranges::count_if(parts, &segment_part::handle));
+  }
 };
 
 /// The labels an object's ARG is built from: `s.labels` with every body (a second body cut at
-/// a neck) joined to the core and the protrusions numbered 1..k in their order. The paper's ARG
-/// is a star of one core and its protrusions; a body is not a protrusion of the other, and as
-/// one it cost retrieval on the PSB (README, "A core with a neck").
+/// a neck) and every handle joined to the core and the protrusions numbered 1..k in their
+/// order. The paper's ARG is a star of one core and its protrusions; a body is not a protrusion
+/// of the other, and as one it cost retrieval on the PSB (README, "A core with a neck"), as did
+/// a handle (README, "A vessel's walls and handles").
 inline std::vector<int> arg_labels(const segmentation& s) {
   std::vector<int> to(s.parts.size(), 0);
   int next = 1;
   for (std::size_t l = 1; l < s.parts.size(); ++l)
-    if (!s.parts[l].body) to[l] = next++;
+    if (!s.parts[l].body && !s.parts[l].handle) to[l] = next++;
   if (next == static_cast<int>(s.parts.size())) return s.labels;
   std::vector<int> labels(s.labels.size());
   for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = to[s.labels[f]];
