@@ -103,11 +103,13 @@ void bm_segment_merge_tree_narrowest(benchmark::State& state) {
   label(state, t);
 }
 
-// The merge tree without the thin-wall rule (the previous default), beside the default's.
-void bm_segment_merge_tree_no_wall(benchmark::State& state) {
+// The merge tree without the thin-wall rule and the handles (the previous default), beside
+// the default's.
+void bm_segment_merge_tree_previous(benchmark::State& state) {
   const topology& t = mesh(static_cast<int>(state.range(0)));
   merge_tree_segmenter seg;
   seg.opt.wall = 0;
+  seg.opt.handles = 0;
   for (auto _ : state) benchmark::DoNotOptimize(seg(t));
   label(state, t);
 }
@@ -122,4 +124,4 @@ BENCHMARK(bm_refine)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_narrowest)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_segment_merge_tree_no_wall)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree_previous)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

@@ -117,7 +117,8 @@ inline eigen_mesh vessel(double height = 1.6, double wall = 0.06, int around = 6
   for (int j = 0; j < around; ++j) f.push_back({last, ring(rings, j + 1), ring(rings, j)});
   eigen_mesh m;
   m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (std::size_t i = 0; i < v.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    m.V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
   m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
   for (std::size_t i = 0; i < f.size(); ++i)
     m.F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
@@ -126,9 +127,10 @@ inline eigen_mesh vessel(double height = 1.6, double wall = 0.06, int around = 6
 
 /// A torus about the axis `axis` through `centre`: major radius `R`, minor radius `r`,
 /// `around` x `section` quads split in two, oriented outward.
-inline eigen_mesh torus(double R, double r, const Eigen::Vector3d& centre = Eigen::Vector3d::Zero(),
-                        const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(), int around = 96,
-                        int section = 24) {
+inline eigen_mesh torus(double R, double r,
+                        const Eigen::Vector3d& centre = Eigen::Vector3d::Zero(),
+                        const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(),
+                        int around = 96, int section = 24) {
   const double pi = 3.14159265358979323846;
   const Eigen::Vector3d w = axis.normalized();
   const Eigen::Vector3d u = w.unitOrthogonal(), v = w.cross(u);

@@ -146,7 +146,9 @@ ARGES_INLINE std::vector<core_handle> core_handles(const topology& t, std::span<
   for (std::size_t f = 0; f < nf; ++f) {
     if (in_part[f]) continue;
     const auto& q = t.faces[f];
-    const auto of = [&](index_t v) { return piece[v] >= 0 && slice[piece[v]] ? handle_of[root(piece[v])] : -1; };
+    const auto of = [&](index_t v) {
+      return piece[v] >= 0 && slice[piece[v]] ? handle_of[root(piece[v])] : -1;
+    };
     const int a = of(q[0]), b = of(q[1]), c = of(q[2]);
     const int h = (a >= 0 && (a == b || a == c)) ? a : (b >= 0 && b == c) ? b : -1;
     if (h < 0) continue;
