@@ -35,6 +35,20 @@ inline archetype_mesh to_archetype(const eigen_mesh& m) {
   return a;
 }
 
+/// The mesh of `points` and `triangles` (vertex indices).
+template <class Index>
+eigen_mesh mesh_of(const std::vector<Eigen::Vector3d>& points,
+                   const std::vector<std::array<Index, 3>>& triangles) {
+  eigen_mesh m;
+  m.V.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    m.V.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  m.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    m.F.row(static_cast<Eigen::Index>(i)) << triangles[i][0], triangles[i][1], triangles[i][2];
+  return m;
+}
+
 /// Unit icosphere: the icosahedron with each face split into 4, `levels` times, projected to
 /// the sphere. 10 * 4^levels + 2 vertices, 20 * 4^levels faces.
 inline eigen_mesh icosphere(int levels) {
@@ -66,13 +80,7 @@ inline eigen_mesh icosphere(int levels) {
     }
     f = std::move(g);
   }
-  eigen_mesh m;
-  m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (std::size_t i = 0; i < v.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
-  m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (std::size_t i = 0; i < f.size(); ++i)
-    m.F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
-  return m;
+  return mesh_of(v, f);
 }
 
 /// A closed vessel: the surface of revolution about z of a cup's wall, `wall` thick, with an
@@ -115,14 +123,7 @@ inline eigen_mesh vessel(double height = 1.6, double wall = 0.06, int around = 6
       f.push_back({ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)});
     }
   for (int j = 0; j < around; ++j) f.push_back({last, ring(rings, j + 1), ring(rings, j)});
-  eigen_mesh m;
-  m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (std::size_t i = 0; i < v.size(); ++i)
-    m.V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
-  m.F.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (std::size_t i = 0; i < f.size(); ++i)
-    m.F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
-  return m;
+  return mesh_of(v, f);
 }
 
 /// A torus about the axis `axis` through `centre`: major radius `R`, minor radius `r`,

@@ -85,14 +85,7 @@ eigen_mesh voxels(int nx, int ny, int nz, int n, const std::function<bool(int, i
             tris.push_back({q[0], q[2], q[3]});
           }
       }
-  eigen_mesh m;
-  m.V.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    m.V.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  m.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    m.F.row(static_cast<Eigen::Index>(i)) << tris[i][0], tris[i][1], tris[i][2];
-  return m;
+  return arges::test::mesh_of(points, tris);
 }
 
 eigen_mesh cube(int n = 4) {

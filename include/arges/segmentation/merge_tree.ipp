@@ -260,6 +260,14 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     s.refined.push_back(std::move(part));
   }
   lap("refine");
+  // The faces of the parts so far (1), the rest being the core.
+  const auto in_parts = [&] {
+    std::vector<char> in_part(t.face_count(), 0);
+    for (const auto& p : s.refined)
+      if (p.valid)
+        for (index_t f : p.faces) in_part[f] = 1;
+    return in_part;
+  };
   // A part found on the core after the limbs (a body, a handle): its group, represented by
   // `top`, and its faces.
   const auto add_part = [&](index_t top, std::vector<index_t> faces) {
@@ -281,12 +289,8 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     // The core the limbs leave, cut in two at a neck: one more part, the smaller body. Its
     // ends need `neck_persistence` of a limb's least persistence: a lens of a pair of glasses
     // can stand less above the bridge than a temple above the frame (PSB 42, 47: 0.99 of it).
-    std::vector<char> in_part(t.face_count(), 0);
-    for (const auto& p : s.refined)
-      if (p.valid)
-        for (index_t f : p.faces) in_part[f] = 1;
     const core_neck_options neck{opt.neck, opt.neck_balance, opt.neck_narrowing};
-    auto cut = core_neck(t, pf, in_part, opt.neck_persistence * least, neck);
+    auto cut = core_neck(t, pf, in_parts(), opt.neck_persistence * least, neck);
     if (cut && opt.wall > 0) {
       // A vessel's inside and outside meet at its rim, a neck by its length: the two sides of
       // a thin wall are one body.
@@ -304,13 +308,9 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   if (opt.handles > 0) {
     // The handles of the core the limbs and the body leave (a cup's handle: a loop of the
     // surface, no limb of the merge tree), a part each (handles.hpp).
-    std::vector<char> in_part(t.face_count(), 0);
-    for (const auto& p : s.refined)
-      if (p.valid)
-        for (index_t f : p.faces) in_part[f] = 1;
     const handle_options handle{opt.handles, opt.handle_ratio, opt.handle_min_area};
     handle_group = static_cast<int>(s.boundaries.size());
-    for (auto& h : core_handles(t, pf, in_part, handle)) add_part(h.top, std::move(h.faces));
+    for (auto& h : core_handles(t, pf, in_parts(), handle)) add_part(h.top, std::move(h.faces));
     lap("handles");
   }
   segmenter<>::assign_labels(t, s);
