@@ -114,6 +114,16 @@ void bm_segment_merge_tree_previous(benchmark::State& state) {
   label(state, t);
 }
 
+// The merge tree's minimum cut on the mesh's own angles (the default before the smoothed ones,
+// mesh/smoothed_dihedrals.hpp), beside the default's.
+void bm_segment_merge_tree_mesh_angles(benchmark::State& state) {
+  const topology& t = mesh(static_cast<int>(state.range(0)));
+  merge_tree_segmenter seg;
+  seg.opt.katz_tal.smoothing = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
+  label(state, t);
+}
+
 }  // namespace
 
 BENCHMARK(bm_protrusion)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
@@ -125,3 +135,4 @@ BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_narrowest)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_previous)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree_mesh_angles)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

@@ -597,8 +597,9 @@ method: "merge_tree" (default: one part per persistent maximum of the protrusion
 options: the tool's segmentation options of that method, with underscores: base_vertices,
 min_relative_pf, group_factor, grouping, delta, steps, rmax, d1, d2, keep_without_jump=True,
 extend_below=False, length_weighted=True (paper); persistence, absorb, nested=True, cut,
-cut_steps, cut_window, cut_search, cut_ratio, refine=True/False, neck, neck_narrowing, wall,
-wall_share, wall_min_area (merge_tree); clusters,
+cut_steps, cut_window, cut_search, cut_ratio, refine=True/False, refine_smoothing, neck,
+neck_narrowing, wall, wall_share, wall_min_area, handles, handle_ratio, handle_min_area
+(merge_tree); clusters,
 lambda_ (the tool's --lambda), min_part_area (sdf). An option of another method is a
 ValueError, as in the tool. The GIL is released; Ctrl-C raises KeyboardInterrupt when the
 segmentation returns. Raises MeshError when V, F is not a valid closed manifold (read_mesh

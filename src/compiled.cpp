@@ -7,6 +7,7 @@
 #include "arges/emd/transportation_simplex.ipp"
 #include "arges/geodesic/iso_contour.ipp"
 #include "arges/graph/part_geometry.ipp"
+#include "arges/mesh/smoothed_dihedrals.ipp"
 #include "arges/mesh/validate.ipp"
 #include "arges/parameters.ipp"
 #include "arges/retrieval/measures.ipp"

@@ -166,6 +166,21 @@ inline eigen_mesh transformed(const eigen_mesh& m, double scale, unsigned seed =
   return r;
 }
 
+/// `m` with every vertex moved by Gaussian noise, `share` of the mean edge length in each
+/// coordinate (fixed seed): a scan's noise.
+inline eigen_mesh noisy(const eigen_mesh& m, double share, unsigned seed = 5) {
+  double length = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) length += (m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm();
+  length /= 3.0 * static_cast<double>(m.F.rows());
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, share * length);
+  eigen_mesh r = m;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    for (int k = 0; k < 3; ++k) r.V(v, k) += n(rng);
+  return r;
+}
+
 /// `m` with its vertices and faces renumbered by a random permutation (fixed seed).
 /// `perm[old] = new` for vertices is returned through `vertex_map`.
 inline eigen_mesh renumbered(const eigen_mesh& m, std::vector<int>* vertex_map = nullptr,

@@ -183,6 +183,52 @@ TEST_CASE("Katz-Tal refinement moves the cut from the iso-contour onto a concave
   }
 }
 
+// On a scan's noise every edge is a little concave or convex at random, and the minimum cut
+// follows the noise; on the angles of the surface smoothed a few steps it finds the groove.
+TEST_CASE("Katz-Tal refinement on a noisy surface finds the groove on smoothed angles") {
+  const double groove_z = -8;
+  const topology t = make_topology(test::noisy(grooved_capsule(groove_z, 0.12, 0.3), 0.3));
+  dijkstra_search<> search(t);
+  search.run(0);
+  const std::vector<double> g = search.distances();
+  // The band [0.9, 1.1] L around the groove's distance from the tip (the mean over the
+  // vertices within 0.05 of its bottom), as the refinement of a contour there would take it.
+  double groove_dist = 0;
+  int count = 0;
+  for (index_t v = 0; v < static_cast<index_t>(t.vertex_count()); ++v)
+    if (std::abs(t.positions[v].z() - groove_z) < 0.05) {
+      groove_dist += g[v];
+      ++count;
+    }
+  REQUIRE(count > 0);
+  groove_dist /= count;
+  double off[2] = {0, 0};  // the cut's mean distance (along z) to the groove: raw, smoothed
+  for (int smoothing : {0, 5}) {
+    refine::katz_tal katz;
+    katz.opt.smoothing = smoothing;
+    const refined_part r =
+        katz.cut(t, 0, g, 0.9 * groove_dist, 1.1 * groove_dist, katz.edge_angles(t));
+    REQUIRE(r.valid);
+    std::vector<char> in(t.face_count(), 0);
+    for (index_t f : r.faces) in[static_cast<std::size_t>(f)] = 1;
+    std::size_t cut = 0;
+    double sum = 0;
+    for (std::size_t e = 0; e < t.edge_count(); ++e)
+      if (in[static_cast<std::size_t>(t.edge_faces[e][0])] !=
+          in[static_cast<std::size_t>(t.edge_faces[e][1])]) {
+        const auto [u, v] = t.edge_vertices[e];
+        sum += std::abs((t.positions[u].z() + t.positions[v].z()) / 2 - groove_z);
+        ++cut;
+      }
+    REQUIRE(cut > 0);
+    off[smoothing > 0] = sum / static_cast<double>(cut);
+  }
+  MESSAGE("the cut's distance to the groove: ", off[0], " on the mesh's angles, ", off[1],
+          " smoothed (the band is ", 0.2 * groove_dist, " wide)");
+  CHECK(off[1] < 0.1);  // two rings of the groove's bottom (rings 0.05 apart)
+  CHECK(off[0] > off[1]);       // the noise leads the cut on the mesh's own angles astray
+}
+
 TEST_CASE("creatures: every limb found, and 95% of the faces right") {
   for (int limbs = 2; limbs <= 8; ++limbs)
     for (double bend : {0.0, 0.6}) {
@@ -701,6 +747,9 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(b.opt.neck_narrowing == merge_tree_segmenter{}.opt.neck_narrowing);
   CHECK(necked.opt.wall == 0);  // and, recorded before the wall rule, none
   CHECK(b.opt.wall == merge_tree_segmenter{}.opt.wall);
+  CHECK(necked.opt.handles == 0);  // nor handles
+  CHECK(necked.opt.katz_tal.smoothing == 0);  // and the cut on the mesh's own angles
+  CHECK(b.opt.katz_tal.smoothing == 5);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

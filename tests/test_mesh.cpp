@@ -6,6 +6,8 @@
 #include <arges/draw/correspondence_svg.hpp>
 #include <arges/draw/orthographic_svg.hpp>
 #include <arges/draw/vertex_clustering.hpp>
+#include <arges/mesh/smoothed_dihedrals.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -122,6 +124,31 @@ TEST_CASE("a topology rebuilt in place equals a fresh one") {
   check_same_topology(t, make_topology(small));
   make_topology(test::icosphere(3), t);  // and larger again
   check_same_topology(t, make_topology(test::icosphere(3)));
+}
+
+TEST_CASE("smoothed dihedrals: a noisy sphere's random valleys fade step by step") {
+  const auto concave_share = [](const std::vector<double>& angles) {
+    return static_cast<double>(std::count_if(angles.begin(), angles.end(),
+                                             [](double a) { return a < 0; })) /
+           static_cast<double>(angles.size());
+  };
+  const topology t = make_topology(test::noisy(test::icosphere(4), 0.3));
+  const std::vector<double> raw = smoothed_dihedrals(t, 0);
+  CHECK(raw == std::vector<double>(t.edge_dihedral.begin(), t.edge_dihedral.end()));
+  // A sphere is convex everywhere: its concave edges are the noise's, about half of them.
+  double before = concave_share(raw);
+  MESSAGE("concave edges of a noisy sphere: ", before);
+  CHECK(before > 0.3);
+  for (int steps : {2, 5, 10}) {
+    const double after = concave_share(smoothed_dihedrals(t, steps));
+    MESSAGE("after ", steps, " steps: ", after);
+    CHECK(after < before);
+    before = after;
+  }
+  CHECK(before < 0.1);
+  // A clean sphere stays convex.
+  const topology clean = make_topology(test::icosphere(4));
+  CHECK(concave_share(smoothed_dihedrals(clean, 5)) == 0);
 }
 
 TEST_CASE("huge_page_allocator: aligned large arrays that keep their contents") {

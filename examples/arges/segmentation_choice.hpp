@@ -129,6 +129,9 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --refine, --no-refine  merge_tree: the Katz-Tal minimum cut in the band [0.9, 1.1] of the
                          limb's height below its tip around the contour, or none (the part
                          ends at the contour; default --refine)
+  --refine-smoothing N   merge_tree: the minimum cut's concavities are those of the surface
+                         after N smoothing steps, so that a noisy scan's cut follows the crease
+                         (mesh/smoothed_dihedrals.hpp; default 5; 0: the mesh's own angles)
   --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
@@ -201,6 +204,7 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--cut-window", mt.opt.window);
   set("--cut-search", mt.opt.search_fraction);
   set("--cut-ratio", mt.opt.min_ratio);
+  set("--refine-smoothing", mt.opt.katz_tal.smoothing);
   if (flag("--refine")) mt.opt.refine = true;
   if (flag("--no-refine")) mt.opt.refine = false;
 

@@ -41,6 +41,8 @@ def test_segment_equals_the_tool(tool, creatures, tmp_path, name):
      ["--persistence", "0.2", "--no-refine", "--cut", "saddle"]),
     ("merge_tree", {"wall": 0.1, "wall_share": 0.5, "wall_min_area": 0.01},
      ["--wall", "0.1", "--wall-share", "0.5", "--wall-min-area", "0.01"]),
+    ("merge_tree", {"refine_smoothing": 0, "handles": 0},
+     ["--refine-smoothing", "0", "--handles", "0"]),
     ("whole", {}, []),
 ])
 def test_methods_and_options_are_the_tools(tool, creatures, tmp_path, method, options, flags):

@@ -49,7 +49,9 @@
 //     no jump) and Katz-Tal refinement on the limbs' maxima as the groups of salient points.
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
 // (refine.hpp, 3.1.4) in the band [0.9, 1.1] of the limb's own field, pf below its tip, at the
-// contour's level: a band along the level sets. Without, the part is the faces with two
+// contour's level: a band along the level sets, its angles those of the surface after 5
+// smoothing steps (`katz_tal.smoothing`; a noisy scan's cut then follows the crease, not the
+// noise; README: measured). Without, the part is the faces with two
 // vertices in the region above the level. With `neck` > 0 (default 2) a core that is two bodies
 // joined by a neck (a pair of glasses' lenses) is cut in two there (core_neck.hpp): the smaller
 // body is a part of the labels, marked `body`, and part of the core in the object's ARG
@@ -127,7 +129,7 @@ struct merge_tree_segmenter {
     int handles = 64;           // pf levels searched for the core's handles (handles.hpp; 0: none)
     double handle_ratio = 0.3;  // a handle's meridian: below this share of its level's longest
     double handle_min_area = 0.005;  // a handle's least share of the surface
-    refine::katz_tal::options katz_tal{};
+    refine::katz_tal::options katz_tal{.smoothing = 5};  // refine.hpp; 5: README
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
@@ -170,7 +172,8 @@ struct merge_tree_segmenter {
   /// in parameters recorded before a key existed (a database's), which keep the behaviour of
   /// that time: without `fallback` none, without `step` `steps` levels and the narrowest,
   /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence,
-  /// without `wall` no wall, without `handles` no handles.
+  /// without `wall` no wall, without `handles` no handles, without `smoothing` the mesh's own
+  /// angles.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
@@ -191,6 +194,7 @@ struct merge_tree_segmenter {
       }
       if (!has("wall")) base.wall = 0;
       if (!has("handles")) base.handles = 0;
+      if (!has("smoothing")) base.katz_tal.smoothing = 0;
     }
     return {options_from<options>(text, "merge_tree_segmenter", base)};
   }

@@ -237,6 +237,8 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   lap("cut");
 
   const refine::katz_tal katz{opt.katz_tal};
+  const std::vector<double> angles =
+      opt.refine && !s.boundaries.empty() ? katz.edge_angles(t) : std::vector<double>{};
   for (std::size_t g = 0; g < s.boundaries.size(); ++g) {
     const auto& b = s.boundaries[g];
     refined_part part;
@@ -244,7 +246,7 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       // The band of the paper's refinement (3.1.4: [0.9, 1.1] of the boundary's distance),
       // here in the limb's own field, pf below its tip: a band along the level sets.
       part = katz.cut(t, b.source, b.distance, opt.katz_tal.band_low * b.level,
-                      opt.katz_tal.band_high * b.level);
+                      opt.katz_tal.band_high * b.level, angles);
     }
     if (!part.valid) {
       // The faces with two vertices in the region above the level.

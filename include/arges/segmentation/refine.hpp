@@ -15,6 +15,10 @@
 // of the mesh. LEMON's Preflow computes the maximum flow. `length_weighted` multiplies each
 // capacity by its edge's length (relative to the mean), so that among cuts through equally
 // flat regions the shorter one wins; off by default, as in Katz and Tal (README: measured).
+// `smoothing` > 0 takes alpha on the surface after that many umbrella steps
+// (mesh/smoothed_dihedrals.hpp), so that on a noisy surface the cut follows the crease and not
+// the noise; 0, the paper's, takes the mesh's own angles (the merge-tree segmentation uses 5:
+// README, measured on noisy copies of the PSB).
 // Definitions: refine.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
@@ -24,6 +28,7 @@
 
 #include "arges/compiled.hpp"
 #include "arges/geodesic/dijkstra.hpp"
+#include "arges/mesh/smoothed_dihedrals.hpp"
 #include "arges/mesh/topology.hpp"
 #include "arges/segmentation/boundary.hpp"
 
@@ -52,6 +57,7 @@ struct katz_tal {
     double band_high = 1.1;   // to 1.1 AvgGeodDist, 3.1.4
     double convex_eta = 0.1;  // Katz and Tal 2003: small on convex edges (their 0.1 to 0.2)
     bool length_weighted = false;  // multiply each capacity by its edge's length / mean length
+    int smoothing = 0;        // alpha after this many smoothing steps (0: the mesh's own)
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
@@ -59,6 +65,7 @@ struct katz_tal {
       visit("band_high", o.band_high);
       visit("convex_eta", o.convex_eta);
       visit("length_weighted", o.length_weighted);
+      visit("smoothing", o.smoothing);
     }
   };
   options opt{};
@@ -69,9 +76,13 @@ struct katz_tal {
   /// reach into [lo, hi], between the faces reached from `source` without entering C (A) and
   /// the others (B): the cut of `operator()`, whose field is the geodesic distance from the
   /// refined source. Another field (segmentation/merge_tree.hpp: pf) gives a band along its
-  /// level sets.
+  /// level sets. `angles` are the edges' alpha: `edge_angles(t)`, computed once for the
+  /// cuts of one mesh.
   refined_part cut(const topology& t, index_t source, std::span<const double> field, double lo,
-                   double hi) const;
+                   double hi, std::span<const double> angles) const;
+
+  /// The edges' alpha under these options: t.edge_dihedral, or smoothed (`smoothing`).
+  std::vector<double> edge_angles(const topology& t) const;
 };
 
 }  // namespace refine

@@ -28,14 +28,18 @@ ARGES_INLINE refined_part refine::katz_tal::operator()(const topology& t,
   }
   out.avg_geod_dist = sum / static_cast<double>(b.contour.edges.size());
   const double lo = opt.band_low * out.avg_geod_dist, hi = opt.band_high * out.avg_geod_dist;
-  refined_part cut_part = cut(t, b.source, g, lo, hi);
+  refined_part cut_part = cut(t, b.source, g, lo, hi, edge_angles(t));
   cut_part.avg_geod_dist = out.avg_geod_dist;
   return cut_part;
 }
 
+ARGES_INLINE std::vector<double> refine::katz_tal::edge_angles(const topology& t) const {
+  return smoothed_dihedrals(t, opt.smoothing);
+}
+
 ARGES_INLINE refined_part refine::katz_tal::cut(const topology& t, index_t source,
                                                 std::span<const double> field, double lo,
-                                                double hi) const {
+                                                double hi, std::span<const double> angles) const {
   refined_part out;
   const auto& g = field;
   const std::size_t nf = t.face_count();
@@ -72,7 +76,7 @@ ARGES_INLINE refined_part refine::katz_tal::cut(const topology& t, index_t sourc
   std::vector<double> ang(t.edge_count());
   double mean_ang = 0;
   for (std::size_t e = 0; e < t.edge_count(); ++e) {
-    const double alpha = t.edge_dihedral[e];
+    const double alpha = angles[e];
     ang[e] = (alpha < 0 ? 1.0 : opt.convex_eta) * (1 - std::cos(alpha));
     mean_ang += ang[e];
   }
