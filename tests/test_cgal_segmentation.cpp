@@ -227,6 +227,7 @@ TEST_CASE("Katz-Tal refinement on a noisy surface finds the groove on smoothed a
           " smoothed (the band is ", 0.2 * groove_dist, " wide)");
   CHECK(off[1] < 0.1);  // two rings of the groove's bottom (rings 0.05 apart)
   CHECK(off[0] > off[1]);       // the noise leads the cut on the mesh's own angles astray
+  CHECK_THROWS_AS(refine::katz_tal{}.cut(t, 0, g, 1, 2, {}), arges::invalid_argument);
 }
 
 TEST_CASE("creatures: every limb found, and 95% of the faces right") {

@@ -77,7 +77,7 @@ struct katz_tal {
   /// the others (B): the cut of `operator()`, whose field is the geodesic distance from the
   /// refined source. Another field (segmentation/merge_tree.hpp: pf) gives a band along its
   /// level sets. `angles` are the edges' alpha: `edge_angles(t)`, computed once for the
-  /// cuts of one mesh.
+  /// cuts of one mesh (another count than t's edges: `invalid_argument`).
   refined_part cut(const topology& t, index_t source, std::span<const double> field, double lo,
                    double hi, std::span<const double> angles) const;
 

@@ -6,7 +6,9 @@
 #include <lemon/smart_graph.h>
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "arges/error.hpp"
 #include "arges/segmentation/refine.hpp"
 
 namespace arges {
@@ -40,6 +42,9 @@ ARGES_INLINE std::vector<double> refine::katz_tal::edge_angles(const topology& t
 ARGES_INLINE refined_part refine::katz_tal::cut(const topology& t, index_t source,
                                                 std::span<const double> field, double lo,
                                                 double hi, std::span<const double> angles) const {
+  if (angles.size() != t.edge_count())
+    throw invalid_argument("katz_tal::cut: " + std::to_string(angles.size()) + " angles for " +
+                           std::to_string(t.edge_count()) + " edges (edge_angles(t) gives them)");
   refined_part out;
   const auto& g = field;
   const std::size_t nf = t.face_count();
