@@ -29,14 +29,7 @@ ARGES_INLINE std::vector<double> smoothed_dihedrals(const topology& t, int steps
     return length > 0 ? Eigen::Vector3d(c / length) : Eigen::Vector3d::Zero();
   };
   std::vector<double> angles(t.edge_count());
-  for (std::size_t e = 0; e < t.edge_count(); ++e) {
-    const auto [a, b] = t.edge_vertices[e];
-    const auto [f0, f1] = t.edge_faces[e];
-    index_t far = 0;  // the vertex of f1 off the edge, as make_topology takes it
-    for (index_t w : t.faces[f1])
-      if (w != a && w != b) far = w;
-    angles[e] = detail::signed_dihedral(normal(f0), normal(f1), p[a], p[far]);
-  }
+  for (std::size_t e = 0; e < t.edge_count(); ++e) angles[e] = detail::edge_dihedral(t, e, p, normal);
   return angles;
 }
 

@@ -100,6 +100,18 @@ inline double signed_dihedral(const Eigen::Vector3d& n0, const Eigen::Vector3d& 
   return n0.dot(far - a) <= 0 ? angle : -angle;
 }
 
+// The signed dihedral angle of edge e of `t`, its vertices at `p` (t.positions, or a smoothed
+// copy: mesh/smoothed_dihedrals.hpp) and its faces' unit normals `normal(f)`.
+template <class Positions, class Normal>
+double edge_dihedral(const topology& t, std::size_t e, const Positions& p, Normal&& normal) {
+  const auto [a, b] = t.edge_vertices[e];
+  const auto [f0, f1] = t.edge_faces[e];
+  index_t far = 0;  // the vertex of f1 off the edge
+  for (index_t w : t.faces[static_cast<std::size_t>(f1)])
+    if (w != a && w != b) far = w;
+  return signed_dihedral(normal(f0), normal(f1), p[a], p[far]);
+}
+
 }  // namespace detail
 
 /// Builds the topology of `mesh` into `out` after validating it (throws `invalid_mesh`; `out`
@@ -219,12 +231,8 @@ void make_topology(const M& mesh, topology& t) {
     const double length = (t.positions[a] - t.positions[b]).norm();
     t.edge_length.push_back(length);
     total_length += length;
-    const auto [f0, f1] = t.edge_faces[e];
-    index_t far = 0;
-    for (index_t w : t.faces[f1])
-      if (w != a && w != b) far = w;
-    t.edge_dihedral.push_back(detail::signed_dihedral(t.face_normal(f0), t.face_normal(f1),
-                                                      t.positions[a], t.positions[far]));
+    t.edge_dihedral.push_back(
+        detail::edge_dihedral(t, e, t.positions, [&](index_t f) { return t.face_normal(f); }));
   }
   t.mean_edge_length = total_length / static_cast<double>(ne);
 

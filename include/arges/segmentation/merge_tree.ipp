@@ -138,7 +138,8 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     s.boundaries = sweep(t, pf, s.salient, s.core);
     lap("boundary");
     const refine::katz_tal katz{opt.katz_tal};
-    for (const auto& b : s.boundaries) s.refined.push_back(katz(t, b));
+    const std::vector<double> angles = katz.edge_angles(t);
+    for (const auto& b : s.boundaries) s.refined.push_back(katz(t, b, angles));
     lap("refine");
     segmenter<>::assign_labels(t, s);
     lap("labels");

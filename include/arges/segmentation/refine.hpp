@@ -71,6 +71,9 @@ struct katz_tal {
   options opt{};
 
   refined_part operator()(const topology& t, const partition_boundary& b) const;
+  /// The same with the edges' alpha given (`edge_angles(t)`, computed once for a mesh's cuts).
+  refined_part operator()(const topology& t, const partition_boundary& b,
+                          std::span<const double> angles) const;
 
   /// The minimum cut through the band C of the faces whose values of `field` (per vertex)
   /// reach into [lo, hi], between the faces reached from `source` without entering C (A) and
@@ -81,7 +84,8 @@ struct katz_tal {
   refined_part cut(const topology& t, index_t source, std::span<const double> field, double lo,
                    double hi, std::span<const double> angles) const;
 
-  /// The edges' alpha under these options: t.edge_dihedral, or smoothed (`smoothing`).
+  /// The edges' alpha under these options: t.edge_dihedral, or smoothed (`smoothing`). The
+  /// mesh's own are read in place by the calls that take no `angles`.
   std::vector<double> edge_angles(const topology& t) const;
 };
 

@@ -15,6 +15,13 @@ namespace arges {
 
 ARGES_INLINE refined_part refine::katz_tal::operator()(const topology& t,
                                                        const partition_boundary& b) const {
+  if (opt.smoothing > 0) return (*this)(t, b, edge_angles(t));
+  return (*this)(t, b, std::span<const double>(t.edge_dihedral.data(), t.edge_dihedral.size()));
+}
+
+ARGES_INLINE refined_part refine::katz_tal::operator()(const topology& t,
+                                                       const partition_boundary& b,
+                                                       std::span<const double> angles) const {
   refined_part out;
   if (!b.valid || b.contour.edges.empty()) return out;
   dijkstra_search<> search(t);
@@ -30,7 +37,7 @@ ARGES_INLINE refined_part refine::katz_tal::operator()(const topology& t,
   }
   out.avg_geod_dist = sum / static_cast<double>(b.contour.edges.size());
   const double lo = opt.band_low * out.avg_geod_dist, hi = opt.band_high * out.avg_geod_dist;
-  refined_part cut_part = cut(t, b.source, g, lo, hi, edge_angles(t));
+  refined_part cut_part = cut(t, b.source, g, lo, hi, angles);
   cut_part.avg_geod_dist = out.avg_geod_dist;
   return cut_part;
 }
