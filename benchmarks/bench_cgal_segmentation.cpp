@@ -1,6 +1,8 @@
 // Benchmarks of the segmentation (paper, section 3.1): each stage alone and the whole
-// pipeline, and beside it the whole merge-tree segmentation (segmentation/merge_tree.hpp), on PSB meshes of about 2k, 8k and 28k vertices (hand 185, ant 85, bust 305), or
-// on generated creatures of those sizes when the benchmark is not unpacked (ARGES_PSB_DIR).
+// pipeline, and beside it the whole merge-tree segmentation (segmentation/merge_tree.hpp), on
+// PSB meshes of about 2k, 8k and 28k vertices (hand 185, ant 85, bust 305; the merge tree also
+// on a fish of 7k, 221), or on generated creatures of those sizes when the benchmark is not
+// unpacked (ARGES_PSB_DIR).
 // Run on one core: `taskset -c 0 bench_cgal_segmentation` (the stages are sequential; only
 // protrusion::exact is parallel, and it is not timed here).
 #include <benchmark/benchmark.h>
@@ -22,7 +24,7 @@ const topology& mesh(int size) {
   static std::map<int, topology> cache;
   auto it = cache.find(size);
   if (it != cache.end()) return it->second;
-  const std::map<int, const char*> psb = {{2, "185"}, {8, "85"}, {28, "305"}};
+  const std::map<int, const char*> psb = {{2, "185"}, {7, "221"}, {8, "85"}, {28, "305"}};
   const char* dir = std::getenv("ARGES_PSB_DIR");
   std::filesystem::path file = std::filesystem::path(dir ? dir : "/work/shared/data/psb") / "off" /
                                (std::string(psb.at(size)) + ".off");
@@ -124,6 +126,16 @@ void bm_segment_merge_tree_mesh_angles(benchmark::State& state) {
   label(state, t);
 }
 
+// The merge tree without the blade rule (the previous default), beside the default's; on the
+// fish (7k vertices) the rule cuts the tail at its fluke's neck, elsewhere it only checks.
+void bm_segment_merge_tree_no_blades(benchmark::State& state) {
+  const topology& t = mesh(static_cast<int>(state.range(0)));
+  merge_tree_segmenter seg;
+  seg.opt.blade = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
+  label(state, t);
+}
+
 }  // namespace
 
 BENCHMARK(bm_protrusion)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
@@ -132,7 +144,8 @@ BENCHMARK(bm_core)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_boundary)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_refine)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_narrowest)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_previous)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree_mesh_angles)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_segment_merge_tree_no_blades)->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

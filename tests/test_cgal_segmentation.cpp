@@ -648,6 +648,65 @@ TEST_CASE("merge tree: a limb with a knee is one part, not two") {
   }
 }
 
+// A fish: an elongated body (2.2 long) that narrows into a short thin stalk and a flat fluke
+// (a fin 0.05 thick). Its sweep from the body narrows smoothly, without a jump, and the tail
+// was cut at its saddle, far into the body (PSB fish). The humans cut a fluke at its neck: with
+// `blade` the tail's part is the fluke and the stalk. (A round end is no blade: its section's
+// aspect is near 1, test_mesh's "loop aspect".)
+TEST_CASE("merge tree: a tail ending in a blade is cut at the blade's neck") {
+  const double body_end = -2.2;
+  creature_options o;
+  o.body_axes = {-body_end, 0.5, 0.6};
+  o.blend = 0.3;
+  o.vertices = 8000;
+  o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.5, .radius = 0.08,
+                      .fin = 0.8, .fin_thickness = 0.05});
+  const creature fish = make_creature(o);
+  // The part of the fin's outer half (most of its faces), the share of those faces it holds
+  // and the largest x of its faces: how far into the body (x > body_end) it reaches.
+  struct tail_part {
+    int label = 0;
+    double fin_share = 0, reach = 0;
+  };
+  const auto tail_of = [](const creature& c, const segmentation& s) {
+    const auto x_of = [&](Eigen::Index f) {
+      return (c.mesh.V(c.mesh.F(f, 0), 0) + c.mesh.V(c.mesh.F(f, 1), 0) +
+              c.mesh.V(c.mesh.F(f, 2), 0)) / 3.0;
+    };
+    std::map<int, int> fin;
+    int fin_faces = 0;
+    for (Eigen::Index f = 0; f < c.mesh.F.rows(); ++f)
+      if (c.labels[static_cast<std::size_t>(f)] == 1 && x_of(f) < c.tips[0].x() + 0.8) {
+        ++fin[s.labels[static_cast<std::size_t>(f)]];
+        ++fin_faces;
+      }
+    REQUIRE(fin_faces >= 100);
+    tail_part p;
+    const auto most = std::max_element(fin.begin(), fin.end(), [](const auto& a, const auto& b) {
+      return a.second < b.second;
+    });
+    p.label = most->first;
+    p.fin_share = static_cast<double>(most->second) / fin_faces;
+    p.reach = -1e9;
+    for (Eigen::Index f = 0; f < c.mesh.F.rows(); ++f)
+      if (s.labels[static_cast<std::size_t>(f)] == p.label) p.reach = std::max(p.reach, x_of(f));
+    return p;
+  };
+  merge_tree_segmenter without;
+  without.opt.blade = 0;
+
+  const topology t = make_topology(fish.mesh);
+  const tail_part with_blades = tail_of(fish, merge_tree_segmenter{}(t));
+  CHECK(with_blades.label > 0);
+  CHECK(with_blades.fin_share >= 0.95);
+  CHECK(with_blades.reach < body_end);  // the fluke and its stalk, not the body
+  const tail_part plain = tail_of(fish, without(t));
+  CHECK(plain.label > 0);
+  CHECK(plain.fin_share >= 0.95);
+  CHECK(plain.reach > body_end + 0.3);  // cut at the saddle, in the body
+
+}
+
 // Faces right: 0.94 (the paper's segmentation reaches 0.95 on these creatures; the merge tree
 // cuts a straight two-limbed creature at 0.943, README).
 TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
@@ -751,6 +810,9 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(necked.opt.handles == 0);  // nor handles
   CHECK(necked.opt.katz_tal.smoothing == 0);  // and the cut on the mesh's own angles
   CHECK(b.opt.katz_tal.smoothing == 5);
+  CHECK(necked.opt.blade == 0);  // nor blades
+  CHECK(b.opt.blade == merge_tree_segmenter{}.opt.blade);
+  CHECK(b.opt.blade > 0);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

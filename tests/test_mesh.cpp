@@ -6,7 +6,9 @@
 #include <arges/draw/correspondence_svg.hpp>
 #include <arges/draw/orthographic_svg.hpp>
 #include <arges/draw/vertex_clustering.hpp>
+#include <arges/geodesic/iso_contour.hpp>
 #include <arges/mesh/smoothed_dihedrals.hpp>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -149,6 +151,34 @@ TEST_CASE("smoothed dihedrals: a noisy sphere's random valleys fade step by step
   // A clean sphere stays convex.
   const topology clean = make_topology(test::icosphere(4));
   CHECK(concave_share(smoothed_dihedrals(clean, 5)) == 0);
+}
+
+TEST_CASE("loop aspect: 1 for a circle, the axis ratio for an ellipse, and noise barely moves it") {
+  // A loop of n points on the curve (a cos u, b sin u, 0) with radial noise `noise`, turned
+  // in space (the aspect does not depend on the loop's plane).
+  const auto loop = [](double a, double b, double noise) {
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    contour_loop l;
+    const int n = 400;
+    for (int i = 0; i < n; ++i) {
+      const double u = 2 * std::numbers::pi * i / n;
+      const double r = 1 + noise * (i % 2 == 0 ? 1 : -1);  // a zig-zag, as a noisy scan's
+      l.points.push_back(turn * Eigen::Vector3d(r * a * std::cos(u), r * b * std::sin(u), 5.0));
+    }
+    for (int i = 0; i < n; ++i) l.perimeter += (l.points[(i + 1) % n] - l.points[i]).norm();
+    return l;
+  };
+  CHECK(loop_aspect(loop(1, 1, 0)) == doctest::Approx(1).epsilon(1e-9));
+  const double ellipse = loop_aspect(loop(1, 0.2, 0));
+  CHECK(ellipse > 0.2);  // a fluke's section: 0.27, a little above 0.2 (the weights by length)
+  CHECK(ellipse < 0.3);
+  CHECK(loop_aspect(loop(1, 0.5, 0)) == doctest::Approx(0.5).epsilon(0.15));
+  // A zig-zag of 5% of the radius makes the loop 3 times longer; the aspect stays.
+  const contour_loop jagged = loop(1, 1, 0.05);
+  CHECK(jagged.perimeter > 3 * 2 * std::numbers::pi);
+  CHECK(loop_aspect(jagged) > 0.99);
+  CHECK(loop_aspect(contour_loop{}) == 0);
 }
 
 TEST_CASE("huge_page_allocator: aligned large arrays that keep their contents") {

@@ -126,6 +126,11 @@ segmentation options (defaults: the paper's values, or the documented choice whe
                          times the limb's (1.2; bisected between the sweep's levels)
   --cut-narrowest        merge_tree: cut at the narrowest level above the jump instead (the
                          previous default, with --cut-step 0)
+  --blade R, --blade-aspect A, --blade-reach F   merge_tree: a limb that ends in a blade
+                         (a fluke, a fin, a wing) is cut at the blade's neck: the narrowest
+                         level within the lower F of the sweep, when the widest section above
+                         it is R times as long and flat (the ratio of its principal widths
+                         below A; a circle's is 1) (defaults 1.5, 0.3, 0.55; --blade 0: never)
   --refine, --no-refine  merge_tree: the Katz-Tal minimum cut in the band [0.9, 1.1] of the
                          limb's height below its tip around the contour, or none (the part
                          ends at the contour; default --refine)
@@ -201,6 +206,9 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--cut-steps", mt.opt.steps);
   set("--cut-base-tolerance", mt.opt.base_tolerance);
   if (flag("--cut-narrowest")) mt.opt.narrowest = true;
+  set("--blade", mt.opt.blade);
+  set("--blade-aspect", mt.opt.blade_aspect);
+  set("--blade-reach", mt.opt.blade_reach);
   set("--cut-window", mt.opt.window);
   set("--cut-search", mt.opt.search_fraction);
   set("--cut-ratio", mt.opt.min_ratio);

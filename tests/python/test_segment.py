@@ -43,6 +43,8 @@ def test_segment_equals_the_tool(tool, creatures, tmp_path, name):
      ["--wall", "0.1", "--wall-share", "0.5", "--wall-min-area", "0.01"]),
     ("merge_tree", {"refine_smoothing": 0, "handles": 0},
      ["--refine-smoothing", "0", "--handles", "0"]),
+    ("merge_tree", {"blade": 1.2, "blade_aspect": 0.6, "blade_reach": 0.8},
+     ["--blade", "1.2", "--blade-aspect", "0.6", "--blade-reach", "0.8"]),
     ("whole", {}, []),
 ])
 def test_methods_and_options_are_the_tools(tool, creatures, tmp_path, method, options, flags):

@@ -37,6 +37,11 @@ struct creature_limb {
   double length = 0;
   double radius = 0;
   double bend = std::numeric_limits<double>::quiet_NaN();
+  /// A flat fin at the tip (a fish's fluke): an ellipsoid of semi-axes `fin` along the limb
+  /// and across it and `fin_thickness` through it, centred 0.6 `fin` beyond the tip and
+  /// blended into the limb; 0: none. The fin is part of the limb.
+  double fin = 0;
+  double fin_thickness = 0.05;
 };
 
 /// Parameters of a creature. Lengths are in the units of `body_radius`.
@@ -59,7 +64,7 @@ struct creature_options {
 
 /// A generated creature: a closed, oriented (outward), connected 2-manifold `mesh`; `labels[f]`
 /// the part of face f (0 = body, 1..k = limb); `tips[i]` the outermost surface point of limb
-/// i + 1 (the end of its shin's cap).
+/// i + 1 (the end of its shin's cap, or of its fin).
 struct creature {
   eigen_mesh mesh;
   std::vector<int> labels;

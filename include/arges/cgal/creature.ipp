@@ -39,15 +39,23 @@ struct creature_field {
   Eigen::Vector3d axes;                               // body semi-axes
   std::vector<std::array<Eigen::Vector3d, 3>> limbs;  // start, knee, tip (capsule axes)
   std::vector<double> radii;                          // capsule radius of each limb
+  // A limb's fin: its centre, the frame of its axes (rows) and its semi-axes (0: no fin).
+  struct fin_ellipsoid {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d axes = Eigen::Vector3d::Zero();
+  };
+  std::vector<fin_ellipsoid> fins;
   double blend = 0;
 
   // Approximate distance to the ellipsoid (exact for a sphere), Quilez's bound k0 (k0-1) / k1.
-  double body(const Eigen::Vector3d& p) const {
+  static double ellipsoid(const Eigen::Vector3d& p, const Eigen::Vector3d& axes) {
     const double k0 = p.cwiseQuotient(axes).norm();
     const double k1 = p.cwiseQuotient(axes.cwiseProduct(axes)).norm();
     if (k1 == 0) return -axes.minCoeff();
     return k0 * (k0 - 1) / k1;
   }
+  double body(const Eigen::Vector3d& p) const { return ellipsoid(p, axes); }
   static double segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                         const Eigen::Vector3d& b) {
     const Eigen::Vector3d ab = b - a;
@@ -55,10 +63,14 @@ struct creature_field {
     return (p - a - t * ab).norm();
   }
   // The two capsules of a limb meet in a shared sphere: a plain minimum, no blend, so a
-  // straight limb is exactly a capsule.
+  // straight limb is exactly a capsule. A fin is blended into its limb, so that its neck has
+  // a concave fold as a limb's base does.
   double limb(const Eigen::Vector3d& p, std::size_t i) const {
     const auto& l = limbs[i];
-    return std::min(segment(p, l[0], l[1]), segment(p, l[1], l[2])) - radii[i];
+    const double d = std::min(segment(p, l[0], l[1]), segment(p, l[1], l[2])) - radii[i];
+    const auto& f = fins[i];
+    if (!(f.axes.minCoeff() > 0)) return d;
+    return smooth_min(d, ellipsoid(f.frame * (p - f.centre), f.axes));
   }
   // Polynomial smooth minimum (Quilez): equal to min(a, b) when |a - b| >= blend.
   double smooth_min(double a, double b) const {
@@ -145,7 +157,8 @@ ARGES_CGAL_INLINE creature make_creature(const creature_options& opt) {
       !(opt.body_axes.minCoeff() > 0) || !(opt.blend >= 0) || !(opt.jitter >= 0) ||
       opt.vertices < 100 ||
       std::any_of(opt.placed.begin(), opt.placed.end(), [](const creature_limb& l) {
-        return !(l.length >= 0) || !(l.radius >= 0) || !(l.direction.norm() > 0);
+        return !(l.length >= 0) || !(l.radius >= 0) || !(l.direction.norm() > 0) ||
+               !(l.fin >= 0) || (l.fin > 0 && !(l.fin_thickness > 0));
       }))
     throw invalid_argument(
         "make_creature: sizes must be positive, blend and jitter non-negative, vertices >= 100");
@@ -165,12 +178,15 @@ ARGES_CGAL_INLINE creature make_creature(const creature_options& opt) {
     Eigen::Vector3d d(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi),
                       z);
     double base_length = opt.limb_length, radius = opt.limb_radius, bend = opt.bend;
+    double fin = 0, fin_thickness = 0;
     if (!opt.placed.empty()) {
       const creature_limb& l = opt.placed[static_cast<std::size_t>(i)];
       d = l.direction.normalized();
       if (l.length > 0) base_length = l.length;
       if (l.radius > 0) radius = l.radius;
       if (!std::isnan(l.bend)) bend = l.bend;
+      fin = l.fin;
+      fin_thickness = l.fin_thickness;
     }
     const double length = base_length * (1 + opt.jitter * detail::symmetric_unit(rng));
     const double tilt = opt.jitter * detail::symmetric_unit(rng);
@@ -185,6 +201,18 @@ ARGES_CGAL_INLINE creature make_creature(const creature_options& opt) {
     field.radii.push_back(radius);
     reach = std::max(reach, tip.norm() + radius);
     limb_area += 2 * pi * radius * length + 2 * pi * radius * radius;
+    detail::creature_field::fin_ellipsoid f;
+    if (fin > 0) {
+      f.centre = tip + 0.6 * fin * shin;
+      const Eigen::Vector3d across = detail::orthogonal(shin);
+      f.frame.row(0) = shin;
+      f.frame.row(1) = across;
+      f.frame.row(2) = shin.cross(across);
+      f.axes = {fin, fin, fin_thickness};
+      reach = std::max(reach, f.centre.norm() + fin);
+      limb_area += 2 * pi * fin * fin;
+    }
+    field.fins.push_back(f);
   }
   reach += opt.blend;
 
@@ -270,7 +298,10 @@ ARGES_CGAL_INLINE creature make_creature(const creature_options& opt) {
   }
   for (std::size_t i = 0; i < field.limbs.size(); ++i) {
     const auto& l = field.limbs[i];
-    c.tips.push_back(l[2] + field.radii[i] * (l[2] - l[1]).normalized());
+    const Eigen::Vector3d shin = (l[2] - l[1]).normalized();
+    const auto& f = field.fins[i];
+    c.tips.push_back(f.axes.minCoeff() > 0 ? Eigen::Vector3d(f.centre + f.axes.x() * shin)
+                                           : Eigen::Vector3d(l[2] + field.radii[i] * shin));
   }
   return c;
 }

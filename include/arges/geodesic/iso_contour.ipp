@@ -2,6 +2,10 @@
 // when header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
 #include "arges/geodesic/iso_contour.hpp"
 
 namespace arges {
@@ -18,6 +22,33 @@ ARGES_INLINE double iso_segment_length(const topology& t, const std::array<index
     }
   }
   return m == 2 ? (p[1] - p[0]).norm() : 0.0;
+}
+
+ARGES_INLINE double loop_aspect(const contour_loop& loop) {
+  const std::size_t n = loop.points.size();
+  if (!(loop.perimeter > 0) || n < 3) return 0;
+  // Each segment's length, split between its two points.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+  double total = 0;
+  std::vector<double> weight(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l = (loop.points[(i + 1) % n] - loop.points[i]).norm();
+    weight[i] += 0.5 * l;
+    weight[(i + 1) % n] += 0.5 * l;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    mean += weight[i] * loop.points[i];
+    total += weight[i];
+  }
+  mean /= total;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = loop.points[i] - mean;
+    moments += weight[i] * d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(moments, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d l = solver.eigenvalues();  // increasing
+  return l(2) > 0 ? std::sqrt(std::max(l(1), 0.0) / l(2)) : 0.0;
 }
 
 ARGES_INLINE std::vector<contour_loop> iso_contours(const topology& t, std::span<const double> f,

@@ -45,8 +45,16 @@
 //     kept. Levels anchored at the body's size and a bisected base do not move when a hole
 //     at the tip lowers it or the grid falls elsewhere (README: the cut that moved with the
 //     grid, `narrowest`, up to the narrowest level above the jump, cost 0.01-0.02 of RI).
-//   - `paper`: the paper's core approximation, eq. 2 sweep (kept at D_coremin when it finds
-//     no jump) and Katz-Tal refinement on the limbs' maxima as the groups of salient points.
+//     A limb that ends in a blade (a fish's fluke and fins, an airplane's wings and fins) is
+//     cut at the blade's neck instead, where the humans cut it, not where the stalk below
+//     meets the body (a fish's body narrows into its tail without a jump, so the tail was
+//     cut at the saddle, halfway along the body): the neck is the narrowest level at or
+//     above the jump within the lower `blade_reach` (0.55) of the sweep; it is a blade's when
+//     the widest section above it is at least `blade` (1.5) times as long and flat: its
+//     loops' aspect (iso_contour.hpp, loop_aspect: the ratio of a loop's principal widths,
+//     1 for a circle, 0.15-0.35 for the PSB's flukes), weighted by length, below
+//     `blade_aspect` (0.3). A hand's palm or a foot is rounder (0.35 and up, PSB), and a
+//     head on a neck is round (README: measured, cross-validated, and on noisy copies).
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
 // (refine.hpp, 3.1.4) in the band [0.9, 1.1] of the limb's own field, pf below its tip, at the
 // contour's level: a band along the level sets, its angles those of the surface after 5
@@ -118,6 +126,9 @@ struct merge_tree_segmenter {
     double min_ratio = 1.5;     // the least perimeter ratio that counts as a jump
     double base_tolerance = 1.2;  // the cut: the first section this close to the limb's
     bool narrowest = false;     // the cut: the narrowest level above the jump instead
+    double blade = 1.5;         // a flat end this many times a neck's length is cut there (0: never)
+    double blade_aspect = 0.3;  // ... flat: its widest section's width / length below this
+    double blade_reach = 0.55;  // ... the neck within this lower share of the sweep
     bool refine = true;         // Katz-Tal minimum cut around the chosen contour
     double neck = 2;            // a core with a neck shorter than this is cut (core_neck.hpp)
     double neck_balance = 0.25;  // ... when its smaller body holds this share of the core
@@ -149,6 +160,9 @@ struct merge_tree_segmenter {
       visit("min_ratio", o.min_ratio);
       visit("base_tolerance", o.base_tolerance);
       visit("narrowest", o.narrowest);
+      visit("blade", o.blade);
+      visit("blade_aspect", o.blade_aspect);
+      visit("blade_reach", o.blade_reach);
       visit("refine", o.refine);
       visit("neck", o.neck);
       visit("neck_balance", o.neck_balance);
@@ -173,7 +187,7 @@ struct merge_tree_segmenter {
   /// that time: without `fallback` none, without `step` `steps` levels and the narrowest,
   /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence,
   /// without `wall` no wall, without `handles` no handles, without `smoothing` the mesh's own
-  /// angles.
+  /// angles, without `blade` no blades.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
@@ -195,6 +209,7 @@ struct merge_tree_segmenter {
       if (!has("wall")) base.wall = 0;
       if (!has("handles")) base.handles = 0;
       if (!has("smoothing")) base.katz_tal.smoothing = 0;
+      if (!has("blade")) base.blade = 0;
     }
     return {options_from<options>(text, "merge_tree_segmenter", base)};
   }
@@ -202,11 +217,11 @@ struct merge_tree_segmenter {
   segmentation operator()(const topology& t) const;
 
  private:
-  // The level of the cut of region g by the jump rule (see the header comment); `low` when
-  // no step shrinks by min_ratio.
-  double jump_level(const topology& t, std::span<const double> pf,
-                    const std::vector<int>& region_of, int g, double low, double high,
-                    double floor_pf, std::vector<double>& perimeter) const;
+  // The level of the cut of region g by the jump rule and the blade rule (see the header
+  // comment); `low` when neither applies. `perimeter` is a scratch buffer.
+  double cut_level(const topology& t, std::span<const double> pf,
+                   const std::vector<int>& region_of, int g, double low, double high,
+                   double floor_pf, std::vector<double>& perimeter) const;
 };
 
 static_assert(segmentation_policy<merge_tree_segmenter>);

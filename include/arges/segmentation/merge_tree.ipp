@@ -206,7 +206,7 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
     const double low = pf[meet[region_branch[g]]];
     double level = low;
     if (opt.cut == limb_cut::jump && (opt.step > 0 || opt.steps > 1) && high > low)
-      level = jump_level(t, pf, region_of, static_cast<int>(g), low, high, floor_pf, perimeter);
+      level = cut_level(t, pf, region_of, static_cast<int>(g), low, high, floor_pf, perimeter);
     partition_boundary b;
     b.group = static_cast<int>(g);
     b.representative = b.source = top;
@@ -325,10 +325,10 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   return s;
 }
 
-ARGES_INLINE double merge_tree_segmenter::jump_level(const topology& t, std::span<const double> pf,
-                                                     const std::vector<int>& region_of, int g,
-                                                     double low, double high, double floor_pf,
-                                                     std::vector<double>& perimeter) const {
+ARGES_INLINE double merge_tree_segmenter::cut_level(const topology& t, std::span<const double> pf,
+                                                    const std::vector<int>& region_of, int g,
+                                                    double low, double high, double floor_pf,
+                                                    std::vector<double>& perimeter) const {
   // The levels: `steps` of them from the saddle to the tip, or, with `step`, levels `step`
   // times the body's size apart from the saddle up, which do not move when the tip does (a
   // hole there lowers it).
@@ -363,6 +363,30 @@ ARGES_INLINE double merge_tree_segmenter::jump_level(const topology& t, std::spa
     if (ratio >= best_ratio) {
       best_ratio = ratio;
       best = k;
+    }
+  }
+  if (opt.blade > 0) {
+    // A blade above a neck (see the header comment): the narrowest level from the jump up
+    // over the lower `blade_reach` of the sweep, below a section `blade` times as long that
+    // is flat.
+    const int reach = std::min(k_count - 1, static_cast<int>(std::ceil(opt.blade_reach * k_count)));
+    int neck = -1, widest = -1;
+    for (int k = std::max(1, best); k < reach; ++k)
+      if (perimeter[k] > 0 && (neck < 0 || perimeter[k] < perimeter[neck])) neck = k;
+    for (int k = neck + 1; neck > 0 && k < k_count; ++k)
+      if (widest < 0 || perimeter[k] > perimeter[widest]) widest = k;
+    if (widest > 0 && perimeter[widest] >= opt.blade * perimeter[neck]) {
+      // The widest section's loops in the region alone (pf elsewhere lowered to the region's
+      // floor), their aspects weighted by length.
+      std::vector<double> field(pf.begin(), pf.end());
+      for (std::size_t v = 0; v < field.size(); ++v)
+        if (region_of[v] != g) field[v] = low;
+      double length = 0, weighted = 0;
+      for (const auto& loop : iso_contours(t, field, low + widest * step)) {
+        length += loop.perimeter;
+        weighted += loop.perimeter * loop_aspect(loop);
+      }
+      if (length > 0 && weighted < opt.blade_aspect * length) return low + neck * step;
     }
   }
   if (best < 0) return low;
