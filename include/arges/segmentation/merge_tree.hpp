@@ -52,9 +52,12 @@
 //     above the jump within the lower `blade_reach` (0.55) of the sweep; it is a blade's when
 //     the widest section above it is at least `blade` (1.5) times as long and flat: its
 //     loops' aspect (iso_contour.hpp, loop_aspect: the ratio of a loop's principal widths,
-//     1 for a circle, 0.15-0.35 for the PSB's flukes), weighted by length, below
-//     `blade_aspect` (0.3). A hand's palm or a foot is rounder (0.35 and up, PSB), and a
-//     head on a neck is round (README: measured, cross-validated, and on noisy copies).
+//     1 for a circle, 0.14-0.34 for the PSB's flukes), weighted by length, below
+//     `blade_aspect` (0.3). A hand's palm or a foot is rounder (one hand of the PSB's 20
+//     humans is flatter), a head on a neck round (README: measured, cross-validated, and
+//     on a noisy copy).
+//   - `paper`: the paper's core approximation, eq. 2 sweep (kept at D_coremin when it finds
+//     no jump) and Katz-Tal refinement on the limbs' maxima as the groups of salient points.
 // With `refine` (default) the contour is refined by the Katz-Tal minimum cut of the paper
 // (refine.hpp, 3.1.4) in the band [0.9, 1.1] of the limb's own field, pf below its tip, at the
 // contour's level: a band along the level sets, its angles those of the surface after 5
