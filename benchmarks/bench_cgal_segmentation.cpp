@@ -94,44 +94,10 @@ void bm_segment_merge_tree(benchmark::State& state) {
   label(state, t);
 }
 
-// The merge tree with the previous cut (16 levels from the saddle to the tip, the narrowest
-// one above the jump), beside the default's (levels at the body's size, the bisected base).
-void bm_segment_merge_tree_narrowest(benchmark::State& state) {
+// The merge tree with other options than the default's, beside it (BENCHMARK_CAPTURE below).
+void bm_segment_merge_tree_as(benchmark::State& state, merge_tree_segmenter::options opt) {
   const topology& t = mesh(static_cast<int>(state.range(0)));
-  merge_tree_segmenter seg;
-  seg.opt.step = 0;
-  seg.opt.narrowest = true;
-  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
-  label(state, t);
-}
-
-// The merge tree without the thin-wall rule and the handles (the previous default), beside
-// the default's.
-void bm_segment_merge_tree_previous(benchmark::State& state) {
-  const topology& t = mesh(static_cast<int>(state.range(0)));
-  merge_tree_segmenter seg;
-  seg.opt.wall = 0;
-  seg.opt.handles = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
-  label(state, t);
-}
-
-// The merge tree's minimum cut on the mesh's own angles (the default before the smoothed ones,
-// mesh/smoothed_dihedrals.hpp), beside the default's.
-void bm_segment_merge_tree_mesh_angles(benchmark::State& state) {
-  const topology& t = mesh(static_cast<int>(state.range(0)));
-  merge_tree_segmenter seg;
-  seg.opt.katz_tal.smoothing = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(seg(t));
-  label(state, t);
-}
-
-// The merge tree without the blade rule (the previous default), beside the default's; on the
-// fish (7k vertices) the rule cuts the tail at its fluke's neck, elsewhere it only checks.
-void bm_segment_merge_tree_no_blades(benchmark::State& state) {
-  const topology& t = mesh(static_cast<int>(state.range(0)));
-  merge_tree_segmenter seg;
-  seg.opt.blade = 0;
+  const merge_tree_segmenter seg{opt};
   for (auto _ : state) benchmark::DoNotOptimize(seg(t));
   label(state, t);
 }
@@ -145,7 +111,21 @@ BENCHMARK(bm_boundary)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_refine)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_segment_merge_tree_narrowest)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_segment_merge_tree_previous)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_segment_merge_tree_mesh_angles)->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
-BENCHMARK(bm_segment_merge_tree_no_blades)->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+// The previous cut: 16 levels from the saddle to the tip, the narrowest one above the jump
+// (the default: levels at the body's size, the bisected base).
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, narrowest,
+                  merge_tree_segmenter::options{.step = 0, .narrowest = true})
+    ->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+// Without the blade rule (the previous default); on the fish (7k vertices) the rule cuts the
+// tail at its fluke's neck, elsewhere it only checks.
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_blades, merge_tree_segmenter::options{.blade = 0})
+    ->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+// Without the thin-wall rule and the handles (an earlier default).
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, previous,
+                  merge_tree_segmenter::options{.wall = 0, .handles = 0})
+    ->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+// The minimum cut on the mesh's own angles (the default before the smoothed ones,
+// mesh/smoothed_dihedrals.hpp).
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, mesh_angles,
+                  merge_tree_segmenter::options{.katz_tal = {.smoothing = 0}})
+    ->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

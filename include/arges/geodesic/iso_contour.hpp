@@ -33,8 +33,8 @@ double iso_segment_length(const topology& t, const std::array<index_t, 3>& q,
 /// How round a loop is: sqrt(l2 / l1), l1 >= l2 the two largest eigenvalues of the second
 /// moments of its points weighted by length, the ratio of its two principal widths: 1 for a
 /// circle, near b / a for an ellipse of axes a >= b (0.27 for 1 and 0.2), near 0 around a
-/// thin blade; 0 for a loop of no length. Noise along the surface's normals, which makes a loop jagged and longer, moves
-/// it little (unlike 4 pi area / perimeter^2).
+/// thin blade; 0 for a loop of no length. Noise along the surface's normals, which makes a
+/// loop jagged and longer, moves it little (unlike 4 pi area / perimeter^2).
 double loop_aspect(const contour_loop& loop);
 
 /// The loops of the iso-contour f = level, in a deterministic order (by their smallest edge).
