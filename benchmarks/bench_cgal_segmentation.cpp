@@ -120,6 +120,10 @@ BENCHMARK_CAPTURE(bm_segment_merge_tree_as, narrowest,
 // tail at its fluke's neck, elsewhere it only checks.
 BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_blades, merge_tree_segmenter::options{.blade = 0})
     ->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
+// Without the crease rule (the previous default); on the fish (7k vertices) it keeps the
+// head in the body.
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_crease, merge_tree_segmenter::options{.crease = 0})
+    ->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 // Without the thin-wall rule and the handles (an earlier default).
 BENCHMARK_CAPTURE(bm_segment_merge_tree_as, previous,
                   merge_tree_segmenter::options{.wall = 0, .handles = 0})

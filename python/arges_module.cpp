@@ -598,7 +598,8 @@ options: the tool's segmentation options of that method, with underscores: base_
 min_relative_pf, group_factor, grouping, delta, steps, rmax, d1, d2, keep_without_jump=True,
 extend_below=False, length_weighted=True (paper); persistence, absorb, nested=True, cut,
 cut_steps, cut_window, cut_search, cut_ratio, blade, blade_aspect, blade_reach,
-refine=True/False, refine_smoothing, neck,
+refine=True/False, refine_smoothing, crease, crease_length, crease_band,
+crease_smoothing, crease_reach, crease_levels, neck,
 neck_narrowing, wall, wall_share, wall_min_area, handles, handle_ratio, handle_min_area
 (merge_tree); clusters,
 lambda_ (the tool's --lambda), min_part_area (sdf). An option of another method is a

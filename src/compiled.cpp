@@ -14,6 +14,7 @@
 #include "arges/segmentation/boundary.ipp"
 #include "arges/segmentation/core.ipp"
 #include "arges/segmentation/core_neck.ipp"
+#include "arges/segmentation/cut_crease.ipp"
 #include "arges/segmentation/handles.ipp"
 #include "arges/segmentation/merge_tree.ipp"
 #include "arges/segmentation/protrusion.ipp"

@@ -10,6 +10,7 @@
 #include <arges/cgal/repair.hpp>
 #include <arges/geodesic/dijkstra.hpp>
 #include <arges/geodesic/iso_contour.hpp>
+#include <arges/segmentation/cut_crease.hpp>
 #include <arges/segmentation/handles.hpp>
 #include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/refine.hpp>
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <numeric>
 #include <set>
 #include <string>
 #include <vector>
@@ -529,6 +531,7 @@ TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped 
 TEST_CASE("merge tree: a vessel's inside and outside are its core, not limbs") {
   merge_tree_segmenter no_wall;
   no_wall.opt.wall = 0;
+  no_wall.opt.crease = 0;  // the rim, a convex cut, is no limb's base by the crease rule either
   for (double wall : {0.03, 0.1}) {
     CAPTURE(wall);
     const topology t = make_topology(test::vessel(1.6, wall));
@@ -707,6 +710,101 @@ TEST_CASE("merge tree: a tail ending in a blade is cut at the blade's neck") {
 
 }
 
+// A cut around a limb where it meets the body crosses the crease of the junction (about a
+// right angle for a capsule on a sphere); a cut round a sphere's equator crosses no concave
+// edge at all.
+TEST_CASE("cut crease: a limb's junction turns concave across its cut, a sphere's equator not") {
+  creature_options o;
+  o.limbs = 1;
+  o.vertices = 6000;
+  const creature c = make_creature(o);
+  const topology t = make_topology(c.mesh);
+  const std::vector<double> angles(t.edge_dihedral.begin(), t.edge_dihedral.end());
+  std::vector<int> owner(t.face_count(), -1);
+  for (std::size_t f = 0; f < t.face_count(); ++f) owner[f] = c.labels[f] == 1 ? 0 : -1;
+  const double radius = 0.08 * std::sqrt(t.area);
+  const auto limb = cut_crease(t, owner, 0, angles, radius);
+  CAPTURE(limb.length);
+  CAPTURE(limb.concavity);
+  // The cut runs round the capsule (radius 0.25; the blend widens it) and turns the surface
+  // by most of a right angle.
+  CHECK(limb.length > 2 * std::numbers::pi * 0.25);
+  CHECK(limb.length < 2 * std::numbers::pi * 0.5);
+  CHECK(limb.concavity > 0.25 * std::numbers::pi);
+  CHECK(limb.concavity < 0.6 * std::numbers::pi);
+
+  const topology sphere = make_topology(test::icosphere(4));
+  std::vector<int> north(sphere.face_count(), -1);
+  for (std::size_t f = 0; f < sphere.face_count(); ++f) {
+    double z = 0;
+    for (index_t v : sphere.faces[f]) z += sphere.positions[v].z();
+    if (z > 0) north[f] = 0;
+  }
+  const std::vector<double> round(sphere.edge_dihedral.begin(), sphere.edge_dihedral.end());
+  const auto equator = cut_crease(sphere, north, 0, round, 0.3);
+  CHECK(equator.length == doctest::Approx(2 * std::numbers::pi).epsilon(0.1));
+  CHECK(equator.concavity == 0);
+  // No part, no cut; counts that are not the mesh's are refused.
+  CHECK(cut_crease(sphere, north, 1, round, 0.3).length == 0);
+  CHECK_THROWS_AS(cut_crease(sphere, owner, 0, round, 0.3), std::invalid_argument);
+}
+
+// A fish like the one above, its fluke smaller: its body is convex from the snout to the
+// stalk, and the merge tree sees its front half as a limb, cut where the superlevel sets of
+// the snout and the tail meet (the PSB's fish heads: the humans keep them in the body). Its
+// cut crosses no crease: with `crease` it is body; the fluke, below a crease at its neck,
+// stays a part.
+TEST_CASE("merge tree: a fish's head, cut across its convex body, is body") {
+  creature_options o;
+  o.body_axes = {2.2, 0.5, 0.6};
+  o.blend = 0.3;
+  o.vertices = 8000;
+  o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.5, .radius = 0.08,
+                      .fin = 0.5, .fin_thickness = 0.05});
+  const creature fish = make_creature(o);
+  const topology t = make_topology(fish.mesh);
+  // The labels of the snout's faces (x > 1.8) and of the fluke's (beyond the tail's tip).
+  const auto at = [&](const segmentation& s, auto&& where) {
+    std::set<int> labels;
+    for (Eigen::Index f = 0; f < fish.mesh.F.rows(); ++f) {
+      const double x = (fish.mesh.V(fish.mesh.F(f, 0), 0) + fish.mesh.V(fish.mesh.F(f, 1), 0) +
+                        fish.mesh.V(fish.mesh.F(f, 2), 0)) / 3.0;
+      if (where(x)) labels.insert(s.labels[static_cast<std::size_t>(f)]);
+    }
+    return labels;
+  };
+  const auto snout = [](double x) { return x > 1.8; };
+  const auto fluke = [&](double x) { return x < fish.tips[0].x() + 0.4; };
+  merge_tree_segmenter without;
+  without.opt.crease = 0;
+  const segmentation plain = without(t);
+  const auto head = at(plain, snout);  // the head's part, to halfway along the body
+  REQUIRE(head.size() == 1);
+  CHECK(*head.begin() > 0);
+  const segmentation s = merge_tree_segmenter{}(t);
+  CHECK(at(s, snout) == std::set<int>{0});  // the body
+  // ... and a node of the fish's ARG all the same, the core being what it was.
+  REQUIRE(s.body_limbs.size() == 1);
+  const std::vector<int> graph = arg_labels(s);
+  std::set<int> snout_nodes;
+  for (Eigen::Index f = 0; f < fish.mesh.F.rows(); ++f)
+    if (s.labels[static_cast<std::size_t>(f)] == 0 &&
+        std::find(s.body_limbs[0].begin(), s.body_limbs[0].end(), static_cast<index_t>(f)) !=
+            s.body_limbs[0].end())
+      snout_nodes.insert(graph[static_cast<std::size_t>(f)]);
+  CHECK(snout_nodes == std::set<int>{2});
+  std::size_t plain_core = 0, graph_core = 0;
+  for (std::size_t f = 0; f < t.face_count(); ++f) {
+    plain_core += plain.labels[f] == 0;
+    graph_core += graph[f] == 0;
+  }
+  CHECK(graph_core == plain_core);
+  const auto fin = at(s, fluke);
+  REQUIRE(fin.size() == 1);
+  CHECK(*fin.begin() > 0);
+  CHECK(s.protrusion_count() == 1);
+}
+
 // Faces right: 0.94 (the paper's segmentation reaches 0.95 on these creatures; the merge tree
 // cuts a straight two-limbed creature at 0.943, README).
 TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
@@ -813,6 +911,9 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(necked.opt.blade == 0);  // nor blades
   CHECK(b.opt.blade == merge_tree_segmenter{}.opt.blade);
   CHECK(b.opt.blade > 0);
+  CHECK(necked.opt.crease == 0);  // nor the crease rule
+  CHECK(b.opt.crease == merge_tree_segmenter{}.opt.crease);
+  CHECK(b.opt.crease > 0);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

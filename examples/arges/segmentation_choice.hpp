@@ -137,6 +137,18 @@ segmentation options (defaults: the paper's values, or the documented choice whe
   --refine-smoothing N   merge_tree: the minimum cut's concavities are those of the surface
                          after N smoothing steps, so that a noisy scan's cut follows the crease
                          (mesh/smoothed_dihedrals.hpp; default 5; 0: the mesh's own angles)
+  --crease X, --crease-length L, --crease-band R, --crease-smoothing N   merge_tree: the
+                         minima rule: a limb whose cut is at least L times sqrt(area) long and
+                         across which the surface turns concave by less than X radians on
+                         average, within R sqrt(area) of the cut and after N smoothing steps,
+                         is body: a fish's head cut across its convex body (a leg meets the
+                         body at a crease) (segmentation/cut_crease.hpp; defaults 0.25, 0.8,
+                         0.04, 5; --crease 0: never). A merged limb stays a node of the
+                         object's ARG (as core it cost retrieval)
+  --crease-reach F, --crease-levels K   merge_tree: ... unless one of K level sets of the
+                         limb's region over the lower F of its sweep above the cut turns more
+                         (a thick head on a short neck, cut at its saddle; defaults 0.5, 2;
+                         --crease-levels 0: none)
   --clusters K, --lambda X   sdf: CGAL's number of clusters and smoothing (defaults 5, 0.26)
   --min-part-area X      sdf: merge segments under X of the area into a neighbour (default 0)
 )";
@@ -209,6 +221,12 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   set("--blade", mt.opt.blade);
   set("--blade-aspect", mt.opt.blade_aspect);
   set("--blade-reach", mt.opt.blade_reach);
+  set("--crease", mt.opt.crease);
+  set("--crease-smoothing", mt.opt.crease_smoothing);
+  set("--crease-reach", mt.opt.crease_reach);
+  set("--crease-levels", mt.opt.crease_levels);
+  set("--crease-length", mt.opt.crease_length);
+  set("--crease-band", mt.opt.crease_band);
   set("--cut-window", mt.opt.window);
   set("--cut-search", mt.opt.search_fraction);
   set("--cut-ratio", mt.opt.min_ratio);

@@ -45,6 +45,10 @@ def test_segment_equals_the_tool(tool, creatures, tmp_path, name):
      ["--refine-smoothing", "0", "--handles", "0"]),
     ("merge_tree", {"blade": 1.2, "blade_aspect": 0.6, "blade_reach": 0.8},
      ["--blade", "1.2", "--blade-aspect", "0.6", "--blade-reach", "0.8"]),
+    ("merge_tree", {"crease": 2.0, "crease_length": 0.2, "crease_band": 0.05,
+                    "crease_smoothing": 10, "crease_reach": 0.3, "crease_levels": 1},
+     ["--crease", "2", "--crease-length", "0.2", "--crease-band", "0.05",
+      "--crease-smoothing", "10", "--crease-reach", "0.3", "--crease-levels", "1"]),
     ("whole", {}, []),
 ])
 def test_methods_and_options_are_the_tools(tool, creatures, tmp_path, method, options, flags):

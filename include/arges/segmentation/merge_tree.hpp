@@ -66,20 +66,33 @@
 // vertices in the region above the level. With `neck` > 0 (default 2) a core that is two bodies
 // joined by a neck (a pair of glasses' lenses) is cut in two there (core_neck.hpp): the smaller
 // body is a part of the labels, marked `body`, and part of the core in the object's ARG
-// (`arg_labels`: as a protrusion it cost retrieval, README). With `wall` > 0 (default 0.06) a
-// limb's region of at least `wall_min_area` (0.05) of the surface that lies over `wall_share`
-// (0.7) of its area within `wall` sqrt(area) of surface facing it from outside the region is
-// one side of a thin wall (a cup's inside against its outside, thin_wall.hpp): it is part of
-// the core, and so is a body cut at a neck that is such a side (the rim of a cup is a neck by
-// its length). With `handles` > 0 (default 64 levels) the core's handles (a cup's handle, a
-// vase's ears: loops of the surface, not branches of the merge tree) are found by their
-// meridians, short level sets of pf that do not cut the surface in two (handles.hpp): each is
-// a part of the labels, marked `handle`, and part of the core in the object's ARG (as a
-// protrusion it cost retrieval, README). The merge tree itself is
-// superlevel_branches.hpp's. Labels
-// follow the paper's pipeline (segmenter.hpp, `assign_labels`); limbs are numbered by
-// decreasing pf of their maximum. README: the measured choices (two-fold cross-validation on
-// the PSB).
+// (`arg_labels`: as a protrusion it cost retrieval, README). With `crease` > 0 (default 0.25
+// radians) a limb whose cut is at least `crease_length` (0.8) times sqrt(area) long and across
+// which the surface turns concave by less than `crease` on average within `crease_band`
+// (0.04) sqrt(area) of it, on the surface after `crease_smoothing` (5) smoothing steps, is
+// body (cut_crease.hpp: the minima rule, a person sees a part end at a concave crease): a
+// fish's head, which the sweep cuts halfway along a convex body where the snout's and the
+// tail's superlevel sets meet, or half a machine part cut across a flat side; a leg, a wing
+// or a fin meets the body at a crease, and a short cut (a finger's, a tentacle's) is a limb's
+// whatever its crease. Unless one of `crease_levels` (2) level sets of its region, evenly
+// spaced over the lower `crease_reach` (0.5) of the sweep above the cut, turns more: a thick
+// head on a short neck is cut at its saddle inside the body and meets the body at a crease
+// above. The rule runs on the labels after the neck (a body cut there keeps its own rule) and
+// before the handles; a limb it merges stays a protrusion of the object's ARG (`body_limbs`,
+// segmenter.hpp's arg_labels: as core it cost retrieval; README: measured, cross-validated).
+// With `wall` > 0
+// (default 0.06) a limb's region of at least `wall_min_area` (0.05) of the surface that lies
+// over `wall_share` (0.7) of its area within `wall` sqrt(area) of surface facing it from
+// outside the region is one side of a thin wall (a cup's inside against its outside,
+// thin_wall.hpp): it is part of the core, and so is a body cut at a neck that is such a side
+// (the rim of a cup is a neck by its length). With `handles` > 0 (default 64 levels) the
+// core's handles (a cup's handle, a vase's ears: loops of the surface, not branches of the
+// merge tree) are found by their meridians, short level sets of pf that do not cut the surface
+// in two (handles.hpp): each is a part of the labels, marked `handle`, and part of the core in
+// the object's ARG (as a protrusion it cost retrieval, README). The merge tree itself is
+// superlevel_branches.hpp's. Labels follow the paper's pipeline (segmenter.hpp,
+// `assign_labels`); limbs are numbered by decreasing pf of their maximum. README: the measured
+// choices (two-fold cross-validation on the PSB).
 // Definitions: merge_tree.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
@@ -133,6 +146,12 @@ struct merge_tree_segmenter {
     double blade_aspect = 0.3;  // ... flat: its widest section's width / length below this
     double blade_reach = 0.55;  // ... the neck within this lower share of the sweep
     bool refine = true;         // Katz-Tal minimum cut around the chosen contour
+    double crease = 0.25;       // a cut turning less concave (radians): no limb's base (0: never)
+    double crease_length = 0.8;  // ... when it is at least this share of sqrt(area) long
+    double crease_band = 0.04;  // ... the turn measured within this share of sqrt(area) of it
+    int crease_smoothing = 5;   // ... on the surface after this many smoothing steps
+    double crease_reach = 0.5;  // ... nor at level sets over this lower share of the sweep
+    int crease_levels = 2;      // ... this many of them, evenly spaced (0: the cut only)
     double neck = 2;            // a core with a neck shorter than this is cut (core_neck.hpp)
     double neck_balance = 0.25;  // ... when its smaller body holds this share of the core
     double neck_narrowing = 1;   // ... and the neck is no wider than that body's sections
@@ -167,6 +186,12 @@ struct merge_tree_segmenter {
       visit("blade_aspect", o.blade_aspect);
       visit("blade_reach", o.blade_reach);
       visit("refine", o.refine);
+      visit("crease", o.crease);
+      visit("crease_length", o.crease_length);
+      visit("crease_band", o.crease_band);
+      visit("crease_smoothing", o.crease_smoothing);
+      visit("crease_reach", o.crease_reach);
+      visit("crease_levels", o.crease_levels);
       visit("neck", o.neck);
       visit("neck_balance", o.neck_balance);
       visit("neck_narrowing", o.neck_narrowing);
@@ -190,7 +215,7 @@ struct merge_tree_segmenter {
   /// that time: without `fallback` none, without `step` `steps` levels and the narrowest,
   /// without `neck` no neck, without `neck_narrowing` none and the limbs' persistence,
   /// without `wall` no wall, without `handles` no handles, without `smoothing` the mesh's own
-  /// angles, without `blade` no blades.
+  /// angles, without `blade` no blades, without `crease` no crease rule.
   static merge_tree_segmenter from_parameters(std::string_view text) {
     options base{};
     if (!text.empty()) {
@@ -213,6 +238,7 @@ struct merge_tree_segmenter {
       if (!has("handles")) base.handles = 0;
       if (!has("smoothing")) base.katz_tal.smoothing = 0;
       if (!has("blade")) base.blade = 0;
+      if (!has("crease")) base.crease = 0;
     }
     return {options_from<options>(text, "merge_tree_segmenter", base)};
   }

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "arges/geodesic/iso_contour.hpp"
+#include "arges/mesh/smoothed_dihedrals.hpp"
 #include "arges/segmentation/boundary.hpp"
 #include "arges/segmentation/core.hpp"
 #include "arges/segmentation/core_neck.hpp"
+#include "arges/segmentation/cut_crease.hpp"
 #include "arges/segmentation/handles.hpp"
 #include "arges/segmentation/merge_tree.hpp"
 #include "arges/segmentation/protrusion.hpp"
@@ -307,6 +309,62 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
       add_part(cut->maximum, std::move(cut->faces));
     }
     lap("neck");
+  }
+  if (opt.crease > 0 && !s.refined.empty()) {
+    // The minima rule (cut_crease.hpp): a long cut across which the surface hardly turns
+    // concave is no limb's base: a fish's head, cut halfway along its convex body, is body.
+    // After the neck, whose body keeps its own rule; before the handles, which a head in the
+    // core may hold (a fish's eye, as a loop).
+    // The parts the labels drop stay dropped (one that was the body beside the others could
+    // be a part once a head joins the rest). A merged limb stays a node of the object's ARG
+    // (`body_limbs`, segmenter.hpp's arg_labels: in the core it cost retrieval, README).
+    segmenter<>::assign_labels(t, s);
+    std::vector<int> group_of(s.parts.size(), -1), owner(t.face_count(), -1);
+    for (std::size_t g = 0; g < s.group_label.size(); ++g)
+      if (s.group_label[g] > 0) group_of[s.group_label[g]] = static_cast<int>(g);
+    for (std::size_t f = 0; f < t.face_count(); ++f) owner[f] = group_of[s.labels[f]];
+    const std::vector<double> own = opt.refine && opt.crease_smoothing == opt.katz_tal.smoothing
+                                        ? std::vector<double>{}
+                                        : smoothed_dihedrals(t, opt.crease_smoothing);
+    const std::span<const double> turn = own.empty() ? std::span<const double>(angles) : own;
+    const double scale = std::sqrt(t.area);
+    const double band = opt.crease_band * scale;
+    // A thick limb cut at its saddle (a head on a short neck) may meet the body at a crease
+    // above its cut: `crease_levels` level sets of its region, evenly spaced over the lower
+    // `crease_reach` of the sweep from the cut to the tip, are looked at as cuts too.
+    std::vector<int> level_owner(t.face_count());
+    const auto crease_above = [&](int g) {
+      const double high = pf[s.salient.representatives[g]];
+      const double cut = high - s.boundaries[g].level;
+      for (int k = 1; k <= opt.crease_levels; ++k) {
+        const double level = cut + opt.crease_reach * (high - cut) * k / opt.crease_levels;
+        for (std::size_t f = 0; f < t.face_count(); ++f) {
+          bool above = true;
+          for (index_t v : t.faces[f]) above = above && region_of[v] == g && pf[v] > level;
+          level_owner[f] = above ? 0 : -1;
+        }
+        if (cut_crease(t, level_owner, 0, turn, band).concavity >= opt.crease) return true;
+      }
+      return false;
+    };
+    std::vector<int> merged;
+    for (std::size_t l = 1; l < group_of.size(); ++l) {
+      const int g = group_of[l];
+      if (g == neck_group) continue;
+      const auto c = cut_crease(t, owner, g, turn, band);
+      if (c.length >= opt.crease_length * scale && c.concavity < opt.crease &&
+          !(g < static_cast<int>(region_branch.size()) && crease_above(g)))
+        merged.push_back(g);
+    }
+    for (std::size_t g = 0; g < s.group_label.size(); ++g)
+      if (s.group_label[g] <= 0) s.refined[g].valid = false;
+    for (int g : merged) {
+      s.refined[g].valid = false;
+      auto& faces = s.body_limbs.emplace_back();
+      for (std::size_t f = 0; f < t.face_count(); ++f)
+        if (owner[f] == g) faces.push_back(static_cast<index_t>(f));
+    }
+    lap("crease");
   }
   if (opt.handles > 0) {
     // The handles of the core the limbs and the body leave (a cup's handle: a loop of the

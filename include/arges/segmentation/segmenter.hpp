@@ -71,6 +71,9 @@ struct segmentation {
   std::vector<partition_boundary> boundaries;
   std::vector<refined_part> refined;
   std::vector<int> group_label;
+  // The faces of each limb the labels put in the core by merge_tree.hpp's `crease` rule (a
+  // fish's head): a protrusion of an object's ARG all the same (arg_labels).
+  std::vector<std::vector<index_t>> body_limbs;
   std::vector<std::pair<std::string, double>> timings_ms;  // stage, milliseconds
 
   /// The protrusions: the parts besides the core, the bodies cut at a neck and the handles.
@@ -88,18 +91,29 @@ struct segmentation {
 };
 
 /// The labels an object's ARG is built from: `s.labels` with every body (a second body cut at
-/// a neck) and every handle joined to the core and the protrusions numbered 1..k in their
-/// order. The paper's ARG is a star of one core and its protrusions; a body is not a protrusion
-/// of the other, and as one it cost retrieval on the PSB (README, "A core with a neck"), as did
-/// a handle (README, "A vessel's walls and handles").
+/// a neck) and every handle joined to the core, the protrusions numbered 1..k in their order,
+/// then the body limbs k+1, k+2, ... (their faces, of the core or a handle since). The paper's
+/// ARG is a star of one core and its protrusions; a body is not a protrusion of the other, and
+/// as one it cost retrieval on the PSB (README, "A core with a neck"), as did a handle (README,
+/// "A vessel's walls and handles"); a body limb (a fish's head) in the core cost retrieval too
+/// (README, "A head in its body").
 inline std::vector<int> arg_labels(const segmentation& s) {
   std::vector<int> to(s.parts.size(), 0);
   int next = 1;
   for (std::size_t l = 1; l < s.parts.size(); ++l)
     if (!s.parts[l].body && !s.parts[l].handle) to[l] = next++;
-  if (next == static_cast<int>(s.parts.size())) return s.labels;
+  if (next == static_cast<int>(s.parts.size()) && s.body_limbs.empty()) return s.labels;
   std::vector<int> labels(s.labels.size());
   for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = to[s.labels[f]];
+  for (const auto& limb : s.body_limbs) {
+    bool any = false;
+    for (index_t f : limb)
+      if (to[s.labels[f]] == 0) {
+        labels[f] = next;
+        any = true;
+      }
+    next += any;
+  }
   return labels;
 }
 
