@@ -313,8 +313,8 @@ ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) co
   if (opt.crease > 0 && !s.refined.empty()) {
     // The minima rule (cut_crease.hpp): a long cut across which the surface hardly turns
     // concave is no limb's base: a fish's head, cut halfway along its convex body, is body.
-    // After the neck, whose body keeps its own rule; before the handles, which a head in the
-    // core may hold (a fish's eye, as a loop).
+    // After the neck, whose body keeps its own rule; before the handles, which are then looked
+    // for on the core with the merged limbs (README: after them, Cup 0.144 against 0.130).
     // The parts the labels drop stay dropped (one that was the body beside the others could
     // be a part once a head joins the rest). A merged limb stays a node of the object's ARG
     // (`body_limbs`, segmenter.hpp's arg_labels: in the core it cost retrieval, README).
