@@ -651,6 +651,22 @@ TEST_CASE("merge tree: a limb with a knee is one part, not two") {
   }
 }
 
+namespace {
+
+// A fish: a body 2.2 long (x from -2.2 to 2.2) narrowing into a stalk and a fluke `fin` long
+// and 0.05 thick.
+creature make_fish(double fin) {
+  creature_options o;
+  o.body_axes = {2.2, 0.5, 0.6};
+  o.blend = 0.3;
+  o.vertices = 8000;
+  o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.5, .radius = 0.08,
+                      .fin = fin, .fin_thickness = 0.05});
+  return make_creature(o);
+}
+
+}  // namespace
+
 // A fish: an elongated body (2.2 long) that narrows into a short thin stalk and a flat fluke
 // (a fin 0.05 thick). Its sweep from the body narrows smoothly, without a jump, and the tail
 // was cut at its saddle, far into the body (PSB fish). The humans cut a fluke at its neck: with
@@ -658,13 +674,7 @@ TEST_CASE("merge tree: a limb with a knee is one part, not two") {
 // aspect is near 1, test_mesh's "loop aspect".)
 TEST_CASE("merge tree: a tail ending in a blade is cut at the blade's neck") {
   const double body_end = -2.2;
-  creature_options o;
-  o.body_axes = {-body_end, 0.5, 0.6};
-  o.blend = 0.3;
-  o.vertices = 8000;
-  o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.5, .radius = 0.08,
-                      .fin = 0.8, .fin_thickness = 0.05});
-  const creature fish = make_creature(o);
+  const creature fish = make_fish(0.8);
   // The part of the fin's outer half (most of its faces), the share of those faces it holds
   // and the largest x of its faces: how far into the body (x > body_end) it reaches.
   struct tail_part {
@@ -755,13 +765,7 @@ TEST_CASE("cut crease: a limb's junction turns concave across its cut, a sphere'
 // cut crosses no crease: with `crease` it is body; the fluke, below a crease at its neck,
 // stays a part.
 TEST_CASE("merge tree: a fish's head, cut across its convex body, is body") {
-  creature_options o;
-  o.body_axes = {2.2, 0.5, 0.6};
-  o.blend = 0.3;
-  o.vertices = 8000;
-  o.placed.push_back({.direction = {-1.0, 0.0, 0.0}, .length = 0.5, .radius = 0.08,
-                      .fin = 0.5, .fin_thickness = 0.05});
-  const creature fish = make_creature(o);
+  const creature fish = make_fish(0.5);
   const topology t = make_topology(fish.mesh);
   // The labels of the snout's faces (x > 1.8) and of the fluke's (beyond the tail's tip).
   const auto at = [&](const segmentation& s, auto&& where) {
