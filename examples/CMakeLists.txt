@@ -39,6 +39,10 @@ if(ARGES_BUILD_TESTS AND ARGES_BUILD_TOOL)
   add_test(NAME cli.end_to_end
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:arges_tool>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
+  # Every count and size in its range, recorded values and attributes checked on load.
+  add_test(NAME cli.option_ranges
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_ranges_test.sh $<TARGET_FILE:arges_tool>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_ranges_test)
   # seg-eval --labels on the PSB's human segmentations (skipped without the PSB).
   add_test(NAME cli.labels_humans
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_labels_test.sh $<TARGET_FILE:arges_tool>

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <new>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -23,6 +24,8 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <arges/parameters.hpp>
 
 namespace arges::cli {
 
@@ -75,40 +78,55 @@ int run_command(std::string_view name, std::string_view usage, F&& f) {
     std::cerr << "arges " << name << ": " << e.what() << '\n' << wrapped_usage(usage, "usage: ")
               << "\n(arges " << name << " --help for more)\n";
     return exit_usage;
-  } catch (const std::exception& e) {
+  } catch (const std::runtime_error& e) {  // arges's errors, the tool's, the file system's
     std::cerr << "arges " << name << ": " << e.what() << '\n';
+    return exit_error;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "arges " << name << ": out of memory\n";
+    return exit_error;
+  } catch (const std::exception& e) {
+    // A logic error (std::length_error, std::out_of_range...) names neither file nor option:
+    // a defect of arges itself, said as such.
+    std::cerr << "arges " << name << ": internal error (please report it): " << e.what() << '\n';
     return exit_error;
   }
 }
 
 /// `text`, the value of `option`, as a T: a whole number for an integral T, a finite one for a
-/// floating-point T, and at least `min`; else a `usage_error` naming the option and the text.
+/// floating-point T, within `range` (an option's declared `value_range`, parameters.hpp); else
+/// a `usage_error` naming the option, the text and the range.
 template <class T>
-T number(std::string_view option, const std::string& text,
-         T min = std::numeric_limits<T>::lowest()) {
+T number(std::string_view option, const std::string& text, const value_range& range = {}) {
   std::size_t used = 0;
   bool ok = false;
   T x{};
   try {
     if constexpr (std::is_integral_v<T>) {
       const long long v = std::stoll(text, &used);
-      ok = std::cmp_greater_equal(v, min) &&
-           std::cmp_less_equal(v, std::numeric_limits<T>::max());
+      ok = std::cmp_greater_equal(v, std::numeric_limits<T>::min()) &&
+           std::cmp_less_equal(v, std::numeric_limits<T>::max()) &&
+           range.contains(static_cast<double>(v));
       x = static_cast<T>(v);
     } else {
       x = static_cast<T>(std::stod(text, &used));
-      ok = std::isfinite(x) && x >= min;
+      ok = std::isfinite(x) && range.contains(static_cast<double>(x));
     }
   } catch (const std::exception&) {
     ok = false;  // not a number, or out of range
   }
   if (!ok || used != text.size()) {
-    std::ostringstream want;
-    want << (std::is_integral_v<T> ? "an integer" : "a number");
-    if (min != std::numeric_limits<T>::lowest()) want << " >= " << min;
-    throw usage_error(std::string(option) + " wants " + want.str() + ", not \"" + text + "\"");
+    std::string want = std::is_integral_v<T> ? "an integer" : "a number";
+    if (range.min != value_range{}.min || range.max != value_range{}.max)
+      want += " in " + to_string(range);
+    throw usage_error(std::string(option) + " wants " + want + ", not \"" + text + "\"");
   }
   return x;
+}
+
+/// `number` at least `min`.
+template <class T>
+T number(std::string_view option, const std::string& text, T min) {
+  return number<T>(option, text, value_range{static_cast<double>(min)});
 }
 
 /// The arguments of one command, taken either by name (`flag("--json")`, `option("-o")` or

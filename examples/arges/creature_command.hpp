@@ -19,8 +19,10 @@ inline constexpr const char* creature_usage =
 inline constexpr const char* creature_help = R"(
 
 Writes a generated creature, a closed manifold body with K limbs (0..8, default 4) bent at a
-knee by RADIANS (default 0), to OUT (.off, .obj, .ply or .stl by its extension); --labels also
-writes its ground-truth part of each face (0 = body, 1..K = limbs) in the .seg format. The
+knee by RADIANS (-2..2, default 0), of about N vertices (100..500000, default 4000), each
+limb's length and direction changed at random by up to X (0..0.9, default 0) from the seed S,
+to OUT (.off, .obj, .ply or .stl by its extension); --labels also writes its ground-truth part
+of each face (0 = body, 1..K = limbs) in the .seg format. The
 same options give the same mesh, bit for bit.
 )";
 
@@ -30,11 +32,16 @@ inline int run_creature(int argc, char** argv) {
     if (printed_help(args, wrapped_usage(creature_usage) + creature_help + exit_status_help()))
       return exit_ok;
     creature_options o;
-    if (const auto v = args.option("--limbs")) o.limbs = number<int>("--limbs", *v);
-    if (const auto v = args.option("--bend")) o.bend = number<double>("--bend", *v);
-    if (const auto v = args.option("--vertices")) o.vertices = number<int>("--vertices", *v);
-    if (const auto v = args.option("--jitter")) o.jitter = number<double>("--jitter", *v);
-    if (const auto v = args.option("--seed")) o.seed = number<unsigned>("--seed", *v);
+    // Each value within the range creature_options declares for its field.
+    const auto set = [&](const char* name, auto& field) {
+      using T = std::remove_reference_t<decltype(field)>;
+      if (const auto v = args.option(name)) field = number<T>(name, *v, range_of(o, field).value());
+    };
+    set("--limbs", o.limbs);
+    set("--bend", o.bend);
+    set("--vertices", o.vertices);
+    set("--jitter", o.jitter);
+    set("--seed", o.seed);
     const auto labels = args.option("--labels");
     const auto pos = args.positional();
     if (pos.size() != 1) throw usage_error("creature takes one output file");

@@ -152,10 +152,19 @@ inline void check_policy_names(const std::filesystem::path& file, const database
 template <class F>
 int with_policies(const std::filesystem::path& file, const database_header& h, F&& f) {
   check_policy_names(file, h);
+  // A recorded value out of its range (or unreadable) is an error in the input, naming it.
+  const auto recorded = [&](const char* what, const auto& build) {
+    try {
+      return build();
+    } catch (const invalid_argument& e) {
+      throw format_error(file.string() + ": the recorded " + what + ": " + e.what());
+    }
+  };
   return with_policy_type(h.policy_name, [&]<class P>(std::type_identity<P>) {
-    P policy = P::from_parameters(h.policy_parameters);
-    return with_recorded_segmentation(h.segmentation_name, h.segmentation_parameters,
-                                      [&]<class S>(S segmentation) {
+    P policy = recorded("attribute parameters", [&] { return P::from_parameters(h.policy_parameters); });
+    return cli::with_segmentation_type(h.segmentation_name, [&]<class S>(std::type_identity<S>) {
+      S segmentation = recorded("segmentation parameters",
+                                [&] { return S::from_parameters(h.segmentation_parameters); });
       return f(std::move(policy), std::move(segmentation));
     });
   });

@@ -174,10 +174,20 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
     if (present) typed(name, method);
     return present;
   };
+  auto& mt = std::get<merge_tree_segmenter>(base);
+  // The range the options struct that holds `field` declares for it (parameters.hpp).
+  const auto declared = [&](const auto& field) {
+    std::optional<value_range> r;
+    const auto look = [&](const auto& opt) {
+      if (!r) r = range_of(opt, field);
+    };
+    look(seg.protrusion.opt), look(seg.salient.opt), look(seg.boundary.opt);
+    look(seg.refine.opt), look(mt.opt), look(sdf.opt);
+    return r.value();  // every option below sets a listed field
+  };
   const auto set = [&](std::string_view name, auto& field) {
     using T = std::remove_reference_t<decltype(field)>;
-    const T min = std::is_integral_v<T> ? T{0} : std::numeric_limits<T>::lowest();  // counts
-    if (const auto v = option(name)) field = number<T>(name, *v, min);
+    if (const auto v = option(name)) field = number<T>(name, *v, declared(field));
   };
   set("--base-vertices", seg.protrusion.opt.base_vertices);
   set("--min-relative-pf", seg.salient.opt.min_relative_pf);
@@ -194,7 +204,6 @@ offered_segmentations take_segmentation_options(arguments& args, offered_segment
   if (flag("--length-weighted")) seg.refine.opt.length_weighted = true;
 
   method = merge_tree_segmenter::name;
-  auto& mt = std::get<merge_tree_segmenter>(base);
   set("--persistence", mt.opt.persistence);
   set("--min-height", mt.opt.min_height);
   set("--absorb", mt.opt.absorb);

@@ -3,9 +3,12 @@
 //
 // An options struct lists its fields once, in a static member
 //   template <class Self, class Visit> static void fields(Self& o, Visit&& visit)
-// that calls visit("key", o.field) for each field. `write_parameters` and `read_parameters`
-// both go through that list, so writing and reading cannot disagree, and a policy rebuilt
-// from its recorded text records the same text (databases compare it when they load).
+// that calls visit("key", o.field, value_range{min, max}) for each number (bools and enums:
+// visit("key", o.field)). `write_parameters` and `read_parameters` both go through that list,
+// so writing and reading cannot disagree, and a policy rebuilt from its recorded text records
+// the same text (databases compare it when they load). The range is the one place an option's
+// bounds are written: every reader of a value (a recorded text, the tool's command line,
+// `check_options` of a struct built in code) holds the value to it.
 // Values: numbers in the shortest text that reads back as the same double (`shortest_text`:
 // "0.005", not "0.0050000000000000001"), bools as 0/1, enums by the names of their
 // `to_string`/`from_string` overloads (found by ADL). Files written before (doubles at 17
@@ -16,7 +19,9 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -34,10 +39,62 @@ namespace arges {
 /// The shortest text that reads back as `x` ("0.1", not "0.10000000000000001").
 std::string shortest_text(double x);
 
+/// The values a number option accepts: `min` to `max`, both included, and 0 too when `zero`
+/// (an option whose 0 turns its rule off while small values would make it run for ever: a
+/// sweep's step). The defaults admit every finite value, never NaN or an infinity.
+struct value_range {
+  double min = std::numeric_limits<double>::lowest();
+  double max = std::numeric_limits<double>::max();
+  bool zero = false;
+
+  bool contains(double x) const { return (min <= x && x <= max) || (zero && x == 0); }
+};
+
+/// "[1, 1000]", "0 or [0.001, 1]": the range as messages state it.
+std::string to_string(const value_range& r);
+
+/// Throws `invalid_argument` "`who`: key=value is out of range [min, max]" when `value` is
+/// not in `range`.
+template <class T>
+void check_range(std::string_view who, std::string_view key, const T& value,
+                 const value_range& range) {
+  const auto x = static_cast<double>(value);
+  if (range.contains(x) && (!std::is_integral_v<T> || static_cast<T>(x) == value)) return;
+  std::ostringstream v;
+  if constexpr (std::is_floating_point_v<T>)
+    v << shortest_text(static_cast<double>(value));
+  else
+    v << value;
+  throw invalid_argument(std::string(who) + ": " + std::string(key) + "=" + v.str() +
+                         " is out of range " + to_string(range));
+}
+
+/// Checks every number field of `opt` against its declared range (`check_range`): what a
+/// policy built in code with options set by hand runs before it works.
+template <class Options>
+void check_options(const Options& opt, std::string_view who) {
+  Options::fields(opt, [&](std::string_view key, const auto& value, const auto&... range) {
+    if constexpr (sizeof...(range) == 1) check_range(who, key, value, range...);
+  });
+}
+
+/// The declared range of the field of `opt` at the address of `field` (a member of `opt` or
+/// of a nested struct it lists), nullopt when `opt` lists no such number field: how the tool
+/// finds the bounds of the field a command-line option sets.
+template <class Options, class T>
+std::optional<value_range> range_of(const Options& opt, const T& field) {
+  std::optional<value_range> found;
+  Options::fields(opt, [&](std::string_view, const auto& value, const auto&... range) {
+    if constexpr (sizeof...(range) == 1 && std::is_same_v<std::remove_cvref_t<decltype(value)>, T>)
+      if (&value == &field) found = (range, ...);
+  });
+  return found;
+}
+
 /// Appends " key=value" for each field of `opt` to `out`, doubles in their `shortest_text`.
 template <class Options>
 void write_parameters(std::ostream& out, const Options& opt) {
-  Options::fields(opt, [&](std::string_view key, const auto& value) {
+  Options::fields(opt, [&](std::string_view key, const auto& value, const auto&...) {
     using T = std::remove_cvref_t<decltype(value)>;
     out << ' ' << key << '=';
     if constexpr (std::is_enum_v<T>)
@@ -85,19 +142,22 @@ class parameter_text {
   }
 
   /// Sets each field of `opt` whose key is present; absent keys keep their values. Throws
-  /// `invalid_argument` naming the key for a value that is not of the field's type.
+  /// `invalid_argument` naming the key for a value that is not of the field's type or not in
+  /// its declared range (`value_range`). A number field must declare its range.
   template <class Options>
   void read(Options& opt) {
-    Options::fields(opt, [&](std::string_view key, auto& field) {
+    Options::fields(opt, [&](std::string_view key, auto& field, const auto&... range) {
+      using T = std::remove_cvref_t<decltype(field)>;
+      static_assert(std::is_enum_v<T> || std::is_same_v<T, bool> || sizeof...(range) == 1,
+                    "a number option declares its value_range in fields()");
       const auto v = take(key);
       if (!v) return;
-      using T = std::remove_cvref_t<decltype(field)>;
       if constexpr (std::is_enum_v<T>) {
         if (!from_string(*v, field)) bad(key, *v);
       } else {
-        std::istringstream in(*v);
         T x{};
-        if (!(in >> x) || !(in >> std::ws).eof()) bad(key, *v);
+        if (!parse_value(*v, x)) bad(key, *v);
+        if constexpr (sizeof...(range) == 1) check_range("parameters \"" + text_ + "\"", key, x, range...);
         field = x;
       }
     });
@@ -111,6 +171,27 @@ class parameter_text {
   }
 
  private:
+  // Reads all of `text` as a T: a bool as 0 or 1, an integer exactly (no fraction, no
+  // exponent, in T's range), a floating-point number finite. False for anything else.
+  template <class T>
+  static bool parse_value(const std::string& text, T& x) {
+    const char* const end = text.data() + text.size();
+    if constexpr (std::is_same_v<T, bool>) {
+      if (text != "0" && text != "1") return false;
+      x = text == "1";
+      return true;
+    } else if constexpr (std::is_integral_v<T>) {
+      const auto r = std::from_chars(text.data(), end, x);
+      return r.ec == std::errc() && r.ptr == end;
+    } else {
+      double d = 0;
+      const auto r = std::from_chars(text.data(), end, d);
+      if (r.ec != std::errc() || r.ptr != end || !std::isfinite(d)) return false;
+      x = static_cast<T>(d);
+      return true;
+    }
+  }
+
   [[noreturn]] void bad(std::string_view key, const std::string& value) const {
     throw invalid_argument("parameters \"" + text_ + "\": " + std::string(key) + "=" + value +
                            " is not a valid value");

@@ -11,6 +11,15 @@ ARGES_INLINE std::string shortest_text(double x) {
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
+ARGES_INLINE std::string to_string(const value_range& r) {
+  const auto end = [](double x) {
+    return x == std::numeric_limits<double>::max()      ? std::string("max")
+           : x == std::numeric_limits<double>::lowest() ? std::string("-max")
+                                                        : shortest_text(x);
+  };
+  return (r.zero ? "0 or [" : "[") + end(r.min) + ", " + end(r.max) + "]";
+}
+
 ARGES_INLINE std::vector<std::pair<std::string, std::string>> parameter_pairs(
     std::string_view text) {
   std::vector<std::pair<std::string, std::string>> pairs;

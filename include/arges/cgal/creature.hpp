@@ -26,6 +26,7 @@
 #include "arges/cgal/compiled.hpp"
 #include "arges/error.hpp"
 #include "arges/mesh/eigen_mesh.hpp"
+#include "arges/parameters.hpp"
 
 namespace arges {
 
@@ -60,6 +61,20 @@ struct creature_options {
   /// Limbs placed by hand (a quadruped's legs, head and tail): when not empty, these replace
   /// the `limbs` evenly spread ones (`limbs` is then ignored); `jitter` applies to them too.
   std::vector<creature_limb> placed{};
+  /// The scalar fields by name with their ranges (parameters.hpp): a jitter of 1 or more
+  /// could give a limb no length, and sizes far from the body's a mesher that never ends.
+  template <class Self, class Visit>
+  static void fields(Self& o, Visit&& visit) {
+    visit("limbs", o.limbs, value_range{0, 8});
+    visit("body_radius", o.body_radius, value_range{0.1, 10});
+    visit("limb_length", o.limb_length, value_range{0.1, 5});
+    visit("limb_radius", o.limb_radius, value_range{0.05, 1});
+    visit("bend", o.bend, value_range{-2, 2});
+    visit("blend", o.blend, value_range{0, 0.5});
+    visit("jitter", o.jitter, value_range{0, 0.9});
+    visit("vertices", o.vertices, value_range{100, 500000});
+    visit("seed", o.seed, value_range{0, 4294967295.0});
+  }
 };
 
 /// A generated creature: a closed, oriented (outward), connected 2-manifold `mesh`; `labels[f]`
@@ -74,7 +89,8 @@ struct creature {
 /// Builds the creature described by `opt`. Limb directions are k points of a Fibonacci sphere
 /// (evenly spread for every k); each limb starts inside the body, leaves its surface along its
 /// direction and bends by `opt.bend` half-way along its length. Throws `invalid_argument` on
-/// options out of range (limbs outside 0..8, non-positive sizes, fewer than 100 vertices).
+/// options out of their ranges (`creature_options::fields`) and on a placed limb of negative
+/// size, of no direction or of a fin without thickness.
 /// Limbs are not tested against each other: thick, long or strongly jittered limbs may touch,
 /// which still gives a valid closed mesh, but of higher genus and with limb patches that meet.
 /// Cost: about 1 s per 7k vertices on one core (CGAL's Delaunay refinement).

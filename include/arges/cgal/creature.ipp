@@ -150,18 +150,17 @@ ARGES_CGAL_INLINE double symmetric_unit(std::mt19937& g) {
 }  // namespace detail
 
 ARGES_CGAL_INLINE creature make_creature(const creature_options& opt) {
-  if (opt.placed.empty() && (opt.limbs < 0 || opt.limbs > 8))
-    throw invalid_argument("make_creature: limbs = " + std::to_string(opt.limbs) +
-                           ", expected 0..8");
-  if (!(opt.body_radius > 0) || !(opt.limb_length > 0) || !(opt.limb_radius > 0) ||
-      !(opt.body_axes.minCoeff() > 0) || !(opt.blend >= 0) || !(opt.jitter >= 0) ||
-      opt.vertices < 100 ||
+  check_options(opt, "make_creature");
+  if (!(opt.body_axes.minCoeff() > 0) || !(opt.body_axes.maxCoeff() <= 10) ||
       std::any_of(opt.placed.begin(), opt.placed.end(), [](const creature_limb& l) {
-        return !(l.length >= 0) || !(l.radius >= 0) || !(l.direction.norm() > 0) ||
-               !(l.fin >= 0) || (l.fin > 0 && !(l.fin_thickness > 0));
+        return !(l.length >= 0 && l.length <= 5) || !(l.radius >= 0 && l.radius <= 1) ||
+               !(l.direction.norm() > 0) || !(l.fin >= 0 && l.fin <= 10) ||
+               (l.fin > 0 && !(l.fin_thickness > 0 && l.fin_thickness <= 10)) ||
+               !(std::isnan(l.bend) || std::abs(l.bend) <= 2);
       }))
     throw invalid_argument(
-        "make_creature: sizes must be positive, blend and jitter non-negative, vertices >= 100");
+        "make_creature: body axes must be in (0, 10], placed limbs of length in [0, 5], "
+        "radius in [0, 1], bend in [-2, 2], fin in [0, 10] and fin thickness in (0, 10]");
 
   detail::creature_field field;
   field.axes = opt.body_radius * opt.body_axes;

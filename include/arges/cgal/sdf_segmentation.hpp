@@ -70,11 +70,11 @@ struct sdf_segmenter {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("clusters", o.clusters);
-      visit("lambda", o.smoothing_lambda);
-      visit("cone_angle", o.cone_angle);
-      visit("rays", o.rays);
-      visit("min_area_fraction", o.min_area_fraction);
+      visit("clusters", o.clusters, value_range{1, 64});
+      visit("lambda", o.smoothing_lambda, value_range{0, 1});
+      visit("cone_angle", o.cone_angle, value_range{0.01, CGAL_PI});
+      visit("rays", o.rays, value_range{1, 256});
+      visit("min_area_fraction", o.min_area_fraction, value_range{0, 1});
     }
   };
   options opt{};
@@ -89,10 +89,7 @@ struct sdf_segmenter {
   }
 
   segmentation operator()(const topology& t) const {
-    if (opt.clusters == 0 || opt.rays == 0 || !(opt.cone_angle > 0) ||
-        !(opt.smoothing_lambda >= 0) || !(opt.min_area_fraction >= 0))
-      throw invalid_argument("sdf_segmenter: clusters and rays must be positive, cone_angle "
-                             "positive, smoothing_lambda and min_area_fraction non-negative");
+    check_options(opt, "sdf_segmenter");
     using mesh_t = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
     using face_t = mesh_t::Face_index;
     segmentation s;

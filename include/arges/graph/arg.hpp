@@ -81,6 +81,15 @@ namespace detail {
 template <class T>
 struct attribute_io;
 
+// A stored attribute must be finite: a NaN would make every distance to it NaN and the
+// ranking it sorts meaningless.
+inline void check_finite(const double* x, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i]))
+      throw format_error("ARG: attribute value " + std::to_string(i) + " is " +
+                         (std::isnan(x[i]) ? "NaN" : "infinite"));
+}
+
 template <std::size_t N>
 struct attribute_io<std::array<double, N>> {
   static void write(std::ostream& out, const std::array<double, N>& a) {
@@ -88,6 +97,7 @@ struct attribute_io<std::array<double, N>> {
   }
   static void read(std::istream& in, std::array<double, N>& a) {
     in.read(reinterpret_cast<char*>(a.data()), sizeof(double) * N);
+    if (in) check_finite(a.data(), N);
   }
   static void print(std::ostream& out, const std::array<double, N>& a) {
     out << '[';
@@ -112,6 +122,7 @@ struct attribute_io<std::vector<double>> {
       throw format_error("ARG: corrupt attribute length " + std::to_string(n));
     a.resize(n);
     in.read(reinterpret_cast<char*>(a.data()), static_cast<std::streamsize>(sizeof(double) * n));
+    if (in) check_finite(a.data(), n);
   }
   static void print(std::ostream& out, const std::vector<double>& a) {
     out << '[';

@@ -183,10 +183,10 @@ struct crsp {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("spheres", o.spheres);
-      visit("bandwidth", o.bandwidth);
-      visit("grid", o.grid);
-      visit("outer_radius", o.outer_radius);
+      visit("spheres", o.spheres, value_range{1, 64});
+      visit("bandwidth", o.bandwidth, value_range{1, 32});
+      visit("grid", o.grid, value_range{1, 64});
+      visit("outer_radius", o.outer_radius, value_range{0.01, 100});
       visit("coefficients", o.kept);
     }
   };
@@ -196,7 +196,9 @@ struct crsp {
   /// The policy whose `parameters()` are `text` (keys absent keep their defaults). Throws
   /// `invalid_argument` naming a key that is not an option or a value that does not read.
   static crsp from_parameters(std::string_view text) {
-    return {options_from<options>(text, "crsp")};
+    crsp c{options_from<options>(text, "crsp")};
+    c.check();
+    return c;
   }
 
   std::size_t descriptor_size() const {
@@ -217,6 +219,7 @@ struct crsp {
   /// in full (0.31% against 0.36%) but take longer to bound.
   static constexpr int sketch_shell_groups = 1;
   std::vector<std::uint32_t> sketch_blocks() const {
+    check();
     const std::size_t per_sphere = descriptor_size() / (2 * static_cast<std::size_t>(opt.spheres));
     const auto groups = static_cast<std::size_t>(std::min(sketch_shell_groups, opt.spheres));
     std::vector<std::uint32_t> out;
@@ -227,6 +230,16 @@ struct crsp {
           out.push_back(static_cast<std::uint32_t>(
               (s * groups / static_cast<std::size_t>(opt.spheres)) * per_sphere + c));
     return out;
+  }
+
+  /// Throws `invalid_argument` naming the option when one is out of its range or the grid has
+  /// fewer rings than `bandwidth` (too few to resolve the degrees kept).
+  void check() const {
+    check_options(opt, "crsp");
+    if (opt.grid < opt.bandwidth)
+      throw invalid_argument("crsp: grid=" + std::to_string(opt.grid) +
+                             " is below bandwidth=" + std::to_string(opt.bandwidth) +
+                             " (grid >= bandwidth)");
   }
 
   unary_type unary(const part_geometry& part, const object_geometry&) const {
@@ -248,12 +261,6 @@ struct crsp {
   unary_type describe(const part_geometry& part, const detail::sh_grid& grid) const;
 
  private:
-  void check() const {
-    if (opt.spheres < 1 || opt.bandwidth < 1 || opt.grid < opt.bandwidth || !(opt.outer_radius > 0))
-      throw invalid_argument(
-          "crsp: options need spheres >= 1, bandwidth >= 1, grid >= bandwidth, " +
-          std::string("outer_radius > 0; got ") + parameters());
-  }
 
   // Adds the stretch [from, to) (in shell widths) of ray r to the shells it overlaps.
   void add_interval(Eigen::MatrixXd& f, Eigen::Index r, double from, double to) const {

@@ -43,7 +43,7 @@ struct crsp_profile {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("profile_weight", o.profile_weight);
+      visit("profile_weight", o.profile_weight, value_range{0, 1e6});
     }
   };
   crsp shape{};
@@ -63,6 +63,7 @@ struct crsp_profile {
     p.read(c.profile.opt);
     p.read(c.opt);
     p.expect_all_read("crsp+profile");
+    c.shape.check();
     return c;
   }
 
@@ -81,8 +82,7 @@ struct crsp_profile {
   }
 
   unary_type unary(const part_geometry& part, const object_geometry& object) const {
-    if (!(opt.profile_weight >= 0))
-      throw invalid_argument("crsp+profile: profile_weight must be >= 0; got " + parameters());
+    check_options(opt, "crsp+profile");
     unary_type u = shape.unary(part, object);
     for (const double x : profile.unary(part, object)) u.push_back(opt.profile_weight * x);
     return u;

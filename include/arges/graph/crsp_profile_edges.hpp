@@ -37,7 +37,7 @@ struct crsp_profile_edges {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("edge_weight", o.edge_weight);
+      visit("edge_weight", o.edge_weight, value_range{0, 1e6});
     }
   };
   crsp_profile parts{};
@@ -55,6 +55,7 @@ struct crsp_profile_edges {
     p.read(c.parts.opt);
     p.read(c.opt);
     p.expect_all_read("crsp+profile+edges");
+    c.parts.shape.check();
     return c;
   }
 
@@ -65,9 +66,7 @@ struct crsp_profile_edges {
   }
   binary_type binary(const part_geometry& core, const part_geometry& part,
                      const object_geometry& object) const {
-    if (!(opt.edge_weight >= 0))
-      throw invalid_argument("crsp+profile+edges: edge_weight must be >= 0; got " +
-                             parameters());
+    check_options(opt, "crsp+profile+edges");
     binary_type b = mpeg7{}.binary(core, part, object);
     for (double& x : b) x *= opt.edge_weight;
     return b;

@@ -111,9 +111,9 @@ struct geodesic_profile {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("bands", o.bands);
-      visit("area_weight", o.area_weight);
-      visit("length_weight", o.length_weight);
+      visit("bands", o.bands, value_range{1, 256});
+      visit("area_weight", o.area_weight, value_range{0, 1e6});
+      visit("length_weight", o.length_weight, value_range{0, 1e6});
     }
   };
   options opt{};
@@ -129,9 +129,7 @@ struct geodesic_profile {
   unary_type delete_unary() const { return unary_type(descriptor_size(), 0.0); }
 
   unary_type unary(const part_geometry& part, const object_geometry& object) const {
-    if (opt.bands < 1 || !(opt.area_weight >= 0) || !(opt.length_weight >= 0))
-      throw invalid_argument("profile: options need bands >= 1 and weights >= 0; got " +
-                             parameters());
+    check_options(opt, "profile");
     unary_type u(descriptor_size(), 0.0);
     if (!(object.area > 0) || !(part.area > 0)) return u;
     const std::size_t n = part.positions.size() - part.loop_count;

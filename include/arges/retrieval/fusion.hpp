@@ -22,6 +22,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -40,9 +41,10 @@ struct global_fusion {
 
   template <class Self, class Visit>
   static void fields(Self& o, Visit&& visit) {
-    visit("weight", o.weight);
-    visit("part_scale", o.part_scale);
-    visit("whole_scale", o.whole_scale);
+    const value_range positive{std::numeric_limits<double>::min()};
+    visit("weight", o.weight, value_range{0, 1e6});
+    visit("part_scale", o.part_scale, positive);
+    visit("whole_scale", o.whole_scale, positive);
   }
 
   bool fuses() const { return weight > 0; }
@@ -56,13 +58,10 @@ struct global_fusion {
   static global_fusion from_parameters(std::string_view text) {
     return checked(options_from<global_fusion>(text, "global_fusion"));
   }
-  /// `f`, or `invalid_argument` naming the value when the weight is negative or a scale is not
-  /// positive (or any is not finite).
+  /// `f`, or `invalid_argument` naming the value when the weight is out of its range or a
+  /// scale is not positive (or any is not finite).
   static global_fusion checked(const global_fusion& f) {
-    if (!(f.weight >= 0) || !(f.weight < 1e300) || !(f.part_scale > 0) ||
-        !(f.whole_scale > 0) || !(f.part_scale < 1e300) || !(f.whole_scale < 1e300))
-      throw invalid_argument("global_fusion: the weight must be >= 0 and the scales > 0, "
-                             "all finite; got " + f.parameters());
+    check_options(f, "global_fusion");
     return f;
   }
 };

@@ -95,11 +95,11 @@ struct paper {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("delta", o.delta);
-      visit("d1", o.d1);
-      visit("d2", o.d2);
-      visit("r_max", o.r_max);
-      visit("steps", o.steps);
+      visit("delta", o.delta, value_range{0, 1});
+      visit("d1", o.d1, value_range{0, 1});
+      visit("d2", o.d2, value_range{0, 10});
+      visit("r_max", o.r_max, value_range{1, 100});
+      visit("steps", o.steps, value_range{1, 100});
       visit("keep_without_jump", o.keep_without_jump);
       visit("extend_below", o.extend_below);
     }

@@ -53,7 +53,7 @@ struct paper {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("path_fraction", o.path_fraction);
+      visit("path_fraction", o.path_fraction, value_range{0, 1});
     }
   };
   options opt{};

@@ -23,6 +23,7 @@
 namespace arges {
 
 ARGES_INLINE segmentation merge_tree_segmenter::operator()(const topology& t) const {
+  check_options(opt, "merge_tree_segmenter");
   segmentation s;
   stage_timer lap(s);
   const auto n = static_cast<index_t>(t.vertex_count());

@@ -22,6 +22,7 @@
 #include "arges/compiled.hpp"
 #include "arges/geodesic/dijkstra.hpp"
 #include "arges/mesh/topology.hpp"
+#include "arges/parameters.hpp"
 
 namespace arges {
 
@@ -57,7 +58,7 @@ struct sampled {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("B", o.base_vertices);
+      visit("B", o.base_vertices, value_range{1, 1024});
     }
   };
   options opt{};

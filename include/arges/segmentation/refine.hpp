@@ -61,11 +61,11 @@ struct katz_tal {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("band_low", o.band_low);
-      visit("band_high", o.band_high);
-      visit("convex_eta", o.convex_eta);
+      visit("band_low", o.band_low, value_range{0, 10});
+      visit("band_high", o.band_high, value_range{0, 10});
+      visit("convex_eta", o.convex_eta, value_range{0, 1});
       visit("length_weighted", o.length_weighted);
-      visit("smoothing", o.smoothing);
+      visit("smoothing", o.smoothing, value_range{0, 100});
     }
   };
   options opt{};

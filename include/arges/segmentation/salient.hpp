@@ -72,9 +72,9 @@ struct paper {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("radius_area_factor", o.radius_area_factor);
-      visit("min_relative_pf", o.min_relative_pf);
-      visit("group_factor", o.group_factor);
+      visit("radius_area_factor", o.radius_area_factor, value_range{0, 1});
+      visit("min_relative_pf", o.min_relative_pf, value_range{0, 1});
+      visit("group_factor", o.group_factor, value_range{0, 10});
       visit("grouping", o.linkage);
     }
   };

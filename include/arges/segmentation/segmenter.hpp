@@ -155,8 +155,14 @@ namespace detail {
 // A stage whose options list their fields (parameters.hpp): the paper's stages.
 template <class Stage>
 concept listed_options = requires(typename Stage::options& o) {
-  Stage::options::fields(o, [](std::string_view, auto&) {});
+  Stage::options::fields(o, [](std::string_view, auto&, const auto&...) {});
 };
+
+// Checks a stage's listed options against their ranges (parameters.hpp `check_options`).
+template <class Stage>
+void check_stage(const Stage& s) {
+  if constexpr (listed_options<Stage>) check_options(s.opt, "segmenter");
+}
 
 // A stage's options for `segmenter::parameters`: its listed fields, else its own
 // `parameters()` when it has them (a stage of the user's).
@@ -225,7 +231,11 @@ struct segmenter {
     return s;
   }
 
+  /// Throws `invalid_argument` naming the option when a stage's option is out of its range
+  /// (parameters.hpp `check_options`).
   segmentation operator()(const topology& t) const {
+    detail::check_stage(protrusion), detail::check_stage(salient), detail::check_stage(core);
+    detail::check_stage(boundary), detail::check_stage(refine);
     segmentation s;
     stage_timer lap(s);
     s.pf = protrusion(t);

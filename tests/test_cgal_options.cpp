@@ -1,0 +1,220 @@
+// tests/test_cgal_options.cpp: every number option declares its range once (parameters.hpp
+// `value_range`), every reader of a value holds it there, and both ends of every range run to
+// completion on a small mesh.
+#include <doctest/doctest.h>
+
+#include <arges/arges.hpp>
+#include <arges/cgal/creature.hpp>
+#include <arges/cgal/sdf_segmentation.hpp>
+#include <arges/graph/crsp.hpp>
+#include <arges/graph/crsp_profile.hpp>
+#include <arges/graph/geodesic_profile.hpp>
+#include <arges/retrieval/fusion.hpp>
+#include <arges/segmentation/merge_tree.hpp>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace {
+
+using namespace arges;
+
+struct number_field {
+  std::string key;
+  value_range range;
+  bool integral;
+  double type_min, type_max;  // what the field's type can hold
+};
+
+// The number fields of an options struct, with their declared ranges.
+template <class Options>
+std::vector<number_field> numbers_of(const Options& o) {
+  std::vector<number_field> out;
+  Options::fields(o, [&](std::string_view key, const auto& v, const auto&... range) {
+    using T = std::remove_cvref_t<decltype(v)>;
+    if constexpr (sizeof...(range) == 1)
+      out.push_back({std::string(key), (range, ...), std::is_integral_v<T>,
+                     static_cast<double>(std::numeric_limits<T>::lowest()),
+                     static_cast<double>(std::numeric_limits<T>::max())});
+  });
+  return out;
+}
+
+// `o` with the field `key` set to `x` in code, bypassing the readers.
+template <class Options>
+Options with_value(Options o, const std::string& key, double x) {
+  Options::fields(o, [&](std::string_view k, auto& field, const auto&... range) {
+    using T = std::remove_cvref_t<decltype(field)>;
+    if constexpr (sizeof...(range) == 1)
+      if (k == key) field = static_cast<T>(x);
+  });
+  return o;
+}
+
+std::string text_of(double x, bool integral) {
+  return integral ? std::to_string(static_cast<long long>(x)) : shortest_text(x);
+}
+
+// For each number field of `base`: both ends of its range read from a recorded text and
+// `run` completes on them; a value just past either end is refused by the text's reader (a
+// database's, --attribute-options) and by `run` when set in code, naming the key.
+template <class Options, class Run>
+void check_every_range(const char* who, const Options& base, Run&& run) {
+  const auto fields = numbers_of(base);
+  REQUIRE(!fields.empty());
+  for (const auto& f : fields) {
+    CAPTURE(f.key);
+    for (const double end : {f.range.min, f.range.max}) {
+      CAPTURE(end);
+      const Options o = options_from<Options>(f.key + "=" + text_of(end, f.integral), who, base);
+      CHECK_NOTHROW(run(o));
+    }
+    for (const double past : {f.range.min - (f.integral ? 1 : 1e-6 * std::max(1.0, std::abs(f.range.min))),
+                              f.range.max + (f.integral ? 1 : 1e-6 * std::max(1.0, std::abs(f.range.max)))}) {
+      if (f.range.contains(past)) continue;  // 0 of a range with zero
+      CAPTURE(past);
+      const std::string text = f.key + "=" + text_of(past, f.integral);
+      CHECK_THROWS_WITH_AS(options_from<Options>(text, who, base),
+                           doctest::Contains((f.key + "=").c_str()), invalid_argument);
+      if (f.type_min <= past && past <= f.type_max)  // a value the field can hold
+        CHECK_THROWS_WITH_AS(run(with_value(base, f.key, past)),
+                             doctest::Contains("out of range"), invalid_argument);
+    }
+  }
+}
+
+const creature& small_creature() {
+  static const creature c = make_creature({.limbs = 3, .bend = 0.4, .vertices = 1200});
+  return c;
+}
+const topology& small_topology() {
+  static const topology t = make_topology(small_creature().mesh);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("value_range: both ends included, 0 only when said, never NaN or infinite") {
+  const value_range r{1, 10};
+  CHECK(r.contains(1));
+  CHECK(r.contains(10));
+  CHECK_FALSE(r.contains(0.999));
+  CHECK_FALSE(r.contains(0));
+  CHECK_FALSE(r.contains(std::nan("")));
+  CHECK(value_range{0.001, 1, true}.contains(0));
+  CHECK_FALSE(value_range{}.contains(INFINITY));
+  CHECK_FALSE(value_range{}.contains(std::nan("")));
+  CHECK(to_string(value_range{0.001, 1, true}) == "0 or [0.001, 1]");
+  CHECK(to_string(value_range{1, 64}) == "[1, 64]");
+}
+
+TEST_CASE("recorded options read exactly: integers whole, numbers finite, bools 0 or 1") {
+  using opt = merge_tree_segmenter::options;
+  CHECK(options_from<opt>("steps=20", "mt").steps == 20);
+  for (const char* bad : {"steps=3.5", "steps=1e3", "steps=99999999999999999999", "steps=",
+                          "steps=0x10", "step=nan", "step=inf", "persistence=1e400",
+                          "nested=2", "nested=true", "cut=sideways"}) {
+    CAPTURE(bad);
+    CHECK_THROWS_AS(options_from<opt>(bad, "mt"), invalid_argument);
+  }
+  CHECK_THROWS_WITH_AS(options_from<opt>("handles=99999999", "mt"),
+                       "parameters \"handles=99999999\": handles=99999999 is out of range "
+                       "[0, 1024]",
+                       invalid_argument);
+  CHECK(options_from<opt>("step=0", "mt").step == 0);  // the sweep by a count of steps
+  CHECK_THROWS_AS(options_from<opt>("step=0.0001", "mt"), invalid_argument);
+}
+
+TEST_CASE("every option of the merge tree, at each end of its range, segments") {
+  const topology& t = small_topology();
+  check_every_range("merge_tree", merge_tree_segmenter::options{},
+                    [&](const merge_tree_segmenter::options& o) {
+                      return merge_tree_segmenter{o}(t);
+                    });
+}
+
+TEST_CASE("every option of the paper's stages, at each end of its range, segments") {
+  const topology& t = small_topology();
+  segmenter<> base;
+  check_every_range("protrusion", base.protrusion.opt, [&](const auto& o) {
+    auto s = base;
+    s.protrusion.opt = o;
+    return s(t);
+  });
+  check_every_range("salient", base.salient.opt, [&](const auto& o) {
+    auto s = base;
+    s.salient.opt = o;
+    return s(t);
+  });
+  check_every_range("core", base.core.opt, [&](const auto& o) {
+    auto s = base;
+    s.core.opt = o;
+    return s(t);
+  });
+  check_every_range("boundary", base.boundary.opt, [&](const auto& o) {
+    auto s = base;
+    s.boundary.opt = o;
+    return s(t);
+  });
+  check_every_range("refine", base.refine.opt, [&](const auto& o) {
+    auto s = base;
+    s.refine.opt = o;
+    return s(t);
+  });
+}
+
+TEST_CASE("every option of CGAL's SDF segmentation, at each end of its range, segments") {
+  const topology& t = small_topology();
+  check_every_range("sdf", sdf_segmenter::options{},
+                    [&](const sdf_segmenter::options& o) { return sdf_segmenter{o}(t); });
+}
+
+TEST_CASE("every attribute option, at each end of its range, describes the parts") {
+  const topology& t = small_topology();
+  const std::vector<int>& labels = small_creature().labels;
+  // One ring-count and bandwidth that admit every value of the other (grid >= bandwidth).
+  check_every_range("crsp", attributes::crsp::options{.bandwidth = 1, .grid = 64},
+                    [&](const auto& o) {
+    return build_arg(t, labels, attributes::crsp{o});
+  });
+  check_every_range("profile", attributes::geodesic_profile::options{}, [&](const auto& o) {
+    return build_arg(t, labels, attributes::geodesic_profile{o});
+  });
+  attributes::crsp_profile weighted;
+  check_every_range("crsp+profile", weighted.opt, [&](const auto& o) {
+    auto p = weighted;
+    p.opt = o;
+    return build_arg(t, labels, p);
+  });
+}
+
+TEST_CASE("crsp: a grid of fewer rings than the bandwidth is refused where it is read") {
+  CHECK_THROWS_WITH_AS(attributes::crsp::from_parameters("bandwidth=20 grid=10"),
+                       doctest::Contains("grid=10 is below bandwidth=20"), invalid_argument);
+  CHECK_THROWS_AS(attributes::crsp_profile::from_parameters("spheres=0"), invalid_argument);
+  attributes::crsp zero;
+  zero.opt.spheres = 0;  // set in code: refused before it divides by it
+  CHECK_THROWS_AS(zero.sketch_blocks(), invalid_argument);
+}
+
+TEST_CASE("the fusion's weight and scales hold their ranges") {
+  CHECK_THROWS_AS(global_fusion::from_parameters("weight=-1"), invalid_argument);
+  CHECK_THROWS_AS(global_fusion::from_parameters("part_scale=0"), invalid_argument);
+  CHECK_THROWS_AS(global_fusion::checked({.weight = 0.2, .whole_scale = INFINITY}),
+                  invalid_argument);
+  CHECK(global_fusion::from_parameters("weight=0.2 part_scale=3 whole_scale=1e-9").fuses());
+}
+
+TEST_CASE("every creature option, at each end of its range, makes a closed mesh") {
+  creature_options base;
+  base.vertices = 400;
+  check_every_range("creature", base, [&](const creature_options& o) {
+    // The largest count is not meshed here (a minute of CPU): only checked.
+    if (o.vertices > 100000) return check_options(o, "creature"), 0;
+    const creature c = make_creature(o);
+    validate(c.mesh);
+    return 0;
+  });
+}
