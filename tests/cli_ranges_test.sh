@@ -17,7 +17,7 @@ expect() {
   local got=0
   timeout 20 "$@" >out.txt 2>err.txt || got=$?
   [[ $got -eq $want ]] || fail "$* exited $got, not $want: $(cat err.txt)"
-  grep -Eq -- "$pattern" err.txt || fail "$*: the message does not match '$pattern': $(cat err.txt)"
+  grep -Eq -e "$pattern" err.txt || fail "$*: the message does not match '$pattern': $(cat err.txt)"
 }
 
 printf 'path\tclass\n' >labels.tsv
@@ -34,25 +34,25 @@ for opt in --steps --handles --refine-smoothing --crease-smoothing --base-vertic
 done
 expect 2 'arges segment: --steps wants an integer in \[1, 100\], not "3.5"' \
   "$arges" segment c1.off --method paper --steps 3.5
-expect 2 -- '--crease wants a number in \[0, 3.2\], not "1e308"' "$arges" segment c1.off --crease 1e308
-expect 2 -- '--cut-step wants a number in 0 or \[0.001, 1\], not "1e-300"' \
+expect 2 '--crease wants a number in \[0, 3.2\], not "1e308"' "$arges" segment c1.off --crease 1e308
+expect 2 '--cut-step wants a number in 0 or \[0.001, 1\], not "1e-300"' \
   "$arges" segment c1.off --cut-step 1e-300
-expect 2 -- '--persistence wants a number in \[0, 1\], not "nan"' \
+expect 2 '--persistence wants a number in \[0, 1\], not "nan"' \
   "$arges" segment c1.off --persistence nan
-expect 2 -- '--clusters wants an integer in \[1, 64\], not "99999999"' \
+expect 2 '--clusters wants an integer in \[1, 64\], not "99999999"' \
   "$arges" segment c1.off --method sdf --clusters 99999999
-expect 2 -- '--clusters wants an integer in \[1, 64\], not "0"' \
+expect 2 '--clusters wants an integer in \[1, 64\], not "0"' \
   "$arges" segment c1.off --method sdf --clusters 0
 # In range: the ends run.
 "$arges" segment c1.off --cut-step 0 --cut-steps 1000 --handles 1024 >/dev/null ||
   fail "segment at the ends of the ranges"
 
 # The creature's options.
-expect 2 -- '--jitter wants a number in \[0, 0.9\], not "1e25"' "$arges" creature x.off --jitter 1e25
-expect 2 -- '--vertices wants an integer in \[100, 500000\], not "99999999"' \
+expect 2 '--jitter wants a number in \[0, 0.9\], not "1e25"' "$arges" creature x.off --jitter 1e25
+expect 2 '--vertices wants an integer in \[100, 500000\], not "99999999"' \
   "$arges" creature x.off --vertices 99999999
-expect 2 -- '--bend wants a number in \[-2, 2\], not "1e308"' "$arges" creature x.off --bend 1e308
-expect 2 -- '--limbs wants an integer in \[0, 8\], not "9"' "$arges" creature x.off --limbs 9
+expect 2 '--bend wants a number in \[-2, 2\], not "1e308"' "$arges" creature x.off --bend 1e308
+expect 2 '--limbs wants an integer in \[0, 8\], not "9"' "$arges" creature x.off --limbs 9
 [[ ! -e x.off ]] || fail "creature wrote a file for options it refused"
 
 # The attribute options: recorded in a database, so refused before any mesh is indexed.

@@ -238,7 +238,7 @@ grep -q "sdf.arges: $no_option --rmax (an option of paper)" sdf.txt || fail "ind
 grep -q -- "--method paper|merge_tree|sdf" help.txt || fail "seg-eval --help"
 "$arges" segment c5_1.off --method paper --group-factor half >bad.txt 2>&1 &&
   fail "segment accepted --group-factor half"
-grep -q -- '--group-factor wants a number, not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
+grep -q -- '--group-factor wants a number in \[0, 10\], not "half"' bad.txt || fail "bad number: $(cat bad.txt)"
 
 # segment and seg-eval refuse an option that no method of the run has, which it would ignore
 # (a usage error, as index's on a new database), and take the options of their methods.

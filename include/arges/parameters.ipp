@@ -2,6 +2,8 @@
 // header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
+#include <cmath>
+
 #include "arges/parameters.hpp"
 
 namespace arges {
@@ -13,9 +15,11 @@ ARGES_INLINE std::string shortest_text(double x) {
 
 ARGES_INLINE std::string to_string(const value_range& r) {
   const auto end = [](double x) {
-    return x == std::numeric_limits<double>::max()      ? std::string("max")
-           : x == std::numeric_limits<double>::lowest() ? std::string("-max")
-                                                        : shortest_text(x);
+    if (x == std::numeric_limits<double>::max()) return std::string("max");
+    if (x == std::numeric_limits<double>::lowest()) return std::string("-max");
+    // Whole ends as integers ("500000", not "5e+05"): most ranges are of counts.
+    if (x == std::trunc(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+    return shortest_text(x);
   };
   return (r.zero ? "0 or [" : "[") + end(r.min) + ", " + end(r.max) + "]";
 }
