@@ -377,13 +377,14 @@ class py_database {
           progress(reported, total.load());
         });
     if (file) db_->save(*file);
-    py::list skipped, skipped_before;
+    py::list skipped, skipped_before, changed;
     for (const auto& s : r.skipped) skipped.append(py::make_tuple(s.name, s.label, s.reason));
     for (const auto& s : r.skipped_before)
       skipped_before.append(py::make_tuple(s.name, s.label, s.reason));
+    for (const auto& s : r.changed) changed.append(py::make_tuple(s.name, s.label, s.reason));
     return py::dict("requested"_a = r.requested, "already_present"_a = r.already_present,
                     "indexed"_a = r.indexed, "skipped"_a = skipped,
-                    "skipped_before"_a = skipped_before);
+                    "skipped_before"_a = skipped_before, "changed"_a = changed);
   }
 
   // The topology of a query mesh, repaired with the database's repair options as `arges query`
@@ -771,14 +772,16 @@ Reads (repairing as the database records), segments and describes each mesh not 
 in parallel over meshes, as `arges index`: `paths` a labels file (TSV or .cla, as the tool
 reads it: names and classes from it; recorded as labels_file), or a list of mesh paths with `labels` their classes and
 `names` their keys (default: the paths as given). An object's place is its position in the
-list. A mesh that fails is recorded as skipped with the reason. threads: 0 for all cores;
+list. A mesh that fails is recorded as skipped with the reason. A name present whose class or
+mesh file (its size and content hash) changed is computed again ("changed", with the reason);
+an unchanged one is not. threads: 0 for all cores;
 progress(done, total) is called on the calling thread; save_to: a file saved after every
 `save_every` meshes and at the end (a stopped run started again continues).
 Ctrl-C (or an exception of progress) stops the build after the meshes being computed:
 KeyboardInterrupt is raised, and the database keeps every mesh finished before it (saved to
 save_to): indexing again continues with the others.
 Returns {"requested", "already_present", "indexed", "skipped": [(name, class, reason)],
-"skipped_before"}.)")
+"skipped_before", "changed"}.)")
       .def("query", &py_database::query, "V"_a, "F"_a, "k"_a = 10, py::kw_only(),
            "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
            R"(query(V, F, k=10, *, amplifier="power", node_weights="uniform", threads=0) -> [(name, class, distance), ...]

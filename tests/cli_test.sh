@@ -372,6 +372,105 @@ run no-such-command
 run
 [[ $status -eq 2 ]] || fail "arges without a command: exit status $status, not 2"
 
+# No command writes over one of its inputs (docs/safety.md): refused with exit status 2, the
+# message naming both paths, whether the same file is named as it is, through "./", a symbolic
+# or a hard link; the input is left as it was.
+cp c5_1.off keep.off
+ln -sf c5_1.off sym.off
+ln -f c5_1.off hard.off
+refused() {  # refused INPUT COMMAND...: exit status 2, INPUT named, INPUT unchanged
+  local input="$1"
+  shift
+  cp "$input" before.bin
+  status=0
+  "$arges" "$@" >/dev/null 2>refused.txt || status=$?
+  [[ $status -eq 2 ]] || fail "arges $*: exit status $status, not 2: $(cat refused.txt)"
+  grep -q "$input" refused.txt || fail "arges $*: the input is not named: $(cat refused.txt)"
+  grep -q "refused\|would be replaced\|would replace" refused.txt ||
+    fail "arges $*: $(cat refused.txt)"
+  cmp -s "$input" before.bin || fail "arges $*: the input $input changed"
+}
+refused c5_1.off segment c5_1.off --ply c5_1.off
+refused c5_1.off segment c5_1.off --svg ./c5_1.off
+refused sym.off segment sym.off --seg hard.off
+refused sym.off segment c5_1.off --seg sym.off
+refused db.arges query db.arges c5_1.off --html db.arges
+refused c5_1.off query db.arges c5_1.off --html ./c5_1.off
+refused db.arges eval db.arges --pr db.arges
+refused db.arges eval db.arges --html ./db.arges
+refused c5_1.off merge db.arges -o c5_1.off
+refused labels.tsv index labels.tsv -o labels.tsv
+refused c2_1.off index labels.tsv -o c2_1.off
+refused labels.tsv holes labels.tsv .
+refused c5_1.off match c5_1.off c2_1.off --svg c5_1.off
+cmp -s c5_1.off keep.off || fail "an input was changed"
+rm -f sym.off hard.off
+# Merging into one of the inputs is how a database grows by a shard: allowed.
+cp db.arges grown.arges
+"$arges" merge grown.arges s0.arges -o grown.arges 2>/dev/null || fail "merge into an input"
+cmp -s grown.arges db.arges || fail "merge into an input: not the same database"
+# Outputs are written to a temporary file renamed into place: none is left behind.
+ls ./*.tmp* >/dev/null 2>&1 && fail "a temporary file was left: $(ls ./*.tmp*)"
+
+# Another mesh under a name the database holds, or another class: computed again (a content
+# hash and size per object, database file version 8), never kept stale under the new class.
+mkdir -p X Y
+cp c2_1.off X/a.off && cp c5_1.off Y/a.off && cp c2_2.off X/b.off && cp c2_2.off Y/b.off
+printf 'path\tclass\na.off\tlimbs2\nb.off\tlimbs2\n' >X/labels.tsv
+printf 'path\tclass\na.off\tlimbs5\nb.off\tlimbs2\n' >Y/labels.tsv
+"$arges" index X/labels.tsv -o xy.arges >/dev/null 2>&1 || fail "index X"
+"$arges" index Y/labels.tsv -o xy.arges >xy.txt 2>&1 || fail "index Y: $(cat xy.txt)"
+grep -q "computed again a.off: its class changed (limbs2, now limbs5)" xy.txt ||
+  fail "index Y: a.off not computed again: $(cat xy.txt)"
+grep -q "1 indexed, 0 skipped, 1 already present, 1 computed again" xy.txt ||
+  fail "index Y: $(cat xy.txt)"
+"$arges" query xy.arges c5_1.off -k 1 --json >xy.json 2>/dev/null || fail "query xy"
+grep -q '"rank": 1, "name": "a.off", "class": "limbs5"' xy.json ||
+  fail "index Y: a.off is not Y's mesh: $(cat xy.json)"
+cp c5_2.off Y/a.off  # the same class, another file
+"$arges" index Y/labels.tsv -o xy.arges >xy.txt 2>&1 || fail "index Y again"
+grep -q "computed again a.off: its mesh file changed" xy.txt || fail "index Y: $(cat xy.txt)"
+
+# A repair that would lose most of the mesh (one vertex sent to 1e7): refused, naming the file
+# and how much; allowed with --repair-max-loss.
+awk 'NR > 2 && NF == 3 && !done { $1 = "1e7"; done = 1 } { print }' c2_1.off >far.off
+status=0
+"$arges" segment far.off 2>far.txt >/dev/null || status=$?
+[[ $status -eq 1 ]] || fail "segment of a far vertex: exit status $status: $(cat far.txt)"
+grep -q "far.off: .*it would remove or reshape [0-9]* of the [0-9]* faces (100 % of the faces" \
+  far.txt || fail "segment of a far vertex: $(cat far.txt)"
+"$arges" segment far.off --repair-max-loss 1 >/dev/null 2>&1 || fail "--repair-max-loss 1"
+"$arges" index labels.tsv -o loss.arges --repair-max-loss 0.5 >/dev/null 2>&1 ||
+  fail "index --repair-max-loss"
+"$arges" index labels.tsv -o loss.arges --repair-max-loss 0.2 >loss.txt 2>&1 &&
+  fail "index resumed with another --repair-max-loss"
+grep -q "max_loss=0.5" loss.txt || fail "index --repair-max-loss: $(cat loss.txt)"
+
+# --seg writes a label per face of the file, whatever the repair removed: a duplicated face.
+faces=$(awk 'NR == 2 { print $2 }' c2_1.off)
+awk -v f="$faces" 'NR == 2 { $2 = f + 1 } { print } NF == 4 { last = $0 } END { print last }' \
+  c2_1.off >dup.off
+"$arges" segment dup.off --seg dup.seg --json >dup.json 2>/dev/null || fail "segment dup.off"
+grep -q '"duplicate_faces_removed": 1' dup.json || fail "dup.off: not repaired: $(cat dup.json)"
+[[ $(wc -l <dup.seg) -eq $((faces + 1)) ]] || fail "--seg: not one label per face of the file"
+"$arges" segment c2_1.off --seg c2.seg >/dev/null
+[[ "$(head -n "$faces" dup.seg)" == "$(cat c2.seg)" ]] ||
+  fail "--seg: the kept faces' labels differ from the valid mesh's"
+
+# --json is valid JSON whatever the bytes of a file name (invalid UTF-8 as U+FFFD).
+bad=$'bad\xff\xc3(.off'
+cp c2_1.off "$bad"
+"$arges" segment "$bad" --json >bad.json || fail "segment of a non-UTF-8 name"
+python3 -m json.tool bad.json >/dev/null || fail "segment --json: not valid JSON: $(cat bad.json)"
+grep -q '"mesh": "bad\\ufffd\\ufffd(.off"' bad.json || fail "segment --json: $(head -c 80 bad.json)"
+"$arges" query db.arges "$bad" --json >bad.json 2>/dev/null || fail "query of a non-UTF-8 name"
+python3 -m json.tool bad.json >/dev/null || fail "query --json: not valid JSON: $(cat bad.json)"
+name=$'caf\xc3\xa9.off'  # valid UTF-8 passes through
+cp c2_1.off "$name"
+"$arges" segment "$name" --json |
+  python3 -c 'import json, sys; assert json.load(sys.stdin)["mesh"] == "caf\u00e9.off"' ||
+  fail "segment --json: valid UTF-8 not kept"
+
 printf 'OFF\n100 4 0\n0 0 0\n1 0 0\n' >broken.off
 if "$arges" segment broken.off 2>err.txt >/dev/null; then fail "a truncated file was accepted"; fi
 grep -q "broken.off" err.txt || fail "the error does not name the file: $(cat err.txt)"

@@ -568,7 +568,8 @@ TEST_CASE("repair: two spheres glued at one vertex") {
   const Eigen::RowVector3d p = a.V.row(0);
   const eigen_mesh m = joined(a, translated(small, 2 * p), {{3, 0}});
   CHECK(defect_of(m) == mesh_defect::non_manifold_vertex);
-  const repaired_mesh r = check_repair(m, a);
+  // The small sphere is a fifth of the faces and half the area: above the default max_loss.
+  const repaired_mesh r = check_repair(m, a, {.max_loss = 0.5});
   CHECK(r.report.vertices_split == 1);
   CHECK(r.report.components_dropped == 1);
   CHECK(r.report.faces_dropped == static_cast<std::size_t>(small.F.rows()));
@@ -636,7 +637,9 @@ TEST_CASE("repair: a missing face is filled, a large hole is not") {
 TEST_CASE("repair: several components keep the largest") {
   const eigen_mesh a = test::icosphere(2), b = test::icosphere(1);
   const eigen_mesh m = joined(a, translated(b, {5, 0, 0}));
-  const repaired_mesh r = check_repair(m, a);
+  // A fifth of the faces and half the area: above the default max_loss.
+  CHECK_THROWS_AS(repair(m), invalid_mesh);
+  const repaired_mesh r = check_repair(m, a, {.max_loss = 0.5});
   CHECK(r.report.components_dropped == 1);
   CHECK(r.report.faces_dropped == static_cast<std::size_t>(b.F.rows()));
   CHECK(r.mesh.V.rows() == a.V.rows());

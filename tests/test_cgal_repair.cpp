@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -151,7 +152,115 @@ std::string refusal(const eigen_mesh& m, const repair_options& o = {}) {
   return "";
 }
 
+// The icosphere with vertex v sent to (x, 0, 0).
+eigen_mesh with_far_vertex(Eigen::Index v, double x) {
+  eigen_mesh m = test::icosphere(3);
+  m.V.row(v) << x, 0, 0;
+  return m;
+}
+
 }  // namespace
+
+TEST_CASE("loss: one vertex sent to 1e7 or 1e308 is refused, saying how much would be lost") {
+  for (const double x : {1e7, 1e308}) {
+    CAPTURE(x);
+    const eigen_mesh m = with_far_vertex(5, x);
+    try {
+      (void)repair(m);
+      FAIL("a repair that keeps a remnant was accepted");
+    } catch (const invalid_mesh& e) {
+      CHECK(contains(e.what(), "repair failed: it would remove or reshape"));
+      CHECK(contains(e.what(), "of the " + std::to_string(m.F.rows()) + " faces"));
+      CHECK(contains(e.what(), "above the limit of 5 %"));
+    }
+    // Allowed, the remnant is reported with every face lost.
+    const repaired_mesh r = repair(m, {.max_loss = 1});
+    CHECK(r.mesh.F.rows() < m.F.rows() / 10);
+    CHECK(r.report.input_faces == static_cast<std::size_t>(m.F.rows()));
+    CHECK(r.report.faces_removed ==
+          static_cast<std::size_t>(m.F.rows() - r.mesh.F.rows()) + r.report.hole_faces_added);
+    CHECK(r.report.face_loss() > 0.9);
+    CHECK(contains(r.report.to_string(), "input faces"));
+  }
+  // From a file, the message names it.
+  const fs::path file = fs::temp_directory_path() / "arges_far_vertex.off";
+  {
+    const eigen_mesh m = with_far_vertex(5, 1e7);
+    std::ofstream out(file);
+    out.precision(17);
+    out << "OFF\n" << m.V.rows() << ' ' << m.F.rows() << " 0\n" << m.V << '\n';
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+      out << "3 " << m.F(f, 0) << ' ' << m.F(f, 1) << ' ' << m.F(f, 2) << '\n';
+  }
+  CHECK_THROWS_WITH_AS(read_repaired(file), doctest::Contains((file.string() + ": ").c_str()),
+                       invalid_mesh);
+  fs::remove(file);
+}
+
+TEST_CASE("loss: every input face is traced to a face of the repair, a removed one to its "
+          "nearest") {
+  // A duplicated face and a zero-area sliver (edge (a, b) of face 0 split at its midpoint on
+  // one side only): two faces removed, the others kept on their points.
+  const eigen_mesh clean = test::icosphere(2);
+  eigen_mesh m = clean;
+  const int a = m.F(0, 0), b = m.F(0, 1), c = m.F(0, 2);
+  const int mid = static_cast<int>(m.V.rows());
+  m.V.conservativeResize(mid + 1, 3);
+  m.V.row(mid) = (m.V.row(a) + m.V.row(b)) / 2;
+  m.F.row(0) << a, mid, c;
+  m.F.conservativeResize(m.F.rows() + 3, 3);
+  m.F.row(m.F.rows() - 3) << mid, b, c;
+  m.F.row(m.F.rows() - 2) << mid, a, b;
+  m.F.row(m.F.rows() - 1) = m.F.row(40);
+  const repaired_mesh r = repair(m);
+  CAPTURE(r.report.to_string());
+  REQUIRE(r.face_of_input.size() == static_cast<std::size_t>(m.F.rows()));
+  REQUIRE(r.input_of_face.size() == static_cast<std::size_t>(r.mesh.F.rows()));
+  CHECK(r.report.faces_removed == static_cast<std::size_t>(m.F.rows() - r.mesh.F.rows()));
+  CHECK(r.report.faces_removed >= 1);  // the duplicate at least
+  CHECK(r.report.faces_changed > r.report.faces_removed);  // the flip reshaped two faces
+  CHECK(r.report.face_loss() < 0.05);
+  // A kept input face stands for the face on its points, which stands for it (the first of a
+  // duplicate pair, the other not lost); every input face's stand-in is near it.
+  std::size_t kept = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const std::size_t g = r.face_of_input[static_cast<std::size_t>(f)];
+    const auto centroid = [](const eigen_mesh& x, Eigen::Index i) {
+      return Eigen::RowVector3d((x.V.row(x.F(i, 0)) + x.V.row(x.F(i, 1)) + x.V.row(x.F(i, 2))) / 3);
+    };
+    CHECK((centroid(m, f) - centroid(r.mesh, static_cast<Eigen::Index>(g))).norm() < 0.3);
+    if (r.input_of_face[g] == static_cast<std::size_t>(f)) ++kept;
+  }
+  CHECK(kept == static_cast<std::size_t>(m.F.rows()) - r.report.faces_changed - 1);  // 1 duplicate
+  // Labels carried both ways: one per input face, and back to the repair's faces.
+  std::vector<int> labels(static_cast<std::size_t>(r.mesh.F.rows()));
+  for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = static_cast<int>(f % 5);
+  const std::vector<int> per_input = input_face_labels(r, labels);
+  REQUIRE(per_input.size() == static_cast<std::size_t>(m.F.rows()));
+  std::size_t same = 0;
+  const std::vector<int> back = repaired_face_labels(r, per_input);
+  for (std::size_t f = 0; f < labels.size(); ++f) same += back[f] == labels[f];
+  CHECK(same >= labels.size() - r.report.faces_changed);
+  CHECK_THROWS_AS(repaired_face_labels(r, labels), invalid_argument);
+  // A valid mesh: no trace, face i is face i.
+  const repaired_mesh v = repair(clean);
+  CHECK(v.face_of_input.empty());
+  CHECK(input_face_labels(v, labels) == labels);
+}
+
+TEST_CASE("loss: PSB mesh 351 loses under 1 % of its faces, and its labels are the file's") {
+  const fs::path psb = test::psb_folder();
+  if (psb.empty()) ARGES_SKIP(test::psb_missing);
+  const repaired_mesh r = read_repaired(psb / "off" / "351.off");
+  CAPTURE(r.report.to_string());
+  CHECK(r.face_of_input.size() == 10380);
+  CHECK(r.report.input_faces == 10380);
+  CHECK(r.report.faces_removed == 36);
+  CHECK(r.mesh.F.rows() == 10344);
+  CHECK(r.report.face_loss() < 0.01);
+  CHECK(r.report.area_changed < 0.005);
+  CHECK(input_face_labels(r, segment(r.topo).labels).size() == 10380);
+}
 
 TEST_CASE("holes: the generator cuts seeded discs, the same for the same seed") {
   const topology t = make_topology(test::icosphere(4));
@@ -238,7 +347,8 @@ TEST_CASE("holes: with both limits raised, a large opening is filled and reporte
 TEST_CASE("holes: the repair options as a database records them, and back") {
   const repair_options d;
   CHECK(d.parameters() ==
-        "max_hole_perimeter=1.5,max_patch_area=0.1,keep_largest_component=1,min_kept_fraction=0.5");
+        "max_hole_perimeter=1.5,max_patch_area=0.1,keep_largest_component=1,min_kept_fraction=0.5,"
+        "max_loss=0.05");
   const repair_options o{.max_hole_perimeter = 2.25, .max_patch_area = 0.3};
   const repair_options back = repair_options::from_parameters(o.parameters());
   CHECK(back.max_hole_perimeter == 2.25);

@@ -117,7 +117,8 @@ void write_bytes(const fs::path& p, const std::string& s) {
 }
 
 // Rewrites `file`, which save_database wrote for `db` (MPEG-7, not fused), as the older
-// `version` wrote it: 6 had no area shares after each ARG's whole attributes; 5 had no fusion
+// `version` wrote it: 7 had no mesh fingerprint after each ordinal (of the objects and of the
+// skipped meshes); 6 had no area shares after each ARG's whole attributes either; 5 had no fusion
 // after the labels file and no whole count after each ARG either; 4 had no labels file either.
 void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t version) {
   std::string bytes = read_bytes(file);
@@ -139,6 +140,9 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
     at += string_size();  // name
     at += string_size();  // class
     at += sizeof(std::uint64_t);  // ordinal
+    constexpr std::size_t fingerprint = 1 + 2 * sizeof(std::uint64_t);
+    if (version < 8) bytes.erase(at, fingerprint);
+    else at += fingerprint;
     // MPEG-7's ARG: the node count, then 4 unary and 3 binary doubles a node.
     at += sizeof(std::uint32_t) + db[i].graph.node_count() * 7 * sizeof(double);
     REQUIRE(bytes[at] == 0);  // no whole attributes
@@ -148,7 +152,14 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
     std::uint32_t areas = 0;
     std::memcpy(&areas, bytes.data() + at, sizeof areas);
     REQUIRE(areas == db[i].graph.node_count());
-    bytes.erase(at, sizeof areas + areas * sizeof(double));
+    if (version < 7) bytes.erase(at, sizeof areas + areas * sizeof(double));
+    else at += sizeof areas + areas * sizeof(double);
+  }
+  at += sizeof(std::uint64_t);  // the skipped count
+  for (std::size_t i = 0; i < db.skipped().size(); ++i) {
+    for (int field = 0; field < 3; ++field) at += string_size();  // name, class, reason
+    at += sizeof(std::uint64_t);                                   // ordinal
+    if (version < 8) bytes.erase(at, 1 + 2 * sizeof(std::uint64_t));
   }
   std::memcpy(bytes.data() + 8, &version, sizeof version);
   const std::uint64_t sum = detail::fnv1a(bytes);
@@ -157,7 +168,8 @@ void rewrite_as_version(const fs::path& file, const mpeg7_db& db, std::uint32_t 
 }
 
 // `db` saved to `file` as the older `version` wrote it (rewrite_as_version), loaded back:
-// the file says its version, and every object is db's without its area shares.
+// the file says its version, every object is db's (without its area shares before version 7)
+// and no fingerprint is known.
 mpeg7_db loaded_as_version(const mpeg7_db& db, const fs::path& file, std::uint32_t version) {
   save_database(db, file);
   rewrite_as_version(file, db, version);
@@ -166,9 +178,11 @@ mpeg7_db loaded_as_version(const mpeg7_db& db, const fs::path& file, std::uint32
   REQUIRE(old.size() == db.size());
   for (std::size_t i = 0; i < db.size(); ++i) {
     auto e = db[i];
-    e.graph.area.clear();
+    if (version < 7) e.graph.area.clear();
     CHECK(old[i] == e);
+    CHECK_FALSE(old.fingerprint(e.name));
   }
+  CHECK(std::ranges::equal(old.skipped(), db.skipped()));
   return old;
 }
 
@@ -410,9 +424,14 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK_FALSE(fs::exists(fs::path(file.string() + ".tmp" + std::to_string(::getpid()))));
   const mpeg7_db back = load_database<attributes::mpeg7>(file);
   REQUIRE(back.size() == db.size());
-  for (std::size_t i = 0; i < db.size(); ++i) CHECK(back[i] == db[i]);
+  for (std::size_t i = 0; i < db.size(); ++i) {
+    CHECK(back[i] == db[i]);
+    REQUIRE(db.fingerprint(db[i].name));
+    CHECK(back.fingerprint(db[i].name) == db.fingerprint(db[i].name));
+  }
   REQUIRE(back.skipped().size() == 1);
   CHECK(back.skipped()[0] == db.skipped()[0]);
+  CHECK(back.fingerprint("m/broken.off") == fingerprint_file(c.folder / "m/broken.off"));
   const database_header h = read_database_header(file);
   CHECK(h.version == database_file_version);
   CHECK(h.policy_name == "mpeg7");
@@ -442,9 +461,9 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "labels.tsv"); })
             .find("bad magic") != std::string::npos);
   std::string other_version = bytes;
-  other_version[8] = 8;
+  other_version[8] = 9;
   write_bytes(bad, other_version);
-  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 8") !=
+  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 9") !=
         std::string::npos);
   // Mismatched attribute policy: other parameters, other name.
   CHECK(format_error_of([&] { load_database<mpeg7_other_parameters>(file); })
@@ -477,6 +496,92 @@ TEST_CASE("a database file records its labels file, and a version-4 file without
 
   // The same database as version 4 wrote it: no labels file after the repair parameters.
   CHECK(loaded_as_version(db, file, 4).labels_file().empty());
+}
+
+TEST_CASE("a version-7 file, before fingerprints, loads without them and computes nothing again") {
+  const auto& c = shared_collection();
+  mpeg7_db old = loaded_as_version(shared_database(), c.folder / "v7.arges", 7);
+  const build_report r = old.add_meshes(c.items, read_topology);
+  CHECK(r.already_present == c.items.size());
+  CHECK(r.changed.empty());
+}
+
+TEST_CASE("a mesh given again with another file or class is computed again, never kept stale") {
+  const auto& c = shared_collection();
+  const fs::path folder = c.folder / "again";
+  fs::create_directories(folder);
+  const auto copy = [&](const std::string& from, const std::string& to) {
+    fs::copy_file(c.folder / from, folder / to, fs::copy_options::overwrite_existing);
+  };
+  copy("m/c0.off", "a.off");
+  copy("m/c1.off", "b.off");
+  copy("m/broken.off", "x.off");
+  const auto items = [&](const std::string& class_of_a) {
+    return std::vector<labelled_mesh>{{"a.off", folder / "a.off", class_of_a},
+                                      {"b.off", folder / "b.off", "quadruped"},
+                                      {"x.off", folder / "x.off", "quadruped"}};
+  };
+  mpeg7_db db;
+  REQUIRE(db.add_meshes(items("biped"), read_topology).indexed == 2);
+  const auto before = db[1];  // b.off
+
+  // Another mesh under the same name (c1's file as a.off), and the broken one mended.
+  copy("m/c1.off", "a.off");
+  copy("m/c3.off", "x.off");
+  const build_report r = db.add_meshes(items("biped"), read_topology);
+  REQUIRE(r.changed.size() == 2);
+  CHECK(r.changed[0].name == "a.off");
+  CHECK(r.changed[0].reason.find("its mesh file changed") != std::string::npos);
+  CHECK(r.changed[1].name == "x.off");
+  CHECK(r.indexed == 2);
+  CHECK(r.already_present == 1);
+  REQUIRE(db.size() == 3);
+  CHECK(db.skipped().empty());
+  // a.off is now c1's mesh: the same graph as b.off, which was not computed again.
+  CHECK(same_object({"b.off", "quadruped", 1, db[0].graph}, before));
+  CHECK(db[1] == before);
+  CHECK(db.fingerprint("a.off") == fingerprint_file(folder / "b.off"));
+
+  // Another class: computed again under it.
+  const build_report k = db.add_meshes(items("quadruped"), read_topology);
+  REQUIRE(k.changed.size() == 1);
+  CHECK(k.changed[0].reason == "its class changed (biped, now quadruped)");
+  CHECK(db[0].label == "quadruped");
+  CHECK(db.add_meshes(items("quadruped"), read_topology).changed.empty());
+
+  // Saved and loaded, the fingerprints stay; merged with a database of other files, refused.
+  const fs::path file = folder / "again.arges";
+  save_database(db, file);
+  const mpeg7_db back = load_database<attributes::mpeg7>(file);
+  CHECK(back.fingerprint("a.off") == db.fingerprint("a.off"));
+  mpeg7_db other = back;
+  other.set_fingerprint("a.off", {1, 2});
+  CHECK(merge<attributes::mpeg7>(std::vector{back, back}).fingerprint("a.off") ==
+        db.fingerprint("a.off"));
+  CHECK_THROWS_WITH_AS(merge<attributes::mpeg7>(std::vector{back, other}),
+                       doctest::Contains("different mesh files"), invalid_argument);
+  fs::remove_all(folder);
+}
+
+TEST_CASE("an exception of any kind from one mesh is a skip naming it; the others are indexed") {
+  const auto& c = shared_collection();
+  const auto read = [&](const fs::path& p) -> topology {
+    if (p.filename() == "c1.off") throw std::bad_alloc();
+    if (p.filename() == "c2.off") throw std::length_error("vector::_M_default_append");
+    if (p.filename() == "c3.off") throw 42;  // not even a std::exception
+    return read_topology(p);
+  };
+  mpeg7_db db;
+  const build_report r = db.add_meshes(c.items, read);
+  CHECK(r.indexed == 3);
+  REQUIRE(r.skipped.size() == 4);
+  CHECK(r.skipped[0].name == "m/c1.off");
+  CHECK(r.skipped[0].reason.find("out of memory") != std::string::npos);
+  CHECK(r.skipped[1].name == "m/c2.off");
+  CHECK(r.skipped[1].reason.find("_M_default_append") != std::string::npos);
+  CHECK(r.skipped[2].name == "m/broken.off");
+  CHECK(r.skipped[3].name == "m/c3.off");
+  CHECK(r.skipped[3].reason.find("unknown type") != std::string::npos);
 }
 
 TEST_CASE("a build stopped by build_options::stop keeps the meshes finished, and resumes") {

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -23,6 +24,9 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "arges/atomic_file.hpp"
+#include "arges/json_string.hpp"
 
 namespace arges::cli {
 
@@ -202,23 +206,42 @@ inline std::vector<std::string> comma_list(const std::string& option, const std:
   return items;
 }
 
-/// `s` as a JSON string literal, quotes included.
-inline std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
+/// A file a command reads, named as its messages name it ("the input mesh").
+struct input_file {
+  std::string role;
+  std::filesystem::path path;
+};
+
+/// Whether the paths `a` and `b` name one file: for two existing files, the same file (through
+/// a symbolic or hard link, or "./x" and "x"); otherwise the same absolute path once "." and
+/// ".." and the symbolic links of its existing part are resolved.
+inline bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool same = fs::equivalent(a, b, ec);
+    if (!ec) return same;
   }
-  return out + "\"";
+  const auto resolved = [](const fs::path& p) {
+    std::error_code e;
+    const fs::path r = fs::weakly_canonical(p, e);
+    return e ? fs::absolute(p, e).lexically_normal() : r;
+  };
+  return resolved(a) == resolved(b);
 }
+
+/// Throws a `usage_error` naming both paths when `output`, the value of `option`, is one of
+/// `inputs` (`same_file`): no command writes over a file it reads.
+inline void refuse_input_as_output(std::string_view option, const std::filesystem::path& output,
+                                   const std::vector<input_file>& inputs) {
+  for (const auto& in : inputs)
+    if (same_file(output, in.path))
+      throw usage_error(std::string(option) + " " + output.string() + " is " + in.role + " " +
+                        in.path.string() +
+                        ": refused, a command never writes over a file it reads or writes");
+}
+
+using arges::json_string;  // JSON string escaping, valid JSON for any bytes
 
 /// A duration for people: "42s", "3m05s", "1h02m".
 inline std::string duration(double seconds) {

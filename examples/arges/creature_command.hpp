@@ -6,7 +6,10 @@
 #include <arges/cgal/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/segmentation/seg_file.hpp>
-#include <fstream>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+#include <string>
 
 #include "cli.hpp"
 
@@ -38,6 +41,11 @@ inline int run_creature(int argc, char** argv) {
     const auto labels = args.option("--labels");
     const auto pos = args.positional();
     if (pos.size() != 1) throw usage_error("creature takes one output file");
+    std::string ext = std::filesystem::path(pos[0]).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+      throw usage_error("OUT is a .off, .obj, .ply or .stl file, not " + pos[0]);
+    if (labels) refuse_input_as_output("--labels", *labels, {{"the output", pos[0]}});
     // The options are all make_creature reads: an option out of its range is a usage error.
     const creature c = [&] {
       try {
@@ -54,10 +62,21 @@ inline int run_creature(int argc, char** argv) {
       faces.push_back({static_cast<std::size_t>(c.mesh.F(f, 0)),
                        static_cast<std::size_t>(c.mesh.F(f, 1)),
                        static_cast<std::size_t>(c.mesh.F(f, 2))});
-    if (!CGAL::IO::write_polygon_soup(pos[0], points, faces,
-                                      CGAL::parameters::stream_precision(17)))
-      throw std::runtime_error("cannot write " + pos[0]);
-    if (labels) write_seg(*labels, c.labels);
+    // As CGAL's write_polygon_soup writes each format (PLY and STL binary), to memory.
+    std::ostringstream out(std::ios::binary);
+    const auto np = CGAL::parameters::stream_precision(17);
+    if (ext == ".ply" || ext == ".stl") CGAL::IO::set_mode(out, CGAL::IO::BINARY);
+    const bool written = ext == ".off"   ? CGAL::IO::write_OFF(out, points, faces, np)
+                         : ext == ".obj" ? CGAL::IO::write_OBJ(out, points, faces, np)
+                         : ext == ".ply" ? CGAL::IO::write_PLY(out, points, faces, np)
+                                         : CGAL::IO::write_STL(out, points, faces, np);
+    if (!written) throw std::runtime_error("cannot write " + pos[0]);
+    write_file_atomically(pos[0], out.str(), "the creature");
+    if (labels) {
+      std::ostringstream seg;
+      write_seg(seg, c.labels);
+      write_file_atomically(*labels, seg.str(), "its labels (--labels)");
+    }
     std::printf("%s: creature with %d limbs, %zu vertices, %zu faces\n", pos[0].c_str(), o.limbs,
                 points.size(), faces.size());
     return exit_ok;

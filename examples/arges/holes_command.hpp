@@ -33,7 +33,8 @@ limb tip, on a limb or on the body (mesh/holes.hpp), bounded by MIN-MAX boundary
 0.025) or by the depth of a hemisphere (an area of twice a flat disc's with its boundary's
 length: a hole, not a limb cut off); MIN-MAX holes per mesh (--holes, default 1-4). Mesh i
 (0-based, in LABELS' order) is cut with the seed S * 1000003 + i (--seed, default 1): the
-same options give the same files.
+same options give the same files. OUTDIR may not be LABELS' folder, nor any output one of the
+files read (refused, exit status 2).
 )";
 
 namespace detail {
@@ -55,9 +56,7 @@ inline void write_off(const std::filesystem::path& file, const eigen_mesh& m) {
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
     out << "3 " << m.F(f, 0) << ' ' << m.F(f, 1) << ' ' << m.F(f, 2) << '\n';
   std::filesystem::create_directories(file.parent_path());
-  std::ofstream f(file);
-  f << out.str();
-  if (!f) throw std::runtime_error("cannot write " + file.string());
+  write_file_atomically(file, out.str(), "a holed mesh");
 }
 
 }  // namespace detail
@@ -88,17 +87,27 @@ inline int run_holes(int argc, char** argv) {
     const fs::path labels_file = pos[0], out_dir = pos[1];
     const auto items = read_labels(labels_file);
     const fs::path folder = labels_file.parent_path();
+    if (same_file(out_dir, folder.empty() ? fs::path(".") : folder))
+      throw usage_error("OUTDIR " + out_dir.string() + " is the folder of " +
+                        labels_file.string() + ": the holed meshes would replace its meshes");
+    std::vector<input_file> inputs{{"the labels file", labels_file}};
+    for (const auto& m : items) inputs.push_back({"the mesh", m.path});
     std::vector<std::string> rows(items.size()), paths(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      fs::path rel = items[i].path.lexically_relative(folder);
+      rel.replace_extension(".off");
+      paths[i] = rel.generic_string();
+      refuse_input_as_output("OUTDIR", out_dir / rel, inputs);
+    }
+    for (const char* name : {"labels.tsv", "holes.tsv"})
+      refuse_input_as_output("OUTDIR", out_dir / name, inputs);
     tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
       // Repaired first (PSB 351 has zero-area faces): the holes are cut into a closed mesh.
       const topology t = read_repaired(items[i].path).topo;
       hole_options oi = o;
       oi.seed = seed * 1000003 + i;
       const holed_mesh h = cut_holes(t, oi);
-      fs::path rel = items[i].path.lexically_relative(folder);
-      rel.replace_extension(".off");
-      paths[i] = rel.generic_string();
-      detail::write_off(out_dir / rel, h.mesh);
+      detail::write_off(out_dir / paths[i], h.mesh);
       std::ostringstream row;
       row << std::setprecision(4) << paths[i] << '\t' << h.holes.size() << '\t';
       for (std::size_t k = 0; k < h.holes.size(); ++k)
@@ -106,14 +115,16 @@ inline int run_holes(int argc, char** argv) {
             << ':' << h.holes[k].faces << ':' << h.holes[k].area_fraction;
       rows[i] = row.str();
     });
-    std::ofstream l(out_dir / "labels.tsv"), s(out_dir / "holes.tsv");
+    std::ostringstream l, s;
     l << "path\tclass\n";
     s << "path\tholes\tsite:boundary_edges:faces:area_fraction\n";
     for (std::size_t i = 0; i < items.size(); ++i) {
       l << paths[i] << '\t' << items[i].label << '\n';
       s << rows[i] << '\n';
     }
-    if (!l || !s) throw std::runtime_error("cannot write " + out_dir.string());
+    fs::create_directories(out_dir);
+    write_file_atomically(out_dir / "labels.tsv", l.str(), "the labels file");
+    write_file_atomically(out_dir / "holes.tsv", s.str(), "the holes file");
     std::printf("%s: %zu meshes with holes\n", out_dir.c_str(), items.size());
     return exit_ok;
   });

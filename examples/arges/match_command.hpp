@@ -110,7 +110,7 @@ int report_match(const Policy& policy, const std::string& amplifier, const std::
       write_match_svg(picture, a.object.mesh, b.object.mesh, a.graph.node_count(),
                       b.graph.node_count(), c,
                       {.title_a = "A: " + a.name, .title_b = "B: " + b.name});
-      write_text(*svg, picture.str(), "the picture");
+      write_file_atomically(*svg, picture.str(), "the picture (--svg)");
     }
     if (json) {
       std::cout << std::setprecision(9) << "{\"a\": {\"name\": " << json_string(a.name)
@@ -175,6 +175,12 @@ inline int run_match(int argc, char** argv) {
     if (labels && !db_file) throw cli::usage_error("--labels is for the meshes of --db");
     const std::optional<std::filesystem::path> svg =
         svg_file ? std::optional<std::filesystem::path>(*svg_file) : std::nullopt;
+    if (svg) {
+      std::vector<cli::input_file> inputs{{"the object A", pos[0]}, {"the object B", pos[1]}};
+      if (db_file) inputs.push_back({"the database", *db_file});
+      if (labels) inputs.push_back({"the labels file", *labels});
+      cli::refuse_input_as_output("--svg", *svg, inputs);
+    }
 
     if (!db_file) {
       const std::string m = method.value_or(std::string(cli::default_method));

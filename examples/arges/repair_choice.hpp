@@ -1,5 +1,5 @@
 // examples/arges/repair_choice.hpp: the repair options of the commands that read meshes
-// (cgal/repair.hpp): --max-hole-perimeter, --max-hole-area.
+// (cgal/repair.hpp): --max-hole-perimeter, --max-hole-area, --repair-max-loss.
 #pragma once
 
 #include <arges/cgal/repair.hpp>
@@ -17,6 +17,10 @@ inline constexpr const char* repair_options_help =
                           refuses the mesh, the message naming its edges and length
   --max-hole-area X       the patches together add at most X of the surface area
                           (default 0.1); more refuses the mesh
+  --repair-max-loss X     a repair may remove or reshape at most X of the mesh's faces, and
+                          of its area (default 0.05; zero-area faces, those of dropped
+                          components, those an edge flip reshaped; not a duplicate of a kept
+                          face); more refuses the mesh, saying how much would be lost
 Filled holes are reported (holes filled, faces, vertices and area added, the largest hole's
 boundary) on stderr and in --json.)";
 
@@ -32,6 +36,10 @@ inline repair_options repair_options_from(arguments& args, bool& typed,
   }
   if (const auto v = args.option("--max-hole-area")) {
     r.max_patch_area = number<double>("--max-hole-area", *v, 0.0);
+    typed = true;
+  }
+  if (const auto v = args.option("--repair-max-loss")) {
+    r.max_loss = number<double>("--repair-max-loss", *v, 0.0);
     typed = true;
   }
   return r;

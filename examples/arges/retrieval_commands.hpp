@@ -18,6 +18,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -294,15 +295,6 @@ inline bool wants_help(int argc, char** argv, const std::string& help,
   return false;
 }
 
-// Writes `text` to `file`; `what` names it in the error.
-inline void write_text(const std::filesystem::path& file, const std::string& text,
-                       const std::string& what) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw format_error(file.string() + ": cannot write " + what);
-}
-
 // The --html section of the worst query of each class of `db` (lowest First Tier, then
 // lowest DCG, then first in the database) with its first three answers by the distances `d`
 // (ties by index, as queries rank), each drawn with `answer_cells`.
@@ -349,12 +341,25 @@ std::string worst_queries_html(const Database& db, const Eigen::MatrixXd& d,
   return out.str();
 }
 
+// A usage error when `file`, the value of `option`, exists and is not an arges database (by
+// its first bytes): a database's output never replaces a file of another kind.
+inline void refuse_non_database(const std::string& option, const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return;
+  char magic[sizeof arges::detail::database_magic] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, arges::detail::database_magic, sizeof magic) != 0)
+    throw usage_error(option + " " + file.string() +
+                      " is a file but not an arges database: it would be replaced");
+}
+
 // The precision-recall plot (draw/precision_recall_svg.hpp) written to `file`.
 inline void write_pr_svg(const std::filesystem::path& file, const std::vector<precision_recall_curve>& curves,
                          const std::string& title) {
-  std::ofstream out(file);
+  std::ostringstream out;
   write_precision_recall_svg(out, curves, title);
-  if (!out) throw format_error(file.string() + ": cannot write the precision-recall plot");
+  write_file_atomically(file, out.str(), "the precision-recall plot (--pr)");
 }
 
 // A mesh file as a topology: repaired (cgal/repair.hpp, what changed said on stderr), or with
@@ -389,7 +394,10 @@ inline int run_index(int argc, char** argv) {
       "  LABELS            a TSV file (header \"path<TAB>class\", paths relative to its folder)\n"
       "                    or a Princeton Shape Benchmark .cla file\n"
       "  -o DB             the database file; when it exists, only the meshes it lacks are\n"
-      "                    computed (a stopped run started again continues)\n"
+      "                    computed (a stopped run started again continues), and those whose\n"
+      "                    class or mesh file (recorded by size and content hash) changed,\n"
+      "                    which replace what DB held for them (listed on stderr); neither\n"
+      "                    LABELS nor a mesh may be DB (exit status 2)\n"
       "  --attributes A    crsp+profile (default: CRSP and the profile, graph/crsp_profile.hpp),\n"
       "                    mpeg7 or crsp (the paper's two), or profile (intrinsic: a part's\n"
       "                    area, length and area profile along the geodesic distance from its\n"
@@ -426,9 +434,10 @@ inline int run_index(int argc, char** argv) {
       "                    repairs its mesh with DB's\n"
       "Ctrl-C (or SIGTERM) starts no more meshes: those finished are saved, exit status 130,\n"
       "and the same command continues.\n"
-      "A mesh that cannot be read, validated or segmented is reported with the reason and\n"
-      "skipped; the others are indexed. A progress bar is drawn on stderr when it is a terminal,\n"
-      "a one-line summary is printed otherwise.\n";
+      "A mesh that cannot be read, validated or segmented, or that fails in any other way (out\n"
+      "of memory), is reported with the reason and skipped; the others are indexed. A skipped\n"
+      "mesh is tried again once its file changes. A progress bar is drawn on stderr when it is\n"
+      "a terminal, a one-line summary is printed otherwise.\n";
   if (detail::wants_help(argc, argv,
                          std::string(help) + cli::segmenter_options_help + '\n' +
                              cli::repair_options_help + '\n',
@@ -473,6 +482,10 @@ inline int run_index(int argc, char** argv) {
     if (strict && repair_typed)
       throw detail::usage_error("--strict runs no repair: no repair option");
     const std::filesystem::path db_file = *output;
+    const auto all = read_labels(*labels);
+    std::vector<cli::input_file> inputs{{"the labels file", *labels}};
+    for (const auto& m : all) inputs.push_back({"the mesh", m.path});
+    cli::refuse_input_as_output("-o", db_file, inputs);
     const bool exists = std::filesystem::exists(db_file);
     database_header h;
     h.policy_name = attributes.value_or(std::string(detail::default_attributes));
@@ -547,7 +560,6 @@ inline int run_index(int argc, char** argv) {
     const bool run_strict = repair_run == "strict";
     const repair_options run_repair =
         run_strict ? repair_options{} : repair_options::from_parameters(repair_run);
-    const auto all = read_labels(*labels);
     std::vector<labelled_mesh> items;
     std::vector<std::uint64_t> ordinals;
     for (std::size_t i = shard; i < all.size(); i += shards) {
@@ -584,12 +596,15 @@ inline int run_index(int argc, char** argv) {
         return cli::exit_interrupted;
       }
       const double elapsed = detail::seconds_since(start);
+      for (const auto& c : r.changed)
+        std::cerr << "computed again " << c.name << ": " << c.reason << '\n';
       for (const auto& s : r.skipped) std::cerr << "skipped " << s.name << ": " << s.reason << '\n';
       for (const auto& s : r.skipped_before)
         std::cerr << "skipped " << s.name << " (in an earlier run): " << s.reason << '\n';
       const std::size_t computed = r.indexed + r.skipped.size();
       std::cerr << db_file.string() << ": " << r.indexed << " indexed, " << r.skipped.size()
-                << " skipped, " << r.already_present << " already present; " << db.size()
+                << " skipped, " << r.already_present << " already present, " << r.changed.size()
+                << " computed again (changed); " << db.size()
                 << " objects (" << P::name << ", " << S::name;
       if (db.fusion().fuses())
         std::cerr << ", fused with the global distance at weight "
@@ -614,7 +629,9 @@ inline int run_merge(int argc, char** argv) {
       "\n"
       "Joins database files built with the same attributes (the shards of arges index --shard)\n"
       "into one, in the order of the labels file. An object in two inputs must have the same\n"
-      "class and graph. The output may be one of the inputs.\n";
+      "class and graph (and mesh file, where both recorded it). The output may be one of the\n"
+      "inputs (all are read before it is written), the way to grow a database by a shard;\n"
+      "any other existing file there must be an arges database.\n";
   if (detail::wants_help(argc, argv, help)) return cli::exit_ok;
   return cli::run_command("merge", merge_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
@@ -628,6 +645,10 @@ inline int run_merge(int argc, char** argv) {
     }
     if (inputs.empty()) throw detail::usage_error("no database to merge");
     if (!output) throw detail::usage_error("no output database (-o DB)");
+    // One of the inputs may be the output (a database grown by its shards: all are read
+    // first); any other file there must be a database.
+    if (std::ranges::none_of(inputs, [&](const auto& f) { return cli::same_file(*output, f); }))
+      detail::refuse_non_database("-o", *output);
     const database_header first = read_database_header(inputs.front());
     const std::filesystem::path& file = inputs.front();
     return detail::with_policies(file, first, [&]<class P, class S>(P policy, S segmentation) {
@@ -700,6 +721,12 @@ inline int run_query(int argc, char** argv) {
     }
     if (positional.size() != 2) throw detail::usage_error("wants a database and a mesh");
     if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
+    if (html) {
+      std::vector<cli::input_file> inputs{{"the database", positional[0]},
+                                          {"the query mesh", positional[1]}};
+      if (labels) inputs.push_back({"the labels file", *labels});
+      cli::refuse_input_as_output("--html", *html, inputs);
+    }
     const auto limit = detail::thread_limit(threads);
     const database_header h = read_database_header(positional[0]);
     return detail::with_policies(positional[0], h, [&]<class P, class S>(P policy, S segmentation) {
@@ -739,7 +766,7 @@ inline int run_query(int argc, char** argv) {
                << g.protrusion_count() << " protrusions.</p>\n";
           write_cells(page, cells, "q");
           write_page_tail(page);
-          detail::write_text(*html, page.str(), "the page");
+          write_file_atomically(*html, page.str(), "the page (--html)");
           std::cerr << "page: " << html->string() << " (" << page.str().size() / 1024
                     << " KiB, " << std::fixed << std::setprecision(2)
                     << detail::seconds_since(t2) << " s)\n";
@@ -861,6 +888,14 @@ inline int run_eval(int argc, char** argv) {
     if (half && *half != "odd" && *half != "even")
       throw detail::usage_error("--half wants odd or even, not " + *half);
     if (rules.empty()) rules.emplace_back();
+    std::vector<cli::input_file> inputs;
+    for (const auto& f : files) inputs.push_back({"the database", f});
+    if (labels) inputs.push_back({"the labels file", *labels});
+    if (html) {
+      cli::refuse_input_as_output("--html", *html, inputs);
+      inputs.push_back({"the output of --html", *html});
+    }
+    if (pr) cli::refuse_input_as_output("--pr", *pr, inputs);
     const auto limit = detail::thread_limit(threads);
 
     struct method_result {
@@ -1025,7 +1060,7 @@ inline int run_eval(int argc, char** argv) {
         page << r.worst_queries;
       }
       write_page_tail(page);
-      detail::write_text(*html, page.str(), "the page");
+      write_file_atomically(*html, page.str(), "the page (--html)");
       std::cerr << "page: " << html->string() << " (" << page.str().size() / 1024 << " KiB, "
                 << std::fixed << std::setprecision(2) << detail::seconds_since(t0) << " s to write)\n";
     }

@@ -61,11 +61,16 @@ representative salient point) and the time of each stage.
                   salient points (dots; representatives ringed yellow) and the partitioning
                   boundaries before refinement (blue)
   --seg OUT.seg   face labels in the Princeton Segmentation Benchmark's format: one line per
-                  face, in face order, 0 = core, 1..k = protrusions
+                  face of MESH as the file has them, in its order, 0 = core, 1..k =
+                  protrusions; a face the repair removed (zero area, a dropped component)
+                  takes the label of the kept face nearest to its centroid, a duplicate that
+                  of its twin
   --strict        reject a mesh that is not a valid closed manifold instead of repairing it
                   (repair: flipped or duplicated faces, non-manifold edges and vertices,
                   zero-area faces, holes small against the object (repair options below),
                   extra components; what changed is reported on stderr and in --json)
+No output may be the file MESH or another output (refused, exit status 2); each is written
+to a temporary file renamed into place.
   --json          one JSON object on stdout instead of the table:
                   {"mesh", "vertices", "faces", "parts": [{"label", "kind", "faces",
                    "area_fraction", "representative"}], "salient_points", "repair",
@@ -93,6 +98,12 @@ inline int run_segment(int argc, char** argv) {
     const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
     const auto pos = args.positional();
     if (pos.size() != 1) throw usage_error("segment takes one mesh");
+    std::vector<input_file> taken{{"the input mesh", pos[0]}};  // and each output named so far
+    for (const auto& [option, out] : {std::pair{"--ply", ply}, {"--svg", svg}, {"--seg", seg}})
+      if (out) {
+        refuse_input_as_output(option, *out, taken);
+        taken.push_back({std::string("the output of ") + option, *out});
+      }
     const auto start = std::chrono::steady_clock::now();
     const repaired_mesh input = read_for_segmentation(pos[0], strict, repair_opts);
     const topology& t = input.topo;
@@ -100,17 +111,21 @@ inline int run_segment(int argc, char** argv) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const segmentation s = pipeline(t);
     if (ply) {
-      std::ofstream out(*ply);
+      std::ostringstream out;
       write_segmentation_ply(out, t, s.labels);
-      if (!out) throw std::runtime_error("cannot write " + *ply);
+      write_file_atomically(*ply, out.str(), "the coloured mesh (--ply)");
     }
     if (svg) {
-      std::ofstream out(*svg);
+      std::ostringstream out;
       write_segmentation_svg(out, t, s,
                              {.title = std::filesystem::path(pos[0]).filename().string()});
-      if (!out) throw std::runtime_error("cannot write " + *svg);
+      write_file_atomically(*svg, out.str(), "the picture (--svg)");
     }
-    if (seg) write_seg(*seg, s.labels);
+    if (seg) {
+      std::ostringstream out;
+      write_seg(out, input_face_labels(input, s.labels));
+      write_file_atomically(*seg, out.str(), "the face labels (--seg)");
+    }
     if (json) {
       std::cout << "{\"mesh\": " << json_string(pos[0]) << ", \"vertices\": " << t.vertex_count()
                 << ", \"faces\": " << t.face_count() << ", \"parts\": [";
@@ -275,9 +290,15 @@ inline int run_seg_eval(int argc, char** argv) {
           const auto start = std::chrono::steady_clock::now();
           const repaired_mesh input = read_for_segmentation(items[i].mesh, strict, repair_opts);
           const topology& t = input.topo;
+          // Label files have a label per face of the mesh file, carried to the repaired mesh.
+          const std::size_t file_faces =
+              input.face_of_input.empty() ? t.face_count() : input.face_of_input.size();
+          const auto read_labels_of_file = [&](const fs::path& f) {
+            return repaired_face_labels(input, read_seg(f, file_faces));
+          };
           std::vector<int> labels;
           if (labels_dir) {
-            labels = read_seg(fs::path(*labels_dir) / (items[i].name + ".seg"), t.face_count());
+            labels = read_labels_of_file(fs::path(*labels_dir) / (items[i].name + ".seg"));
             protrusions[i] = labels.empty() ? 0 : static_cast<std::size_t>(*std::max_element(
                                                       labels.begin(), labels.end()));
           } else {
@@ -292,7 +313,7 @@ inline int run_seg_eval(int argc, char** argv) {
           for (const auto& e : fs::directory_iterator(dir / "seg" / items[i].name))
             files.push_back(e.path());
           std::sort(files.begin(), files.end());
-          for (const auto& f : files) humans.push_back(read_seg(f, t.face_count()));
+          for (const auto& f : files) humans.push_back(read_labels_of_file(f));
           scores[i] = score_against_references(t, labels, humans);
         } catch (const std::exception& e) {
           errors[i] = e.what();

@@ -58,8 +58,8 @@ def fnv1a(data):
 
 def many_copies(one, n, out):
     """A database file of n copies of the single object of the file `one` (named o0, o1, ...,
-    classes of 5): written as retrieval/database_file.hpp lays it out (version 7), so that a
-    large database costs no indexing."""
+    classes of 5): written as retrieval/database_file.hpp lays it out (version 8: the object's
+    mesh fingerprint and ARG copied as they are), so that a large database costs no indexing."""
     data = one.read_bytes()
     at = 16  # magic, version, byte order mark
     for _ in range(7):  # policy, its parameters, segmentation, its parameters, repair, labels,

@@ -228,6 +228,27 @@ def test_skipped_meshes_merge_and_file_errors(creatures, tmp_path):
         db.index(["x", "y"], ["a"])
 
 
+def test_a_changed_mesh_is_indexed_again(creatures, tmp_path):
+    """A database records each mesh file's size and hash: another file under a name it holds,
+    or another class, is computed again; saved and opened, it still knows them."""
+    mesh = tmp_path / "a.off"
+    mesh.write_bytes((creatures / "c2_1.off").read_bytes())
+    db = arges.Database(attributes="mpeg7")
+    db.index([str(mesh)], ["two"], names=["a.off"])
+    db.save(tmp_path / "a.arges")
+    mesh.write_bytes((creatures / "c5_1.off").read_bytes())
+    again = arges.Database.open(tmp_path / "a.arges")
+    report = again.index([str(mesh)], ["two"], names=["a.off"])
+    assert report["indexed"] == 1 and report["already_present"] == 0
+    assert report["changed"][0][:2] == ("a.off", "two")
+    assert "its mesh file changed" in report["changed"][0][2]
+    old = arges.Database.open(tmp_path / "a.arges")
+    assert again.graph(0).node_count > old.graph(0).node_count  # five limbs, not two
+    report = again.index([str(mesh)], ["five"], names=["a.off"])
+    assert report["changed"] == [("a.off", "five", "its class changed (two, now five)")]
+    assert again.index([str(mesh)], ["five"], names=["a.off"])["already_present"] == 1
+
+
 def test_progress_threads_and_resume(creatures, py_db, tmp_path, monkeypatch):
     calls = []
     db = arges.Database()

@@ -24,7 +24,11 @@
 //      `triangulate_refine_and_fair_hole`: a patch of triangles like their neighbours, faired
 //      (C1) so that it follows the surface around it, not a flat fan;
 //   6. orient the closed result outward (positive enclosed volume, else reverse all faces);
-//   7. validate with `make_topology`.
+//   7. validate with `make_topology`;
+//   8. trace each input face to the face on its three points (`repaired_mesh::face_of_input`;
+//      a removed one to the face nearest to it) and refuse a repair that removed more than
+//      `max_loss` of the input's faces or area: one vertex sent to 1e7 makes every face of
+//      normal size flat against the bounding box, and the repair would keep a remnant.
 // A mesh that is still invalid after that, or whose defect no repair can address (no face,
 // an index out of range, a non-finite coordinate), keeps the `invalid_mesh` of the validation
 // of the input, its message followed by what stopped the repair.
@@ -65,6 +69,7 @@
 #include "arges/cgal/compiled.hpp"
 #include "arges/cgal/io.hpp"
 #include "arges/error.hpp"
+#include "arges/json_string.hpp"
 #include "arges/mesh/eigen_mesh.hpp"
 #include "arges/mesh/topology.hpp"
 #include "arges/parameters.hpp"
@@ -87,6 +92,11 @@ struct repair_options {
   /// The patches together add at most this fraction of the surface area; more refuses the
   /// mesh (two triangles would otherwise become a tetrahedron).
   double max_patch_area = 0.10;
+  /// At most this share of the input's faces, and of its area, may be lost: removed or
+  /// reshaped by the repair (degenerate faces, dropped components, edge collapses and flips;
+  /// not a duplicate of a kept face); more refuses the mesh, saying how much would be lost.
+  /// The default passes every PSB mesh with a margin (docs/safety.md).
+  double max_loss = 0.05;
 
   /// "max_hole_perimeter=1,max_patch_area=0.1": what a database records (`from_parameters`
   /// reads it back).
@@ -94,7 +104,8 @@ struct repair_options {
     return "max_hole_perimeter=" + shortest_text(max_hole_perimeter) +
            ",max_patch_area=" + shortest_text(max_patch_area) +
            ",keep_largest_component=" + (keep_largest_component ? "1" : "0") +
-           ",min_kept_fraction=" + shortest_text(min_kept_fraction);
+           ",min_kept_fraction=" + shortest_text(min_kept_fraction) +
+           ",max_loss=" + shortest_text(max_loss);
   }
   /// The options `parameters()` wrote; throws `invalid_argument` on anything else.
   static repair_options from_parameters(const std::string& text) {
@@ -120,6 +131,8 @@ struct repair_options {
         r.keep_largest_component = v != 0;
       else if (key == "min_kept_fraction")
         r.min_kept_fraction = v;
+      else if (key == "max_loss")
+        r.max_loss = v;
       else
         throw invalid_argument("repair parameters: unknown \"" + key + "\"");
     }
@@ -150,6 +163,11 @@ struct repair_report {
   double largest_hole_boundary = 0;     ///< the longest hole's boundary length
   double hole_area_added = 0;           ///< the patches' area
   double surface_area = 0;              ///< the open mesh's area, when it had holes
+  std::size_t input_faces = 0;          ///< the faces of the input, when changed
+  std::size_t faces_removed = 0;  ///< input faces less the result's faces that are not patches
+  std::size_t faces_changed = 0;  ///< input faces not kept as they were (no face on their three
+                                  ///< points in the result): removed or reshaped
+  double area_changed = 0;        ///< the share of the input's area on those faces
 
   /// One line: "repaired (inconsistent_orientation): 1 face flipped" or "unchanged".
   std::string to_string() const {
@@ -160,6 +178,14 @@ struct repair_report {
       if (value == 0) continue;
       s += (first ? " " : ", ") + std::to_string(value) + " " + name;
       first = false;
+    }
+    if (faces_changed > 0) {
+      std::ostringstream o;
+      o.precision(3);
+      o << "; of the " << input_faces << " input faces " << faces_removed << " removed in all, "
+        << faces_changed << " not kept as they were (" << 100 * face_loss() << " % of the faces, "
+        << 100 * area_changed << " % of the area)";
+      s += o.str();
     }
     if (holes_filled > 0) {
       std::ostringstream o;
@@ -172,6 +198,11 @@ struct repair_report {
     return s;
   }
 
+  /// The share of the input's faces not kept as they were (0 when unchanged).
+  double face_loss() const {
+    return input_faces > 0 ? static_cast<double>(faces_changed) / static_cast<double>(input_faces)
+                           : 0;
+  }
   /// The patches' area over the open mesh's area (0 without holes).
   double area_fraction() const { return surface_area > 0 ? hole_area_added / surface_area : 0; }
   /// The largest hole's boundary length over sqrt(surface area) (0 without holes).
@@ -184,7 +215,7 @@ struct repair_report {
     std::string s = "{\"changed\": " + std::string(changed ? "true" : "false");
     if (changed)
       s += ", \"input_defect\": \"" + std::string(arges::to_string(input_defect)) +
-           "\", \"input_error\": \"" + escaped(input_error) + "\"";
+           "\", \"input_error\": " + json_string(input_error);
     for (const auto& [name, value] : fields()) {
       std::string key = name;
       for (char& c : key)
@@ -197,7 +228,11 @@ struct repair_report {
       << ", \"largest_hole_boundary\": " << largest_hole_boundary
       << ", \"largest_hole_boundary_sqrt_area\": " << perimeter_ratio()
       << ", \"hole_area_added\": " << hole_area_added
-      << ", \"hole_area_fraction\": " << area_fraction();
+      << ", \"hole_area_fraction\": " << area_fraction() << ", \"input_faces\": " << input_faces
+      << ", \"faces_removed_in_all\": " << faces_removed
+      << ", \"faces_changed\": " << faces_changed
+      << ", \"changed_face_fraction\": " << face_loss()
+      << ", \"changed_area_fraction\": " << area_changed;
     return s + o.str() + "}";
   }
 
@@ -217,15 +252,6 @@ struct repair_report {
             {"hole vertices added", hole_vertices_added},
             {"holes not faired", holes_not_faired}};
   }
-  static std::string escaped(const std::string& in) {
-    std::string out;
-    for (char c : in) {
-      if (c == '"' || c == '\\') out += '\\';
-      if (static_cast<unsigned char>(c) < 0x20) continue;  // messages have no control chars
-      out += c;
-    }
-    return out;
-  }
 };
 
 /// A valid closed manifold, its topology (already built: validation is the last step of
@@ -234,7 +260,41 @@ struct repaired_mesh {
   eigen_mesh mesh;
   topology topo;
   repair_report report;
+  /// For each face of the input (a file's faces, in its order), the face of `mesh` that stands
+  /// for it: the face on the same three points when there is one, else, for a removed face,
+  /// the face of `mesh` nearest to its centroid. Empty when face i of the input is face i of
+  /// `mesh` (a valid mesh of triangles).
+  std::vector<std::size_t> face_of_input;
+  /// For each face of `mesh`, the input face it stands for: the first on its three points, else
+  /// (a hole's patch, a flipped edge's faces) that of the nearest face that has one; a
+  /// triangle of a polygon's fan, the polygon. Empty when `face_of_input` is.
+  std::vector<std::size_t> input_of_face;
 };
+
+/// Per-face `labels` of the input (a file's faces: a human segmentation of it) carried to the
+/// faces of `r.mesh` (`input_of_face`). Throws `invalid_argument` when there are not as many
+/// labels as input faces.
+inline std::vector<int> repaired_face_labels(const repaired_mesh& r,
+                                             const std::vector<int>& labels) {
+  if (r.input_of_face.empty()) return labels;
+  if (labels.size() != r.face_of_input.size())
+    throw invalid_argument(std::to_string(labels.size()) + " labels for an input of " +
+                           std::to_string(r.face_of_input.size()) + " faces");
+  std::vector<int> out;
+  out.reserve(r.input_of_face.size());
+  for (const std::size_t f : r.input_of_face) out.push_back(labels[f]);
+  return out;
+}
+
+/// Per-face `labels` of `r.mesh` carried to the faces of the input (`face_of_input`): one label
+/// per input face, a removed face taking the label of the face nearest to its centroid.
+inline std::vector<int> input_face_labels(const repaired_mesh& r, const std::vector<int>& labels) {
+  if (r.face_of_input.empty()) return labels;
+  std::vector<int> out;
+  out.reserve(r.face_of_input.size());
+  for (const std::size_t f : r.face_of_input) out.push_back(labels.at(f));
+  return out;
+}
 
 /// Repairs `mesh` into a valid closed manifold (see the header comment for the steps) and
 /// reports what changed. A valid `mesh` is returned unchanged, with `report.changed == false`.

@@ -28,7 +28,9 @@
 // results do not depend on the number of threads or on the order in which they finish. A mesh
 // whose reading, validation, segmentation or ARG fails is recorded in `skipped()` with the
 // reason, and the build goes on. Meshes whose name is already present (indexed or skipped) are
-// not computed again: a stopped build resumes where its last save left it.
+// not computed again, so a stopped build resumes where its last save left it, unless their
+// class or their file (its size and content hash, `mesh_fingerprint`) changed: then they are
+// computed again, never kept stale under a new class.
 //
 // Distances: the EMD of eq. 3 with the ground distance of eqs. 4-5 (emd/arg_ground_distance.hpp),
 // its delete-node attributes from the policy, its norm L2 (MPEG-7) or L1 (CRSP, the policy named
@@ -61,7 +63,9 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <optional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -134,6 +138,44 @@ struct skipped_mesh {
   bool operator==(const skipped_mesh&) const = default;
 };
 
+/// A mesh file's size and the FNV-1a hash of its bytes: how a database tells that the file of
+/// one of its objects changed (`database::add_meshes`).
+struct mesh_fingerprint {
+  std::uint64_t size = 0;
+  std::uint64_t hash = 0;
+  bool operator==(const mesh_fingerprint&) const = default;
+};
+
+namespace detail {
+
+inline constexpr std::uint64_t fnv1a_basis = 14695981039346656037ull;
+
+// The 64-bit FNV-1a hash of `bytes`, continuing from `h`.
+inline std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = fnv1a_basis) {
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace detail
+
+/// The fingerprint of the file at `path`; that of an empty file when it cannot be read (a
+/// missing file: the fingerprint changes when it appears).
+inline mesh_fingerprint fingerprint_file(const std::filesystem::path& path) {
+  mesh_fingerprint f{0, detail::fnv1a_basis};
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> buffer(std::size_t{1} << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    f.size += n;
+    f.hash = detail::fnv1a({buffer.data(), n}, f.hash);
+  }
+  return f;
+}
+
 /// One ranked answer of a query: the object's index in the database and its distance.
 struct match {
   std::size_t index = 0;
@@ -184,6 +226,8 @@ struct build_report {
   std::size_t indexed = 0;                  // newly indexed
   std::vector<skipped_mesh> skipped;        // newly skipped, in the order of the input
   std::vector<skipped_mesh> skipped_before; // given again, skipped by an earlier run
+  std::vector<skipped_mesh> changed;  // given again with another class or mesh file (the reason
+                                      // says which): computed again, counted above
   bool stopped = false;                     // `build_options::stop` ended it early
 };
 
@@ -317,6 +361,36 @@ class database {
   /// True when an object or a skipped mesh is called `name`.
   bool contains(const std::string& name) const { return names_.contains(name); }
 
+  /// The fingerprint of the mesh file of the object or skipped mesh `name`, when recorded
+  /// (`add_meshes` records it; files before version 8 did not).
+  std::optional<mesh_fingerprint> fingerprint(const std::string& name) const {
+    const auto it = fingerprints_.find(name);
+    return it == fingerprints_.end() ? std::nullopt : std::optional(it->second);
+  }
+  /// Records the fingerprint of the mesh file of `name`; `invalid_argument` when absent.
+  void set_fingerprint(const std::string& name, const mesh_fingerprint& f) {
+    if (!contains(name))
+      throw invalid_argument("database: no object or skipped mesh called \"" + name + "\"");
+    fingerprints_[name] = f;
+  }
+
+  /// Removes the object or skipped mesh `name` and its fingerprint; false when absent.
+  bool remove(const std::string& name) {
+    if (!names_.erase(name)) return false;
+    fingerprints_.erase(name);
+    std::erase_if(skipped_, [&](const skipped_mesh& s) { return s.name == name; });
+    if (std::erase_if(entries_, [&](const entry& e) { return e.name == name; }) == 0) return true;
+    if constexpr (prunes) {
+      sketches_ = make_sketches(policy_);
+      whole_sketches_ = make_sketches(policy_);
+      for (std::size_t i = 0; i < entries_.size(); ++i) {
+        sketches_.insert(i, entries_[i].graph);
+        if (fusion_.fuses()) whole_sketches_.insert(i, whole_node(entries_[i].graph));
+      }
+    }
+    return true;
+  }
+
   /// Adds an indexed object; throws `invalid_argument` when its name is present, when the
   /// database fuses and its ARG has no whole attributes, or when its `weights()` need area
   /// shares and it has none (then nothing is added).
@@ -345,7 +419,10 @@ class database {
   /// segmentation and attributes. Item i has ordinal
   /// `first_ordinal + i` unless `ordinals` gives one per item. Parallel over meshes (oneTBB,
   /// the ambient thread limit); the database changes only on the calling thread, between
-  /// batches. A failing mesh (any `std::exception`) is skipped with its message as the reason.
+  /// batches. A failing mesh (any exception) is skipped with its message as the reason.
+  /// Each mesh's file fingerprint (`fingerprint_file`) is recorded. A name already present is
+  /// computed again, replacing what was recorded (`build_report::changed`), when its class
+  /// differs or its fingerprint differs from the recorded one; otherwise it is not computed.
   template <class Read>
     requires std::invocable<const Read&, const std::filesystem::path&>
   build_report add_meshes(std::span<const labelled_mesh> items, const Read& read,
@@ -358,18 +435,39 @@ class database {
     report.requested = items.size();
     std::vector<std::size_t> todo;
     std::map<std::string, std::size_t> seen;
-    for (std::size_t i = 0; i < items.size(); ++i) {
+    for (std::size_t i = 0; i < items.size(); ++i)
       if (!seen.emplace(items[i].name, i).second)
         throw invalid_argument("database::add_meshes: \"" + items[i].name +
                                "\" is listed twice");
-      if (!contains(items[i].name)) {
-        todo.push_back(i);
-        continue;
+    std::map<std::string, const std::string*> recorded;  // the class of each name present
+    for (const auto& e : entries_) recorded.emplace(e.name, &e.label);
+    for (const auto& s : skipped_) recorded.emplace(s.name, &s.label);
+    std::vector<mesh_fingerprint> files(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const labelled_mesh& item = items[i];
+      files[i] = fingerprint_file(item.path);
+      const std::uint64_t ordinal = ordinals.empty() ? i : ordinals[i];
+      if (const auto it = recorded.find(item.name); it != recorded.end()) {
+        const auto was = fingerprint(item.name);
+        std::string why;
+        if (*it->second != item.label)
+          why = "its class changed (" + *it->second + ", now " + item.label + ")";
+        else if (was && *was != files[i])
+          why = "its mesh file changed (" + std::to_string(was->size) + " bytes, now " +
+                std::to_string(files[i].size) +
+                (was->size == files[i].size ? ", another content" : "") + ")";
+        if (why.empty()) {
+          ++report.already_present;
+          for (const auto& s : skipped_)
+            if (s.name == item.name) report.skipped_before.push_back(s);
+          continue;
+        }
+        report.changed.push_back({item.name, item.label, ordinal, std::move(why)});
       }
-      ++report.already_present;
-      for (const auto& s : skipped_)
-        if (s.name == items[i].name) report.skipped_before.push_back(s);
+      todo.push_back(i);
     }
+    recorded.clear();  // its pointers are into what remove() erases
+    for (const auto& c : report.changed) remove(c.name);
     const std::size_t batch = std::max<std::size_t>(1, options.save_every);
     std::atomic<std::size_t> done{0};
     struct outcome {
@@ -393,8 +491,12 @@ class database {
           try {
             o.graph = describe(read(items[todo[k]].path));
             o.ok = true;
+          } catch (const std::bad_alloc&) {
+            o.error = "out of memory reading or segmenting the mesh (std::bad_alloc)";
           } catch (const std::exception& e) {
             o.error = e.what();
+          } catch (...) {
+            o.error = "an exception of unknown type reading or segmenting the mesh";
           }
           const std::size_t d = ++done;
           if (options.on_progress) options.on_progress(d, todo.size());
@@ -413,6 +515,7 @@ class database {
           report.skipped.push_back(s);
           add_skipped(std::move(s));
         }
+        fingerprints_[items[i].name] = files[i];
       }
       const bool last = stopping || stop == todo.size();
       if (last && fusion_.fuses() && report.indexed > 0) calibrate_fusion();
@@ -699,13 +802,15 @@ class database {
   sketch_type whole_sketches_;  // those of their whole attributes (whole_node), when it fuses
   std::vector<skipped_mesh> skipped_;
   std::set<std::string> names_;
+  std::map<std::string, mesh_fingerprint> fingerprints_;  // of the names present, when known
   std::string repair_parameters_;
   std::filesystem::path labels_file_;
 };
 
 /// Joins databases of the same policies (the shards of `arges index --shard`): their objects and
 /// skipped meshes, kept in (ordinal, name) order. An object present in two of them with the same
-/// class and ARG is kept once; with different ones it is an `invalid_argument` naming it. A name
+/// class and ARG (and mesh fingerprint, where both have one) is kept once; with different ones
+/// it is an `invalid_argument` naming it. A name
 /// indexed in one and skipped in another keeps the indexed object. Objects with area shares
 /// (`arg::area`, files from version 7) and objects without (older files) do not mix: an
 /// `invalid_argument` naming one of each, as node weights from areas could not rank the join.
@@ -744,10 +849,19 @@ database<P, S> merge(std::type_identity_t<std::span<const database<P, S>>> parts
         throw invalid_argument("merge: \"" + e.name +
                                "\" is in two databases with different classes or ARGs");
       }
+      if (const auto f = db.fingerprint(e.name)) {
+        if (const auto g = out.fingerprint(e.name); g && *g != *f)
+          throw invalid_argument("merge: \"" + e.name +
+                                 "\" is in two databases from different mesh files");
+        out.set_fingerprint(e.name, *f);
+      }
     }
   for (const auto& db : parts)
     for (const auto& s : db.skipped())
-      if (!out.contains(s.name)) out.add_skipped(s);
+      if (!out.contains(s.name)) {
+        out.add_skipped(s);
+        if (const auto f = db.fingerprint(s.name)) out.set_fingerprint(s.name, *f);
+      }
   if (out.fusion().fuses()) out.calibrate_fusion();  // the scales of the joined objects
   return out;
 }

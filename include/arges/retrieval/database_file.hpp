@@ -17,9 +17,12 @@
 //   fusion           string (`database::fusion().parameters()`, retrieval/fusion.hpp: its
 //                    weight and scales)
 //   objects          uint64 n, then per object: name, class (strings), ordinal (uint64),
-//                    its ARG (graph/arg.hpp `write`, with its whole attributes and the
-//                    area shares of its nodes)
-//   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64)
+//                    its mesh file's fingerprint, its ARG (graph/arg.hpp `write`, with its
+//                    whole attributes and the area shares of its nodes)
+//   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64),
+//                    its mesh file's fingerprint
+// A fingerprint (database.hpp `mesh_fingerprint`) is a uint8, 1 when known, then the file's
+// size and the FNV-1a hash of its bytes (uint64 each; 0 when unknown).
 //   checksum         uint64 FNV-1a of every byte before it
 // A file that is truncated, corrupt (checksum), of another version or byte order, or built with
 // another attribute or segmentation policy, or other parameters, is a `format_error` whose
@@ -32,6 +35,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <streambuf>
 #include <string>
@@ -39,8 +43,7 @@
 #include <system_error>
 #include <vector>
 
-#include <unistd.h>
-
+#include "arges/atomic_file.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
 #include "arges/retrieval/database.hpp"
@@ -56,8 +59,9 @@ namespace arges {
 /// whole attributes in its ARGs; it is still read (a database that does not fuse). Version 6
 /// had no area shares in its ARGs (`arg::area`); it is still read, its ARGs' areas unknown
 /// (empty), so that node weights other than uniform refuse it (database::set_node_weights:
-/// re-index it).
-inline constexpr std::uint32_t database_file_version = 7;
+/// re-index it). Version 7 had no mesh fingerprints; it is still read, its fingerprints
+/// unknown (a changed file of a name present is then not noticed: re-index to record them).
+inline constexpr std::uint32_t database_file_version = 8;
 inline constexpr std::uint32_t oldest_database_file_version = 4;
 
 /// The policies a database file was built with.
@@ -77,15 +81,6 @@ namespace detail {
 inline constexpr char database_magic[8] = {'A', 'R', 'G', 'E', 'S', 'D', 'B', '\0'};
 inline constexpr std::uint32_t byte_order_mark = 0x01020304;
 
-inline std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 template <class T>
 void put(std::ostream& out, const T& x) {
   out.write(reinterpret_cast<const char*>(&x), sizeof x);
@@ -93,6 +88,11 @@ void put(std::ostream& out, const T& x) {
 inline void put_string(std::ostream& out, const std::string& s) {
   put(out, static_cast<std::uint32_t>(s.size()));
   out.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+inline void put_fingerprint(std::ostream& out, const std::optional<mesh_fingerprint>& f) {
+  put(out, static_cast<std::uint8_t>(f ? 1 : 0));
+  put(out, f ? f->size : std::uint64_t{0});
+  put(out, f ? f->hash : std::uint64_t{0});
 }
 
 // Bounds-checked reading of a file's bytes: every failure names the file and what was read.
@@ -119,6 +119,14 @@ class byte_reader {
   std::size_t offset() const { return at_; }
   void skip(std::size_t n) { at_ += n; }
   std::string_view rest() const { return bytes_.substr(at_); }
+  std::optional<mesh_fingerprint> get_fingerprint(const char* what) {
+    const auto known = get<std::uint8_t>(what);
+    const mesh_fingerprint f{get<std::uint64_t>(what), get<std::uint64_t>(what)};
+    if (known > 1)
+      fail(std::string(what) + ": a flag of " + std::to_string(known) + ", not 0 or 1");
+    if (!known) return std::nullopt;
+    return f;
+  }
   [[noreturn]] void fail(const std::string& what) const {
     throw format_error(file_.string() + ": " + what + " (at byte " + std::to_string(at_) + ")");
   }
@@ -208,6 +216,7 @@ void save_database(const database<P, S>& db, const std::filesystem::path& file) 
     detail::put_string(out, e.name);
     detail::put_string(out, e.label);
     detail::put(out, e.ordinal);
+    detail::put_fingerprint(out, db.fingerprint(e.name));
     write(out, e.graph);
   }
   detail::put(out, static_cast<std::uint64_t>(db.skipped().size()));
@@ -216,31 +225,13 @@ void save_database(const database<P, S>& db, const std::filesystem::path& file) 
     detail::put_string(out, s.label);
     detail::put_string(out, s.reason);
     detail::put(out, s.ordinal);
+    detail::put_fingerprint(out, db.fingerprint(s.name));
   }
   std::string bytes = std::move(out).str();
   const std::uint64_t sum = detail::fnv1a(bytes);
   bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
 
-  // The process id keeps two writers of the same target off each other's temporary file.
-  std::filesystem::path temporary = file;
-  temporary += ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f(temporary, std::ios::binary | std::ios::trunc);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.close();
-    if (!f) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw format_error(file.string() + ": cannot write the database file (" +
-                         temporary.string() + ")");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw format_error(file.string() + ": cannot rename the temporary file into place");
-  }
+  write_file_atomically(file, bytes, "the database file");
 }
 
 namespace detail {
@@ -297,6 +288,8 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
     e.name = r.get_string("an object name");
     e.label = r.get_string("an object class");
     e.ordinal = r.get<std::uint64_t>("an object ordinal");
+    const auto mesh_file = h.version >= 8 ? r.get_fingerprint("an object's mesh fingerprint")
+                                          : std::nullopt;
     const std::string_view rest = r.rest();
     detail::memory_buffer buffer(rest.substr(0, rest.size() - sizeof(std::uint64_t)));
     std::istream in(&buffer);
@@ -309,11 +302,13 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
       r.fail("object " + std::to_string(i) + " (\"" + e.name + "\"): " + x.what());
     }
     r.skip(buffer.consumed());
+    const std::string name = e.name;
     try {
       db.add(std::move(e));
     } catch (const invalid_argument& x) {
       r.fail(x.what());
     }
+    if (mesh_file) db.set_fingerprint(name, *mesh_file);
   }
   const auto m = r.get<std::uint64_t>("the skipped count");
   for (std::uint64_t i = 0; i < m; ++i) {
@@ -322,11 +317,15 @@ database<P, S> load_database(const std::filesystem::path& file, P policy = {},
     s.label = r.get_string("a skipped class");
     s.reason = r.get_string("a skipped reason");
     s.ordinal = r.get<std::uint64_t>("a skipped ordinal");
+    const auto mesh_file = h.version >= 8 ? r.get_fingerprint("a skipped mesh's fingerprint")
+                                          : std::nullopt;
+    const std::string name = s.name;
     try {
       db.add_skipped(std::move(s));
     } catch (const invalid_argument& x) {
       r.fail(x.what());
     }
+    if (mesh_file) db.set_fingerprint(name, *mesh_file);
   }
   if (r.rest().size() != sizeof(std::uint64_t)) r.fail("trailing bytes before the checksum");
   return db;
