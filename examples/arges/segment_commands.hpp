@@ -183,7 +183,9 @@ radius). Lower is better. Averaged over a mesh's humans, then per class, then ov
 Prints per class one row per method (--method paper,sdf runs both on the same meshes), with
 the time per mesh of each, then per class and method the distribution of protrusion counts
 ("count: meshes"; in --json, "protrusions": {"count": meshes}; a body cut at a neck and a
-handle are not counted; with --labels, the highest label).
+handle are not counted; with --labels, the highest label). The human segmentations (and
+--labels files) have a label per face of the mesh file; a mesh the repair changed is scored
+with them carried to its faces (a face the repair made takes the label of its nearest face).
 
   --labels LDIR  score LDIR/N.seg instead of segmenting (a row named labels; --method and the
                  segmentation options are refused with it)
