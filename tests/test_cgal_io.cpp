@@ -1,5 +1,6 @@
 // Tests of the CGAL side: the Surface_mesh adapter, file input with its errors, round trips
 // through CGAL's writers, and the repair stage.
+#include <CGAL/IO/OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <doctest/doctest.h>
 #include <unistd.h>
@@ -7,16 +8,43 @@
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
 #include <arges/cgal/surface_mesh.hpp>
+#include <arges/io/mesh_file.hpp>
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <chrono>
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
+#include <new>
+#include <optional>
 #include <random>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "shapes.hpp"
 #include "skip.hpp"
+
+// The largest single allocation since the last reset: the readers must not allocate what a
+// header announces before the data is there. (GCC, inlining this operator new beside the
+// library's, would warn of a mismatched free where there is none.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+static std::atomic<std::size_t> largest_allocation{0};
+void* operator new(std::size_t n) {
+  std::size_t seen = largest_allocation.load(std::memory_order_relaxed);
+  while (n > seen && !largest_allocation.compare_exchange_weak(seen, n)) {
+  }
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace fs = std::filesystem;
 using namespace arges;
@@ -222,8 +250,11 @@ TEST_CASE("file defects: missing, empty, unknown format, truncated, malformed") 
   }
   SUBCASE("malformed PLY and STL") {
     CHECK(contains(expect_defect(write_file("bad.ply", "garbage\n"), mesh_defect::unreadable),
-                   "ply reader failed"));
-    (void)expect_defect(write_file("bad.stl", "solid x\n garbage\n"), mesh_defect::empty);
+                   "line 1: expected the keyword ply, found 'garbage'"));
+    CHECK(contains(expect_defect(write_file("bad.stl", "solid x\n garbage\n"),
+                                 mesh_defect::unreadable),
+                   "line 2: unexpected 'garbage' in a solid"));
+    (void)expect_defect(write_file("nofacet.stl", "solid x\nendsolid x\n"), mesh_defect::empty);
   }
 }
 
@@ -279,6 +310,218 @@ TEST_CASE("file defects: index out of range and non-finite coordinates, with the
                                  mesh_defect::non_finite_coordinate),
                    "line 6"));
   }
+}
+
+namespace {
+
+// The error of reading `path`, checked to name the file and `defect`, and to contain `part`.
+void expect_refusal(const std::string& name, const std::string& text, mesh_defect defect,
+                    const std::string& part) {
+  CAPTURE(name);
+  const std::string what = expect_defect(write_file(name, text), defect);
+  CHECK_MESSAGE(contains(what, part), what);
+}
+
+// A PLY header of the given format and body lines, then `data`.
+std::string ply(const std::string& format, const std::string& header, const std::string& data) {
+  return "ply\nformat " + format + " 1.0\n" + header + "end_header\n" + data;
+}
+
+const std::string tetra_ply_vertices =
+    "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+const std::string tetra_ply_header =
+    tetra_ply_vertices + "element face 4\nproperty list uchar int vertex_indices\n";
+const std::string tetra_ply_data = tetra_points + tetra_faces;
+
+}  // namespace
+
+TEST_CASE("hostile PLY: the header's grammar is checked before any data is read") {
+  // 38 bytes: a property before any element (CGAL's reader crashed on it).
+  const std::string crash = "ply\nformat ascii 1.0\nproperty float x\n";
+  REQUIRE(crash.size() == 38);
+  expect_refusal("crash.ply", crash, mesh_defect::unreadable, "line 3: property before any element");
+  expect_refusal("noformat.ply", "ply\nelement vertex 4\n", mesh_defect::unreadable,
+                 "line 2: expected \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
+  expect_refusal("fmt.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n",
+                 mesh_defect::unreadable, "line 2: unknown format 'binary_middle_en...'");
+  expect_refusal("version.ply", "ply\nformat ascii 2.0\nend_header\n", mesh_defect::unreadable,
+                 "line 2: expected");
+  expect_refusal("type.ply", ply("ascii", "element vertex 1\nproperty float128 x\n", ""),
+                 mesh_defect::unreadable, "line 4: unknown type 'float128'");
+  expect_refusal("listcount.ply",
+                 ply("ascii", "element face 1\nproperty list float int vertex_indices\n", ""),
+                 mesh_defect::unreadable, "line 4: a list count of type 'float'");
+  expect_refusal("keyword.ply", ply("ascii", "elemental vertex 1\n", ""), mesh_defect::unreadable,
+                 "line 3: unknown header line 'elemental'");
+  expect_refusal("noend.ply", "ply\nformat ascii 1.0\nelement vertex 4\n", mesh_defect::unreadable,
+                 "truncated header");
+  expect_refusal("count.ply", ply("ascii", "element vertex 3.5\n", ""), mesh_defect::unreadable,
+                 "line 3: expected \"element NAME COUNT\"");
+  expect_refusal("negative.ply", ply("ascii", "element vertex -4\n", ""), mesh_defect::unreadable,
+                 "line 3: expected \"element NAME COUNT\"");
+  expect_refusal("twice.ply", ply("ascii", "element vertex 1\nproperty float x\nproperty float x\n", ""),
+                 mesh_defect::unreadable, "line 5: a second property 'x'");
+  expect_refusal("noz.ply",
+                 ply("ascii", "element vertex 1\nproperty float x\nproperty float y\n", "0 0\n"),
+                 mesh_defect::unreadable, "line 3: the element 'vertex' has no property z");
+  expect_refusal("noindices.ply",
+                 ply("ascii", tetra_ply_vertices + "element face 1\nproperty int v\n",
+                     tetra_points + "0\n"),
+                 mesh_defect::unreadable, "has no list of integers vertex_indices");
+}
+
+TEST_CASE("hostile PLY: counts against the file's size, values exact and in range") {
+  SUBCASE("a count the bytes left cannot hold is refused before anything is allocated") {
+    largest_allocation = 0;
+    expect_refusal("huge.ply",
+                   ply("ascii",
+                       "element vertex 100000000\nproperty float x\nproperty float y\n"
+                       "property float z\n",
+                       "0 0 0\n"),
+                   mesh_defect::unreadable,
+                   "line 3: the header announces 100000000 elements 'vertex', more than the 6 "
+                   "bytes left can hold");
+    CHECK(largest_allocation < 100000);
+    expect_refusal("huge_binary.ply",
+                   ply("binary_little_endian",
+                       "element vertex 4000000000\nproperty double x\nproperty double y\n"
+                       "property double z\n",
+                       std::string(24, '\0')),
+                   mesh_defect::unreadable, "more than the 24 bytes left can hold");
+  }
+  SUBCASE("binary: exactly the bytes the header announces") {
+    std::string data;
+    for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f})
+      data.append(reinterpret_cast<const char*>(&x), 4);
+    for (const auto& f : std::vector<std::array<int, 3>>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) {
+      data += '\3';
+      for (int i : f) data.append(reinterpret_cast<const char*>(&i), 4);
+    }
+    const std::string good = ply("binary_little_endian", tetra_ply_header, data);
+    CHECK(read_topology(write_file("good.ply", good)).faces.size() == 4);
+    expect_refusal("short.ply", good.substr(0, good.size() - 1), mesh_defect::unreadable,
+                   "truncated file: the data ends before element face 3, property vertex_indices");
+    expect_refusal("long.ply", good + "x", mesh_defect::unreadable,
+                   "1 bytes after the elements the header announces");
+  }
+  SUBCASE("ascii: every value a whole token of its type's range") {
+    CHECK(read_topology(write_file("good.ply", ply("ascii", tetra_ply_header, tetra_ply_data)))
+              .faces.size() == 4);
+    expect_refusal("index.ply",
+                   ply("ascii", tetra_ply_header, tetra_points + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 0.5\n"),
+                   mesh_defect::unreadable,
+                   "line 17: element face 3, property vertex_indices: '0.5' is not an integer of "
+                   "-2147483648 to 2147483647");
+    expect_refusal("bigindex.ply",
+                   ply("ascii", tetra_ply_header,
+                       tetra_points + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 99999999999999999999\n"),
+                   mesh_defect::unreadable, "'9999999999999999...' is not an integer of -2147483648");
+    expect_refusal("count300.ply",
+                   ply("ascii", tetra_ply_header, tetra_points + "300 0 2 1\n"),
+                   mesh_defect::unreadable, "(the list's count): '300' is not an integer of 0 to 255");
+    expect_refusal("range.ply",
+                   ply("ascii", tetra_ply_header, tetra_points + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 4\n"),
+                   mesh_defect::index_out_of_range, "face 3 names vertex 4 of 4");
+    expect_refusal("negindex.ply",
+                   ply("ascii", tetra_ply_header, tetra_points + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 -1\n"),
+                   mesh_defect::index_out_of_range, "face 3 names vertex below 0 of 4");
+    expect_refusal("word.ply", ply("ascii", tetra_ply_header, "0 0 0\n1 zero 0\n0 1 0\n0 0 1\n" + tetra_faces),
+                   mesh_defect::unreadable,
+                   "line 11: element vertex 1, property y: 'zero' is not a number");
+    expect_refusal("nan.ply", ply("ascii", tetra_ply_header, "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + tetra_faces),
+                   mesh_defect::non_finite_coordinate, "element vertex 1, property y is nan");
+    expect_refusal("after.ply", ply("ascii", tetra_ply_header, tetra_ply_data + "7\n"),
+                   mesh_defect::unreadable, "line 18: data after the elements the header announces");
+  }
+}
+
+TEST_CASE("hostile OFF: exact integers, counts in range, no allocation by the header") {
+  expect_refusal("bigindex.off",
+                 off(4, 4, tetra_points + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 99999999999999999999\n"),
+                 mesh_defect::index_out_of_range,
+                 "line 10: face 3 names vertex '99999999999999999999' of 4");
+  expect_refusal("half.off", off(4, 4, tetra_points + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 0.5\n"),
+                 mesh_defect::unreadable, "line 10: face 3: '0.5' is not an index");
+  expect_refusal("count.off", off(4, 4, tetra_points + "3 0 2 1\n3.5 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+                 mesh_defect::unreadable, "line 8: face 1: expected a vertex count and as many indices");
+  expect_refusal("counts.off", "OFF\n4 4.5 0\n" + tetra_points + tetra_faces, mesh_defect::unreadable,
+                 "line 2: expected the vertex, face and edge counts, 3 integers");
+  expect_refusal("toomany.off", "OFF\n3000000000 1 0\n", mesh_defect::unreadable,
+                 "line 2: the vertex count 3000000000 is out of range (0 to 2147483647)");
+  expect_refusal("4off.off", "4OFF\n4 4 0\n", mesh_defect::unreadable,
+                 "the OFF variant '4OFF' is not read");
+  expect_refusal("binary.off", "OFF BINARY\n", mesh_defect::unreadable,
+                 "the OFF variant 'OFF BINARY' is not read");
+  expect_refusal("after.off", off(4, 4, tetra_points + tetra_faces + "3 0 1 2\n"),
+                 mesh_defect::unreadable, "line 11: data after the last face");
+  SUBCASE("a header of 10^8 vertices and faces in an otherwise empty file fails at once") {
+    largest_allocation = 0;
+    const auto start = std::chrono::steady_clock::now();
+    expect_refusal("empty_body.off", "OFF\n100000000 100000000 0\n", mesh_defect::unreadable,
+                   "truncated file: the header announces 100000000 vertices and 100000000 faces, "
+                   "the file ends at line 2 after 0 vertices");
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    CHECK(largest_allocation < 100000);
+  }
+}
+
+TEST_CASE("hostile OBJ and STL: indices of 2^31 or more, sizes, shapes") {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  expect_refusal("big.obj", v + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 2147483648\n",
+                 mesh_defect::index_out_of_range,
+                 "line 8: face 3 names vertex 2147483648 or more (1-based) of 4");
+  expect_refusal("huge.obj", v + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 99999999999999999999\n",
+                 mesh_defect::index_out_of_range, "face 3 names vertex 2147483648 or more");
+  expect_refusal("wrap.obj", v + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4294967297\n",
+                 mesh_defect::index_out_of_range, "face 3 names vertex 2147483648 or more");
+  expect_refusal("negative.obj", v + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 -5\n",
+                 mesh_defect::index_out_of_range, "line 8: face 3 names vertex '-5' with 4 vertices");
+  expect_refusal("half.obj", v + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 0.5\n", mesh_defect::unreadable,
+                 "line 8: face 3: '0.5' is not an index");
+  expect_refusal("zero.obj", v + "f 0 3 2\n", mesh_defect::unreadable, "'0' is not an index");
+  expect_refusal("line.obj", v + "l 1 2\n", mesh_defect::unreadable, "line 5: unknown statement 'l'");
+  // Negative indices count back; "i/t/n" reads i: the tetrahedron again.
+  CHECK(read_topology(write_file("rel.obj", v + "vt 0 0\nf -4 -2 -3\nf 1/1 2/1 4/1\nf 1//1 4//1 3//1\n"
+                                                "f 2/1/1 3/1/1 4/1/1\n"))
+            .faces.size() == 4);
+
+  expect_refusal("size.stl", std::string(80, 'x') + std::string("\x02\0\0\0", 4) + std::string(60, '\0'),
+                 mesh_defect::unreadable,
+                 "a binary STL file whose header announces 2 triangles, 184 bytes, has 144 bytes");
+  largest_allocation = 0;
+  expect_refusal("count.stl", std::string(80, 'x') + std::string("\xff\xff\xff\x7f", 4),
+                 mesh_defect::unreadable, "announces 2147483647 triangles");
+  CHECK(largest_allocation < 100000);
+  expect_refusal("four.stl",
+                 "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                 "vertex 1 1 0\nendloop\nendfacet\nendsolid t\n",
+                 mesh_defect::unreadable, "line 7: facet 0 has more than 3 vertices");
+  expect_refusal("open.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n",
+                 mesh_defect::unreadable, "facet 0 has no endfacet");
+  expect_refusal("word.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 x 0\n",
+                 mesh_defect::unreadable, "line 4: facet 0: 'x' is not a number");
+}
+
+TEST_CASE("an exception inside a reader becomes an invalid_mesh naming the file") {
+  const fs::path p = "some/mesh.ply";
+  for (int kind = 0; kind < 3; ++kind) {
+    CAPTURE(kind);
+    try {
+      io::reading(p, [&]() -> int {
+        if (kind == 0) throw std::bad_alloc();
+        if (kind == 1) throw std::length_error("vector::_M_default_append");
+        throw CGAL::Precondition_exception("CGAL", "expr", "file", 1, "msg");
+      });
+      FAIL("nothing thrown");
+    } catch (const invalid_mesh& e) {
+      CHECK(e.defect() == mesh_defect::unreadable);
+      const std::string what = e.what();
+      CHECK(what.rfind("some/mesh.ply: unreadable: ", 0) == 0);
+      if (kind == 0) CHECK(contains(what, "not enough memory to read the file"));
+    }
+  }
+  // An arges error passes unchanged.
+  CHECK_THROWS_WITH_AS(io::reading(p, []() -> int { throw format_error("x"); }), "x", format_error);
 }
 
 TEST_CASE("file defects: the topology checks, with the path in front") {
@@ -375,14 +618,14 @@ TEST_CASE("the one-pass OFF parser gives CGAL's reader's mesh, or leaves the fil
     CHECK(a.V == b.V);
     CHECK(a.F == b.F);
   }
-  CHECK(detail::parse_triangle_off(off(4, 4, tetra_points + tetra_faces)).has_value());
+  CHECK(io::parse_triangle_off(off(4, 4, tetra_points + tetra_faces)).has_value());
   for (const std::string& text :
        {"# c\n" + off(4, 4, tetra_points + tetra_faces), off(4, 1, quad + "4 0 1 2 3\n"),
         off(4, 4, tetra_points + "3 0 2 9\n"), off(4, 4, tetra_points),
         off(4, 4, "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + tetra_faces),
         "COFF\n4 4 0\n" + tetra_points + tetra_faces}) {
     CAPTURE(text);
-    CHECK_FALSE(detail::parse_triangle_off(text).has_value());
+    CHECK_FALSE(io::parse_triangle_off(text).has_value());
   }
   // Its errors are the CGAL path's: a bad file is diagnosed as before.
   CHECK(contains(expect_defect(write_file("p8.off", off(4, 4, tetra_points + "3 0 2 9\n")),
@@ -390,18 +633,127 @@ TEST_CASE("the one-pass OFF parser gives CGAL's reader's mesh, or leaves the fil
                  "names vertex 9 of 4"));
 }
 
-TEST_CASE("the one-pass OFF parser reads the PSB as CGAL's reader does, bit for bit") {
+namespace {
+
+// CGAL's reader's soup of `path` (the reference arges's readers match), nullopt when it fails.
+std::optional<polygon_soup> cgal_soup(const fs::path& path) {
+  polygon_soup s;
+  if (!CGAL::IO::read_polygon_soup(path.string(), s.points, s.polygons,
+                                   CGAL::parameters::verbose(false)))
+    return std::nullopt;
+  return s;
+}
+
+// Whether two soups hold the same points, bit for bit, and the same polygons, in order.
+bool same_soup(const polygon_soup& a, const polygon_soup& b) {
+  if (a.points.size() != b.points.size() || a.polygons != b.polygons) return false;
+  for (std::size_t v = 0; v < a.points.size(); ++v)
+    for (int k = 0; k < 3; ++k)
+      if (std::bit_cast<std::uint64_t>(a.points[v][k]) != std::bit_cast<std::uint64_t>(b.points[v][k]))
+        return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("arges's readers give CGAL's readers' points and polygons, in order") {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  std::string be;  // the tetrahedron as big-endian binary PLY, double coordinates
+  auto put_be = [&](auto x) {
+    char b[sizeof x];
+    std::memcpy(b, &x, sizeof x);
+    std::reverse(b, b + sizeof x);
+    be.append(b, sizeof x);
+  };
+  for (double x : {0.1, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}) put_be(x);
+  for (const auto& f : std::vector<std::array<std::uint32_t, 3>>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) {
+    put_be(std::uint16_t{3});
+    for (std::uint32_t i : f) put_be(i);
+  }
+  const std::string stl =
+      "solid t\n"
+      "facet normal 0 0 -1\n outer loop\n  vertex 0 0 0\n  vertex 0 1 0\n  vertex 1 0 0\n"
+      " endloop\nendfacet\n"
+      "facet normal 0 -1 0\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 0 1\n"
+      " endloop\nendfacet\n"
+      "facet normal -1 0 0\n outer loop\n  vertex -0 0 0\n  vertex 0 0 1\n  vertex 0 1 0\n"
+      " endloop\nendfacet\n"
+      "facet normal 1 1 1\n outer loop\n  vertex 1 0 0\n  vertex 0 1 0\n  vertex 0 0 1.0\n"
+      " endloop\nendfacet\nendsolid t\n";
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"a.off", off(4, 4, tetra_points + tetra_faces)},
+           {"comments.off", "# c\nOFF # c\n4 4 0\n\n" + tetra_points + "# c\n" + tetra_faces},
+           {"colours.off", "COFF\n4 4 0\n0 0 0 255 0 0 1\n1 0 0 0 255 0 1\n0 1 0 0 0 255 1\n"
+                           "0 0 1 9 9 9 1\n3 0 2 1 1 0 0\n3 0 1 3\n3 0 3 2 0.5 0.5 0.5\n3 1 2 3\n"},
+           {"normals.off", "NOFF\n4 4 0\n0 0 0 0 0 -1\n1 0 0 1 0 0\n0 1 0 0 1 0\n0 0 1 0 0 1\n" +
+                               tetra_faces},
+           {"one_line.off", "OFF 4 4 0\n+0 0 0\n1e0 0 0\n0 1.000000000000000000001 0\n0 0 .1\n" +
+                                tetra_faces},
+           {"quads.off", off(8, 6, "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                                   "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")},
+           {"crlf.off", "OFF\r\n4 4 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n0 0 1\r\n3 0 2 1\r\n"
+                        "3 0 1 3\r\n3 0 3 2\r\n3 1 2 3\r\n"},
+           {"a.obj", "# c\no t\n" + v + "vn 0 0 1\nvt 0 0\ng x\ns 1\nusemtl m\n"
+                     "f 1 3 2\nf 1/1 2/1 4/1\nf -4//1 -1//1 -2//1\nf 2/1/1 3/1/1 4/1/1\n"},
+           {"w.obj", "v 0 0 0 1\nv 1 0 0 1\nv 0 1 0 1\nv 0 0 1 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"},
+           {"a.ply", ply("ascii",
+                         "comment c\nobj_info o\nelement vertex 4\nproperty double x\nproperty float y\n"
+                         "property float z\nproperty uchar red\nproperty uchar green\n"
+                         "property uchar blue\nelement face 4\nproperty list uint8 uint32 vertex_indices\n"
+                         "property float quality\nelement edge 1\nproperty int vertex1\n"
+                         "property int vertex2\n",
+                         "0.1 0.1 0.1 1 2 3\n1 0 0 1 2 3\n0 +1 0 1 2 3\n0 0 1e0 1 2 3\n"
+                         "3 0 2 1 0.5\n3 0 1 3 1\n3 0 3 2 -7\n3 1 2 3 1\n0 1\n")},
+           {"be.ply", ply("binary_big_endian",
+                          "element vertex 4\nproperty float64 x\nproperty float64 y\n"
+                          "property float64 z\nelement face 4\nproperty list ushort uint vertex_index\n",
+                          be)},
+           {"a.stl", stl}}) {
+    CAPTURE(name);
+    const fs::path p = write_file(name, text);
+    const auto reference = cgal_soup(p);
+    REQUIRE(reference.has_value());
+    CHECK(same_soup(read_polygon_soup(p), *reference));
+    const eigen_mesh m = read_mesh(p);
+    CHECK(m.F.rows() >= 4);
+  }
+}
+
+TEST_CASE("every PSB file reads as CGAL's reader reads it, bit for bit, by both OFF parsers") {
   const std::string psb = test::psb_folder().string();
   if (psb.empty()) ARGES_SKIP(test::psb_missing);
-  for (int i = 1; i <= 400; i += 7) {
+  int files = 0;
+  for (int i = 1; i <= 400; ++i) {
     const fs::path p = fs::path(psb) / "off" / (std::to_string(i) + ".off");
     if (!fs::exists(p)) continue;
     CAPTURE(p.string());
-    REQUIRE(detail::read_common_off(p).has_value());
-    const eigen_mesh a = read_mesh(p), b = triangulate(read_polygon_soup(p), p);
-    CHECK(std::memcmp(a.V.data(), b.V.data(), sizeof(double) * std::size_t(a.V.size())) == 0);
-    CHECK(a.F == b.F);
+    ++files;
+    const std::string bytes = io::file_bytes(p);
+    polygon_soup reference;
+    std::istringstream in(bytes);
+    REQUIRE(CGAL::IO::read_OFF(in, reference.points, reference.polygons));
+    // The one-pass parser (read_mesh's path for every PSB file) and the general one.
+    const auto fast = io::parse_triangle_off(bytes);
+    REQUIRE(fast.has_value());
+    const io::mesh_soup general = io::parse_off(bytes);
+    REQUIRE(general.points.size() == reference.points.size());
+    REQUIRE(fast->V.rows() == static_cast<Eigen::Index>(reference.points.size()));
+    bool same = general.polygons == reference.polygons;
+    for (std::size_t v = 0; v < reference.points.size(); ++v)
+      for (int k = 0; k < 3; ++k) {
+        const double x = reference.points[v][k];
+        same = same && std::bit_cast<std::uint64_t>(general.points[v][static_cast<std::size_t>(k)]) ==
+                           std::bit_cast<std::uint64_t>(x) &&
+               std::bit_cast<std::uint64_t>(fast->V(static_cast<Eigen::Index>(v), k)) ==
+                   std::bit_cast<std::uint64_t>(x);
+      }
+    for (std::size_t f = 0; f < reference.polygons.size() && same; ++f)
+      for (int k = 0; k < 3; ++k)
+        same = same && static_cast<std::size_t>(fast->F(static_cast<Eigen::Index>(f), k)) ==
+                           reference.polygons[f][static_cast<std::size_t>(k)];
+    CHECK(same);
   }
+  CHECK(files == 380);
 }
 
 TEST_CASE("PSB meshes read and are valid closed manifolds") {

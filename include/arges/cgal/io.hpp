@@ -1,4 +1,4 @@
-// arges/cgal/io.hpp: reading meshes from OFF, OBJ, PLY and STL files through CGAL's readers.
+// arges/cgal/io.hpp: reading meshes from OFF, OBJ, PLY and STL files, as CGAL types.
 //
 // Three levels, each built on the one before:
 //   - `read_polygon_soup(path)`: the points and polygons as in the file, checked for what a
@@ -9,29 +9,31 @@
 //     an `invalid_mesh` whose message starts with the path.
 // `read_surface_mesh(path)` gives the validated mesh as a CGAL::Surface_mesh instead.
 //
+// The files are parsed by arges's own readers (arges/io/: exact numbers, every count checked
+// against the bytes there, no allocation sized by a header), not by CGAL's, which trust the
+// file: they give the points and polygons CGAL's readers give for every file those read
+// (tests/test_cgal_io.cpp compares them on the PSB and on files CGAL writes), and refuse the
+// rest with a message.
 // Every error is an `invalid_mesh` whose message starts with the path, names the defect and,
 // when known, the line and the element: "m.off: unreadable: line 7: truncated file: ...".
 // Read failures carry `mesh_defect::unreadable`, an empty file `empty`, a bad index
-// `index_out_of_range`, a NaN or infinite coordinate `non_finite_coordinate`. CGAL's readers
-// only say that they failed; for OFF and OBJ files arges then scans the file itself to say why
-// and where, for PLY and STL it names the reader that failed.
+// `index_out_of_range`, a NaN or infinite coordinate `non_finite_coordinate`; any other
+// exception while reading (memory exhausted) becomes an `unreadable` naming the file.
 //
 // Polygons with more than three vertices are triangulated by a fan from their first vertex
 // when they are convex (the fan is then exact and deterministic) and rejected otherwise: a
 // non-convex polygon needs a constrained triangulation whose result depends on the projection
 // plane, and no file of the collections arges targets has one (PSB: triangles only).
 //
-// Reading speed. CGAL's OFF reader (PSB, 380 OFF files, 7.8 M faces): 29 ms of CPU per mesh
-// on average, 1.4 us per face; with the soup's copies and the validation, `read_repaired` took
-// 88 ms of CPU on PSB mesh 305 (27.8k vertices), 18 % of its segmentation (480 ms, one core).
-// A common OFF file of triangles (no comment, no colour: every PSB file) is now parsed in one
-// pass by `std::from_chars` into the `eigen_mesh` and validated once: 21 ms, 4 % of the
-// segmentation (bench_cgal_io: read_repaired_cgal_path/1 against read_repaired_one_pass/1).
-// Any other file goes through CGAL's readers as before.
+// Reading speed: a common OFF file of triangles (no comment, no colour: every PSB file) is
+// parsed in one pass by `std::from_chars` into the `eigen_mesh` (`io::parse_triangle_off`) and
+// validated once: 21 ms on PSB mesh 305, 4 % of its segmentation (bench_cgal_io:
+// read_repaired_cgal_path/1 against read_repaired_one_pass/1); any other file goes through
+// the soup.
 //
 // The definitions of the functions below are in io.ipp: included here (header-only, target
 // arges::cgal), or compiled once into libarges_cgal_compiled (target arges::cgal_compiled,
-// cgal/compiled.hpp), so that CGAL's readers are parsed by that library alone.
+// cgal/compiled.hpp).
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -63,7 +65,7 @@ struct polygon_soup {
 };
 
 /// Reads the points and polygons of an OFF, OBJ, PLY or STL file (chosen by the extension,
-/// case-insensitive) with CGAL's readers. Throws `invalid_mesh` (message "<path>: <defect>:
+/// case-insensitive; `io::read_mesh_soup`). Throws `invalid_mesh` (message "<path>: <defect>:
 /// ...") when the file is missing, empty, of an unknown format, malformed or truncated, or has
 /// an index out of range or a NaN or infinite coordinate. Polygons keep their size.
 ARGES_CGAL_INLINE polygon_soup read_polygon_soup(const std::filesystem::path& path);
@@ -77,7 +79,7 @@ ARGES_CGAL_INLINE eigen_mesh triangulate(const polygon_soup& soup,
 
 /// Reads a triangle mesh (OFF, OBJ, PLY, STL) as an `eigen_mesh`, polygons triangulated as
 /// `triangulate` does. Checks what `read_polygon_soup` checks, not the topology. A common OFF
-/// file of triangles (`detail::parse_triangle_off`) is parsed once, directly; any other file
+/// file of triangles (`io::parse_triangle_off`) is parsed once, directly; any other file
 /// goes through `read_polygon_soup`, with the same result.
 ARGES_CGAL_INLINE eigen_mesh read_mesh(const std::filesystem::path& path);
 
@@ -92,12 +94,9 @@ ARGES_CGAL_INLINE CGAL::Surface_mesh<cgal_point> read_surface_mesh(
     const std::filesystem::path& path);
 
 namespace detail {
-/// The triangle mesh of a common OFF file (see io.ipp), nullopt for anything else.
-ARGES_CGAL_INLINE std::optional<eigen_mesh> parse_triangle_off(std::string_view text);
-/// `parse_triangle_off` of the file `path` when it is an .off file, nullopt otherwise.
+/// `io::parse_triangle_off` of the file `path` when it is an .off file, nullopt otherwise
+/// (another format, a file that is not a common OFF file, a file that cannot be read).
 ARGES_CGAL_INLINE std::optional<eigen_mesh> read_common_off(const std::filesystem::path& path);
-/// A token of the input as an error message quotes it (at most `max_bytes`, escaped).
-ARGES_CGAL_INLINE std::string excerpt(std::string_view t, std::size_t max_bytes = 16);
 }  // namespace detail
 
 /// A `triangle_mesh` as a CGAL::Surface_mesh, vertex i and face f keeping their indices.
