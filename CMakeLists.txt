@@ -22,11 +22,19 @@ cmake_dependent_option(ARGES_BUILD_TOOL "Build the arges command-line tool (with
                        "ARGES_BUILD_EXAMPLES;ARGES_WITH_CGAL" OFF)
 cmake_dependent_option(ARGES_PACKAGE_TESTS "Test the install and the use from another project" ON
                        "ARGES_BUILD_TESTS;ARGES_INSTALL" OFF)
+option(ARGES_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (Clang; docs/fuzzing.md)" OFF)
+option(ARGES_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(ARGES_TESTS "" CACHE STRING
     "The test files to build, by area (\"emd;mesh\" builds test_emd and test_mesh); empty: all")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(argesDependencies)
+if(ARGES_SANITIZE)
+  # Any report stops the program, so that a test that triggers one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
 
 # arges::arges: the core, Eigen and oneTBB (parallel loops) only.
 add_library(arges INTERFACE)
@@ -99,6 +107,10 @@ if(ARGES_BUILD_TESTS)
 endif()
 if(ARGES_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(ARGES_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 if(ARGES_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -9,6 +9,7 @@
 // vertices in a file of 20 bytes fails at once.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cctype>
@@ -58,6 +59,15 @@ inline std::string excerpt(std::string_view t, std::size_t max_bytes = 16) {
   }
   if (t.size() > max_bytes) out += "...";
   return out + "'";
+}
+
+/// A name of the file (a PLY element or property) as a message quotes it: as it is when it is
+/// printable ASCII of at most 32 bytes, else as `excerpt` quotes it.
+inline std::string name_text(std::string_view t) {
+  const bool plain = t.size() <= 32 && std::all_of(t.begin(), t.end(), [](char c) {
+                       return c > 0x20 && c < 0x7f && c != '\\' && c != '\'';
+                     });
+  return plain ? std::string(t) : excerpt(t);
 }
 
 inline std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }

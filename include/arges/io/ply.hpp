@@ -68,8 +68,8 @@ struct ply_place {
   const ply_property& property;
   bool count = false;
   std::string text() const {
-    return "element " + element.name + " " + std::to_string(item) + ", property " +
-           property.name + (count ? " (the list's count)" : "");
+    return "element " + name_text(element.name) + " " + std::to_string(item) + ", property " +
+           name_text(property.name) + (count ? " (the list's count)" : "");
   }
 };
 
