@@ -30,7 +30,8 @@ function(arges_fuzzer name source library)
            COMMAND ${CMAKE_COMMAND} -E env sh -c "mkdir -p '${found}' && exec \"$0\" \"$@\""
                    $<TARGET_FILE:${name}> ${options} -max_total_time=${ARGES_FUZZ_SECONDS}
                    -print_final_stats=1 -artifact_prefix=${found}/ ${found} ${corpora})
-  set_tests_properties(fuzz.${name}.replay fuzz.${name}.run PROPERTIES LABELS fuzz)
+  set_tests_properties(fuzz.${name}.replay fuzz.${name}.run PROPERTIES LABELS fuzz
+                       ENVIRONMENT UBSAN_OPTIONS=print_stacktrace=1)
   math(EXPR limit "${ARGES_FUZZ_SECONDS} + 300")
   set_tests_properties(fuzz.${name}.run PROPERTIES TIMEOUT ${limit})
 endfunction()

@@ -364,6 +364,12 @@ TEST_CASE("hostile PLY: the header's grammar is checked before any data is read"
   expect_refusal("noz.ply",
                  ply("ascii", "element vertex 1\nproperty float x\nproperty float y\n", "0 0\n"),
                  mesh_defect::unreadable, "line 3: the element 'vertex' has no property z");
+  // Names of the file's own are quoted printable, as any token is.
+  const std::string what = expect_defect(
+      write_file("name.ply", ply("ascii", "element \xff\x01 1\nproperty float \x80\n", "x\n")),
+      mesh_defect::unreadable);
+  CHECK(contains(what, "element '\\xff\\x01' 0, property '\\x80'"));
+  CHECK(std::all_of(what.begin(), what.end(), [](char c) { return c >= 0x20 && c < 0x7f; }));
   expect_refusal("noindices.ply",
                  ply("ascii", tetra_ply_vertices + "element face 1\nproperty int v\n",
                      tetra_points + "0\n"),
