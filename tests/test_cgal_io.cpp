@@ -608,16 +608,19 @@ TEST_CASE("round trips through CGAL's writers: OFF, OBJ, PLY, STL") {
   }
 }
 
-TEST_CASE("the one-pass OFF parser gives CGAL's reader's mesh, or leaves the file to it") {
-  // Files the parser takes, and files it leaves to CGAL (comment, colour, COFF, a quad,
-  // a blank-separated layout): read_mesh is the same either way.
+TEST_CASE("the one-pass OFF parser gives the general reader's mesh, or leaves the file to it") {
+  // Files the parser takes, and files it leaves to the general reader (comment, colour, a
+  // quad): read_mesh is the same either way.
   const std::string quad = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
-  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+  // No structured binding: Clang 14 cannot capture one (CAPTURE is a lambda).
+  for (const auto& file : std::vector<std::pair<std::string, std::string>>{
            {"p1.off", off(4, 4, tetra_points + tetra_faces)},
            {"p2.off", "OFF\r\n4 4 0\r\n" + tetra_points + tetra_faces},
            {"p3.off", "# a comment\n" + off(4, 4, tetra_points + tetra_faces)},
            {"p4.off", off(4, 4, tetra_points + "3 0 2 1 255 0 0\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")},
            {"p6.off", off(4, 1, quad + "4 0 1 2 3\n")}}) {
+    const std::string& name = file.first;
+    const std::string& text = file.second;
     CAPTURE(name);
     const fs::path p = write_file(name, text);
     const eigen_mesh a = read_mesh(p), b = triangulate(read_polygon_soup(p), p);
@@ -633,7 +636,7 @@ TEST_CASE("the one-pass OFF parser gives CGAL's reader's mesh, or leaves the fil
     CAPTURE(text);
     CHECK_FALSE(io::parse_triangle_off(text).has_value());
   }
-  // Its errors are the CGAL path's: a bad file is diagnosed as before.
+  // Its errors are the general reader's: a bad file is diagnosed with its line.
   CHECK(contains(expect_defect(write_file("p8.off", off(4, 4, tetra_points + "3 0 2 9\n")),
                                mesh_defect::index_out_of_range),
                  "names vertex 9 of 4"));
@@ -686,7 +689,8 @@ TEST_CASE("arges's readers give CGAL's readers' points and polygons, in order") 
       " endloop\nendfacet\n"
       "facet normal 1 1 1\n outer loop\n  vertex 1 0 0\n  vertex 0 1 0\n  vertex 0 0 1.0\n"
       " endloop\nendfacet\nendsolid t\n";
-  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+  // No structured binding: Clang 14 cannot capture one (CAPTURE is a lambda).
+  for (const auto& file : std::vector<std::pair<std::string, std::string>>{
            {"a.off", off(4, 4, tetra_points + tetra_faces)},
            {"comments.off", "# c\nOFF # c\n4 4 0\n\n" + tetra_points + "# c\n" + tetra_faces},
            {"colours.off", "COFF\n4 4 0\n0 0 0 255 0 0 1\n1 0 0 0 255 0 1\n0 1 0 0 0 255 1\n"
@@ -715,6 +719,8 @@ TEST_CASE("arges's readers give CGAL's readers' points and polygons, in order") 
                           "property float64 z\nelement face 4\nproperty list ushort uint vertex_index\n",
                           be)},
            {"a.stl", stl}}) {
+    const std::string& name = file.first;
+    const std::string& text = file.second;
     CAPTURE(name);
     const fs::path p = write_file(name, text);
     const auto reference = cgal_soup(p);
