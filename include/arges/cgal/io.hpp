@@ -11,9 +11,11 @@
 //
 // The files are parsed by arges's own readers (arges/io/: exact numbers, every count checked
 // against the bytes there, no allocation sized by a header), not by CGAL's, which trust the
-// file: they give the points and polygons CGAL's readers give for every file those read
-// (tests/test_cgal_io.cpp compares them on the PSB and on files CGAL writes), and refuse the
-// rest with a message.
+// file (a PLY property before any element crashed its reader). They give the points and
+// polygons CGAL's readers give, in the same order (tests/test_cgal_io.cpp compares them on
+// every PSB file and on files of each format), and refuse with a message what CGAL's took
+// without a word (an index of 2^31, a count of 3.5, data after the last face) and the OFF
+// variants they do not read (binary, homogeneous, n-dimensional).
 // Every error is an `invalid_mesh` whose message starts with the path, names the defect and,
 // when known, the line and the element: "m.off: unreadable: line 7: truncated file: ...".
 // Read failures carry `mesh_defect::unreadable`, an empty file `empty`, a bad index

@@ -83,11 +83,13 @@ inline mesh_soup parse_off(std::string_view text, std::string_view name = {}) {
   // Reserved as far as the bytes left can hold them ("0 0 0\n", "0\n"), not as announced.
   soup.points.reserve(std::min(vertices, s.bytes_left() / 6));
   soup.polygons.reserve(std::min(faces, s.bytes_left() / 2));
+  auto truncated = [&](std::size_t read, const char* what) {
+    read_error(name, mesh_defect::unreadable,
+               "truncated file: " + announced + ", the file ends at line " +
+                   std::to_string(s.line()) + " after " + std::to_string(read) + " " + what);
+  };
   for (std::size_t v = 0; v < vertices; ++v) {
-    if (!s.next(tk))
-      read_error(name, mesh_defect::unreadable,
-                 "truncated file: " + announced + ", the file ends at line " +
-                     std::to_string(s.line()) + " after " + std::to_string(v) + " vertices");
+    if (!s.next(tk)) truncated(v, "vertices");
     const std::string where = at_line(s.line()) + "vertex " + std::to_string(v);
     if (tk.size() < 3)
       read_error(name, mesh_defect::unreadable,
@@ -106,10 +108,7 @@ inline mesh_soup parse_off(std::string_view text, std::string_view name = {}) {
     soup.points.push_back(p);
   }
   for (std::size_t f = 0; f < faces; ++f) {
-    if (!s.next(tk))
-      read_error(name, mesh_defect::unreadable,
-                 "truncated file: " + announced + ", the file ends at line " +
-                     std::to_string(s.line()) + " after " + std::to_string(f) + " faces");
+    if (!s.next(tk)) truncated(f, "faces");
     const std::string where = at_line(s.line()) + "face " + std::to_string(f);
     const auto n = parse_integer(tk[0]);
     if (!n || *n < 0 || static_cast<unsigned long long>(*n) > tk.size() - 1)
