@@ -199,26 +199,19 @@ TEST_CASE("loss: one vertex sent to 1e7 or 1e308 is refused, saying how much wou
 
 TEST_CASE("loss: every input face is traced to a face of the repair, a removed one to its "
           "nearest") {
-  // A duplicated face and a zero-area sliver (edge (a, b) of face 0 split at its midpoint on
-  // one side only): two faces removed, the others kept on their points.
+  // A duplicated face and a face on a repeated vertex: both removed, the others kept.
   const eigen_mesh clean = test::icosphere(2);
   eigen_mesh m = clean;
-  const int a = m.F(0, 0), b = m.F(0, 1), c = m.F(0, 2);
-  const int mid = static_cast<int>(m.V.rows());
-  m.V.conservativeResize(mid + 1, 3);
-  m.V.row(mid) = (m.V.row(a) + m.V.row(b)) / 2;
-  m.F.row(0) << a, mid, c;
-  m.F.conservativeResize(m.F.rows() + 3, 3);
-  m.F.row(m.F.rows() - 3) << mid, b, c;
-  m.F.row(m.F.rows() - 2) << mid, a, b;
+  m.F.conservativeResize(m.F.rows() + 2, 3);
+  m.F.row(m.F.rows() - 2) << clean.F(7, 0), clean.F(7, 0), clean.F(7, 1);
   m.F.row(m.F.rows() - 1) = m.F.row(40);
   const repaired_mesh r = repair(m);
   CAPTURE(r.report.to_string());
   REQUIRE(r.face_of_input.size() == static_cast<std::size_t>(m.F.rows()));
   REQUIRE(r.input_of_face.size() == static_cast<std::size_t>(r.mesh.F.rows()));
   CHECK(r.report.faces_removed == static_cast<std::size_t>(m.F.rows() - r.mesh.F.rows()));
-  CHECK(r.report.faces_removed >= 1);  // the duplicate at least
-  CHECK(r.report.faces_changed > r.report.faces_removed);  // the flip reshaped two faces
+  CHECK(r.report.faces_removed == 2);
+  CHECK(r.report.faces_changed == 1);  // a duplicate loses nothing of the surface
   CHECK(r.report.face_loss() < 0.05);
   // A kept input face stands for the face on its points, which stands for it (the first of a
   // duplicate pair, the other not lost); every input face's stand-in is near it.
@@ -226,12 +219,14 @@ TEST_CASE("loss: every input face is traced to a face of the repair, a removed o
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
     const std::size_t g = r.face_of_input[static_cast<std::size_t>(f)];
     const auto centroid = [](const eigen_mesh& x, Eigen::Index i) {
-      return Eigen::RowVector3d((x.V.row(x.F(i, 0)) + x.V.row(x.F(i, 1)) + x.V.row(x.F(i, 2))) / 3);
+      return Eigen::RowVector3d((x.V.row(x.F(i, 0)) + x.V.row(x.F(i, 1)) + x.V.row(x.F(i, 2))) /
+                                3);
     };
     CHECK((centroid(m, f) - centroid(r.mesh, static_cast<Eigen::Index>(g))).norm() < 0.3);
     if (r.input_of_face[g] == static_cast<std::size_t>(f)) ++kept;
   }
-  CHECK(kept == static_cast<std::size_t>(m.F.rows()) - r.report.faces_changed - 1);  // 1 duplicate
+  const std::size_t duplicates = 1;
+  CHECK(kept == static_cast<std::size_t>(m.F.rows()) - r.report.faces_changed - duplicates);
   // Labels carried both ways: one per input face, and back to the repair's faces.
   std::vector<int> labels(static_cast<std::size_t>(r.mesh.F.rows()));
   for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = static_cast<int>(f % 5);
