@@ -352,6 +352,11 @@ TEST_CASE("holes: the repair options as a database records them, and back") {
   CHECK(repair_options::from_parameters("").parameters() == d.parameters());
   CHECK_THROWS_AS(repair_options::from_parameters("max_hole_perimeter=x"), invalid_argument);
   CHECK_THROWS_AS(repair_options::from_parameters("depth=3"), invalid_argument);
+  // Each recorded value in its declared range (repair_options::fields).
+  CHECK_THROWS_WITH_AS(repair_options::from_parameters("max_loss=2"),
+                       doctest::Contains("max_loss=2 is out of range [0, 1]"), invalid_argument);
+  CHECK_THROWS_AS(repair_options::from_parameters("min_kept_fraction=-0.5"), invalid_argument);
+  CHECK_THROWS_AS(repair_options::from_parameters("keep_largest_component=2"), invalid_argument);
 }
 
 TEST_CASE("holes: two triangles stay refused (a hole is not a missing side)") {

@@ -31,15 +31,15 @@ inline repair_options repair_options_from(arguments& args, bool& typed,
   repair_options r = base;
   typed = false;
   if (const auto v = args.option("--max-hole-perimeter")) {
-    r.max_hole_perimeter = number<double>("--max-hole-perimeter", *v, 0.0);
+    r.max_hole_perimeter = number<double>("--max-hole-perimeter", *v, range_of(r, r.max_hole_perimeter).value());
     typed = true;
   }
   if (const auto v = args.option("--max-hole-area")) {
-    r.max_patch_area = number<double>("--max-hole-area", *v, 0.0);
+    r.max_patch_area = number<double>("--max-hole-area", *v, range_of(r, r.max_patch_area).value());
     typed = true;
   }
   if (const auto v = args.option("--repair-max-loss")) {
-    r.max_loss = number<double>("--repair-max-loss", *v, 0.0);
+    r.max_loss = number<double>("--repair-max-loss", *v, range_of(r, r.max_loss).value());
     typed = true;
   }
   return r;

@@ -98,45 +98,29 @@ struct repair_options {
   /// The default passes every PSB mesh with a margin (docs/safety.md).
   double max_loss = 0.05;
 
-  /// "max_hole_perimeter=1,max_patch_area=0.1": what a database records (`from_parameters`
-  /// reads it back).
-  std::string parameters() const {
-    return "max_hole_perimeter=" + shortest_text(max_hole_perimeter) +
-           ",max_patch_area=" + shortest_text(max_patch_area) +
-           ",keep_largest_component=" + (keep_largest_component ? "1" : "0") +
-           ",min_kept_fraction=" + shortest_text(min_kept_fraction) +
-           ",max_loss=" + shortest_text(max_loss);
+  /// The fields by name with their ranges (parameters.hpp), in the order they are recorded.
+  template <class Self, class Visit>
+  static void fields(Self& o, Visit&& visit) {
+    visit("max_hole_perimeter", o.max_hole_perimeter, value_range{0, 1e6});
+    visit("max_patch_area", o.max_patch_area, value_range{0, 1e6});
+    visit("keep_largest_component", o.keep_largest_component);
+    visit("min_kept_fraction", o.min_kept_fraction, value_range{0, 1});
+    visit("max_loss", o.max_loss, value_range{0, 1});
   }
-  /// The options `parameters()` wrote; throws `invalid_argument` on anything else.
-  static repair_options from_parameters(const std::string& text) {
-    repair_options r;
-    std::stringstream in(text);
-    for (std::string item; std::getline(in, item, ',');) {
-      const auto eq = item.find('=');
-      const std::string key = item.substr(0, eq);
-      double v = 0;
-      std::size_t used = 0;
-      try {
-        v = eq == std::string::npos ? 0 : std::stod(item.substr(eq + 1), &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (eq == std::string::npos || used != item.size() - eq - 1)
-        throw invalid_argument("repair parameters: cannot read \"" + item + "\"");
-      if (key == "max_hole_perimeter")
-        r.max_hole_perimeter = v;
-      else if (key == "max_patch_area")
-        r.max_patch_area = v;
-      else if (key == "keep_largest_component")
-        r.keep_largest_component = v != 0;
-      else if (key == "min_kept_fraction")
-        r.min_kept_fraction = v;
-      else if (key == "max_loss")
-        r.max_loss = v;
-      else
-        throw invalid_argument("repair parameters: unknown \"" + key + "\"");
-    }
-    return r;
+
+  /// "max_hole_perimeter=1,max_patch_area=0.1,...": what a database records, its fields
+  /// separated by commas (`from_parameters` reads it back).
+  std::string parameters() const {
+    std::string text = parameters_of(*this);
+    std::replace(text.begin(), text.end(), ' ', ',');
+    return text;
+  }
+  /// The options `parameters()` wrote (absent keys keep their defaults); throws
+  /// `invalid_argument` naming a key that is not an option or a value that does not read or
+  /// is out of its range.
+  static repair_options from_parameters(std::string text) {
+    std::replace(text.begin(), text.end(), ',', ' ');
+    return options_from<repair_options>(text, "repair parameters");
   }
 };
 
