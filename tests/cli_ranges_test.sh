@@ -87,9 +87,10 @@ expect 1 '^arges query: spheres0.arges: the recorded attribute parameters: .*sph
   "$arges" query spheres0.arges c1.off
 expect 1 '^arges eval: spheres0.arges: the recorded attribute parameters: .*spheres=0' \
   "$arges" eval spheres0.arges
-# The first attribute value of the second object (its name "c2.off" precedes its ARG: the node
-# count, then the first unary attribute's length and values).
-nan_at='i = body.find(b"c2.off") + len(b"c2.off"); i = body.find(b"three", i) + len(b"three") + 8 + 4 + 4'
+# The first attribute value of the second object: after its name "c2.off" and class "three",
+# its ordinal (8 bytes) and its mesh's fingerprint (17, database_file.hpp), then its ARG: the
+# node count (4), the first unary attribute's length (4) and values.
+nan_at='i = body.find(b"c2.off") + len(b"c2.off"); i = body.find(b"three", i) + len(b"three") + 8 + 17 + 4 + 4'
 patch db.arges nan.arges "$nan_at; body[i:i+8] = struct.pack('<d', float('nan'))"
 expect 1 '^arges query: nan.arges: object 1 \("c2.off"\): ARG: attribute value 0 is NaN' \
   "$arges" query nan.arges c1.off
