@@ -97,4 +97,8 @@ expect 1 '^arges query: nan.arges: object 1 \("c2.off"\): ARG: attribute value 0
 patch db.arges inf.arges "$nan_at; body[i:i+8] = struct.pack('<d', float('inf'))"
 expect 1 'inf.arges: object 1 \("c2.off"\): ARG: attribute value 0 is infinite' \
   "$arges" eval inf.arges
+# Every command's --threads.
+expect 2 '--threads wants an integer in \[1, 1024\], not "99999999"' \
+  "$arges" query db.arges c1.off --threads 99999999
+expect 2 '--threads wants an integer in \[1, 1024\], not "0"' "$arges" eval db.arges --threads 0
 echo "cli ranges test: ok"

@@ -126,6 +126,10 @@ T number(std::string_view option, const std::string& text, const value_range& ra
   return x;
 }
 
+/// The range of every command's --threads: more threads than this only oversubscribe the
+/// cores, and a count of millions has oneTBB start threads for minutes.
+inline constexpr value_range thread_range{1, 1024};
+
 /// `number` at least `min`.
 template <class T>
 T number(std::string_view option, const std::string& text, T min) {

@@ -471,7 +471,7 @@ inline int run_index(int argc, char** argv) {
       else if (a == "--method") method = args.value(a);
       else if (a == "--global-weight")
         global_weight = cli::number<double>(a, args.value(a), 0.0);
-      else if (a == "--threads") threads = detail::positive(a, args.value(a));
+      else if (a == "--threads") threads = cli::number<std::size_t>(a, args.value(a), cli::thread_range);
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
       else if (a == "--shard") {
@@ -723,7 +723,7 @@ inline int run_query(int argc, char** argv) {
       else if (a == "--html") html = args.value(a);
       else if (a == "--labels") labels = args.value(a);
       else if (a == "--amplifier") amplifier = args.value(a);
-      else if (a == "--threads") threads = detail::positive(a, args.value(a));
+      else if (a == "--threads") threads = cli::number<std::size_t>(a, args.value(a), cli::thread_range);
       else if (a == "--strict") strict = true;
       else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
       else positional.push_back(a);
@@ -887,7 +887,7 @@ inline int run_eval(int argc, char** argv) {
       else if (a == "--pr") pr = args.value(a);
       else if (a == "--pr-classes") pr_classes = true;
       else if (a == "--amplifier") amplifier = args.value(a);
-      else if (a == "--threads") threads = detail::positive(a, args.value(a));
+      else if (a == "--threads") threads = cli::number<std::size_t>(a, args.value(a), cli::thread_range);
       else if (a == "--classes") classes = cli::comma_list(a, args.value(a));
       else if (!a.empty() && a[0] == '-') throw detail::usage_error("unknown option " + a);
       else files.push_back(a);

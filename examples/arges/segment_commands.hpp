@@ -230,7 +230,7 @@ inline int run_seg_eval(int argc, char** argv) {
     const auto half = args.option("--half");
     if (half && *half != "odd" && *half != "even")
       throw usage_error("--half is odd or even, not " + *half);
-    const auto thread_count = threads ? number<std::size_t>("--threads", *threads, 1) : 0;
+    const auto thread_count = threads ? number<std::size_t>("--threads", *threads, thread_range) : 0;
     const auto per_class_limit = limit ? number<int>("--limit", *limit, 1) : 0;
     std::vector<std::string> classes;
     if (const auto list = args.option("--classes")) classes = comma_list("--classes", *list);
