@@ -563,7 +563,7 @@ TEST_CASE("a mesh given again with another file or class is computed again, neve
   fs::remove_all(folder);
 }
 
-TEST_CASE("an exception of any kind from one mesh is a skip naming it; the others are indexed") {
+TEST_CASE("an exception of any kind from one mesh is a skip naming it, the others indexed") {
   const auto& c = shared_collection();
   const auto read = [&](const fs::path& p) -> topology {
     if (p.filename() == "c1.off") throw std::bad_alloc();
