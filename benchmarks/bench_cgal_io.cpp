@@ -91,7 +91,8 @@ void repair_half_flipped(benchmark::State& state) {
 }
 BENCHMARK(repair_half_flipped)->Unit(benchmark::kMillisecond);
 
-// Today's reader: CGAL's OFF reader to a soup, then repair of the soup.
+// The general path: the soup reader (include/arges/io/; CGAL's OFF reader before, whence
+// the name), then repair of the soup.
 arges::repaired_mesh read_through_cgal(const std::filesystem::path& p) {
   return arges::repair(arges::read_polygon_soup(p));
 }
