@@ -101,4 +101,6 @@ expect 1 'inf.arges: object 1 \("c2.off"\): ARG: attribute value 0 is infinite' 
 expect 2 '--threads wants an integer in \[1, 1024\], not "99999999"' \
   "$arges" query db.arges c1.off --threads 99999999
 expect 2 '--threads wants an integer in \[1, 1024\], not "0"' "$arges" eval db.arges --threads 0
+# A count bounded below only says so.
+expect 2 '^arges query: -k wants an integer >= 1, not "0"' "$arges" query db.arges c1.off -k 0
 echo "cli ranges test: ok"

@@ -119,8 +119,12 @@ T number(std::string_view option, const std::string& text, const value_range& ra
   }
   if (!ok || used != text.size()) {
     std::string want = std::is_integral_v<T> ? "an integer" : "a number";
-    if (range.min != value_range{}.min || range.max != value_range{}.max)
+    if (range.max != value_range{}.max)
       want += " in " + to_string(range);
+    else if (range.min != value_range{}.min)  // a bound below only: "an integer >= 1"
+      want += " >= " + (range.min == std::trunc(range.min)
+                            ? std::to_string(static_cast<long long>(range.min))
+                            : shortest_text(range.min));
     throw usage_error(std::string(option) + " wants " + want + ", not \"" + text + "\"");
   }
   return x;
