@@ -137,32 +137,20 @@ TEST_CASE("every option of the merge tree, at each end of its range, segments") 
 
 TEST_CASE("every option of the paper's stages, at each end of its range, segments") {
   const topology& t = small_topology();
-  segmenter<> base;
-  check_every_range("protrusion", base.protrusion.opt, [&](const auto& o) {
-    auto s = base;
-    s.protrusion.opt = o;
-    return s(t);
-  });
-  check_every_range("salient", base.salient.opt, [&](const auto& o) {
-    auto s = base;
-    s.salient.opt = o;
-    return s(t);
-  });
-  check_every_range("core", base.core.opt, [&](const auto& o) {
-    auto s = base;
-    s.core.opt = o;
-    return s(t);
-  });
-  check_every_range("boundary", base.boundary.opt, [&](const auto& o) {
-    auto s = base;
-    s.boundary.opt = o;
-    return s(t);
-  });
-  check_every_range("refine", base.refine.opt, [&](const auto& o) {
-    auto s = base;
-    s.refine.opt = o;
-    return s(t);
-  });
+  const segmenter<> base;
+  // Each stage's options, the other stages at their defaults.
+  const auto stage = [&](const char* who, auto member) {
+    check_every_range(who, (base.*member).opt, [&](const auto& o) {
+      auto s = base;
+      (s.*member).opt = o;
+      return s(t);
+    });
+  };
+  stage("protrusion", &segmenter<>::protrusion);
+  stage("salient", &segmenter<>::salient);
+  stage("core", &segmenter<>::core);
+  stage("boundary", &segmenter<>::boundary);
+  stage("refine", &segmenter<>::refine);
 }
 
 TEST_CASE("every option of CGAL's SDF segmentation, at each end of its range, segments") {
