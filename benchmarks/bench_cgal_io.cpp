@@ -93,7 +93,7 @@ BENCHMARK(repair_half_flipped)->Unit(benchmark::kMillisecond);
 
 // The general path: the soup reader (include/arges/io/; CGAL's OFF reader before, whence
 // the name), then repair of the soup.
-arges::repaired_mesh read_through_cgal(const std::filesystem::path& p) {
+arges::repaired_mesh read_through_soup(const std::filesystem::path& p) {
   return arges::repair(arges::read_polygon_soup(p));
 }
 
@@ -106,7 +106,7 @@ std::filesystem::path psb_305() {
 void read_repaired_cgal_path(benchmark::State& state) {
   const auto p = state.range(0) == 0 ? sphere_file() : psb_305();
   if (p.empty()) return state.SkipWithError("ARGES_PSB_DIR is not set");
-  for (auto _ : state) benchmark::DoNotOptimize(read_through_cgal(p));
+  for (auto _ : state) benchmark::DoNotOptimize(read_through_soup(p));
 }
 BENCHMARK(read_repaired_cgal_path)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

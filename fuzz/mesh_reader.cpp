@@ -50,6 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s = arges::io::parse_mesh(bytes, ARGES_FUZZ_FORMAT);
   } catch (const arges::invalid_mesh& e) {
     check_message(e);
+    // The one-pass OFF path declines what the general reader refuses.
+    if (std::string_view(ARGES_FUZZ_FORMAT) == ".off") check(!arges::io::parse_triangle_off(bytes));
     return 0;
   }
   check(!s.points.empty() && !s.polygons.empty());

@@ -101,6 +101,11 @@ expect 1 'inf.arges: object 1 \("c2.off"\): ARG: attribute value 0 is infinite' 
 expect 2 '--threads wants an integer in \[1, 1024\], not "99999999"' \
   "$arges" query db.arges c1.off --threads 99999999
 expect 2 '--threads wants an integer in \[1, 1024\], not "0"' "$arges" eval db.arges --threads 0
+# The fusion's weight, in the range global_fusion declares.
+expect 2 '^arges index: --global-weight wants a number in \[0, 1000000\], not "2e6"' \
+  "$arges" index labels.tsv -o w.arges --global-weight 2e6
+expect 2 '^arges eval: --fuse-weight wants a number in \[0, 1000000\], not "1e300"' \
+  "$arges" eval db.arges --fuse-weight 0,1e300
 # A count bounded below only says so.
 expect 2 '^arges query: -k wants an integer >= 1, not "0"' "$arges" query db.arges c1.off -k 0
 echo "cli ranges test: ok"

@@ -628,13 +628,25 @@ TEST_CASE("the one-pass OFF parser gives the general reader's mesh, or leaves th
     CHECK(a.F == b.F);
   }
   CHECK(io::parse_triangle_off(off(4, 4, tetra_points + tetra_faces)).has_value());
-  for (const std::string& text :
-       {"# c\n" + off(4, 4, tetra_points + tetra_faces), off(4, 1, quad + "4 0 1 2 3\n"),
-        off(4, 4, tetra_points + "3 0 2 9\n"), off(4, 4, tetra_points),
-        off(4, 4, "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + tetra_faces),
-        "COFF\n4 4 0\n" + tetra_points + tetra_faces}) {
+  // Valid files it leaves to the general reader.
+  for (const std::string& text : {"# c\n" + off(4, 4, tetra_points + tetra_faces),
+                                  off(4, 1, quad + "4 0 1 2 3\n"),
+                                  "COFF\n4 4 0\n" + tetra_points + tetra_faces}) {
     CAPTURE(text);
     CHECK_FALSE(io::parse_triangle_off(text).has_value());
+    CHECK_NOTHROW(io::parse_mesh(text, ".off"));
+  }
+  // Malformed files it declines, which the general reader then refuses by name; the last three
+  // hold numbers that run into the next token.
+  for (const std::string& text :
+       {off(4, 4, tetra_points + "3 0 2 9\n"), off(4, 4, tetra_points),
+        off(4, 4, "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + tetra_faces),
+        off(4, 4, "0 0 0\n1 0-1\n0 1 0\n0 0 1\n" + tetra_faces),
+        off(4, 4, "0 0 0\n1.5.5 0 0\n0 1 0\n0 0 1\n" + tetra_faces),
+        "OFF\n4 4-0\n" + tetra_points + tetra_faces}) {
+    CAPTURE(text);
+    CHECK_FALSE(io::parse_triangle_off(text).has_value());
+    CHECK_THROWS_AS(io::parse_mesh(text, ".off"), invalid_mesh);
   }
   // Its errors are the general reader's: a bad file is diagnosed with its line.
   CHECK(contains(expect_defect(write_file("p8.off", off(4, 4, tetra_points + "3 0 2 9\n")),

@@ -542,6 +542,14 @@ TEST_CASE("a mesh given again with another file or class is computed again, neve
   CHECK(db[1] == before);
   CHECK(db.fingerprint("a.off") == fingerprint_file(folder / "b.off"));
 
+  // A file that cannot be read now (a disk not mounted) is no change: the object stays.
+  fs::rename(folder / "b.off", folder / "b.moved");
+  const build_report gone = db.add_meshes(items("biped"), read_topology);
+  CHECK(gone.changed.empty());
+  CHECK(gone.already_present == 3);
+  CHECK(db[1] == before);
+  fs::rename(folder / "b.moved", folder / "b.off");
+
   // Another class: computed again under it.
   const build_report k = db.add_meshes(items("quadruped"), read_topology);
   REQUIRE(k.changed.size() == 1);

@@ -3,6 +3,7 @@
 // on stderr.
 #pragma once
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,8 +15,10 @@
 #include <filesystem>
 #include <new>
 #include <iomanip>
+#include <initializer_list>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -100,24 +103,9 @@ int run_command(std::string_view name, std::string_view usage, F&& f) {
 /// a `usage_error` naming the option, the text and the range.
 template <class T>
 T number(std::string_view option, const std::string& text, const value_range& range = {}) {
-  std::size_t used = 0;
-  bool ok = false;
   T x{};
-  try {
-    if constexpr (std::is_integral_v<T>) {
-      const long long v = std::stoll(text, &used);
-      ok = std::cmp_greater_equal(v, std::numeric_limits<T>::min()) &&
-           std::cmp_less_equal(v, std::numeric_limits<T>::max()) &&
-           range.contains(static_cast<double>(v));
-      x = static_cast<T>(v);
-    } else {
-      x = static_cast<T>(std::stod(text, &used));
-      ok = std::isfinite(x) && range.contains(static_cast<double>(x));
-    }
-  } catch (const std::exception&) {
-    ok = false;  // not a number, or out of range
-  }
-  if (!ok || used != text.size()) {
+  const bool ok = parse_value(text, x) && range.contains(static_cast<double>(x));
+  if (!ok) {
     std::string want = std::is_integral_v<T> ? "an integer" : "a number";
     if (range.max != value_range{}.max)
       want += " in " + to_string(range);
@@ -131,7 +119,7 @@ T number(std::string_view option, const std::string& text, const value_range& ra
 }
 
 /// The range of every command's --threads: more threads than this only oversubscribe the
-/// cores, and a count of millions has oneTBB start threads for minutes.
+/// cores, and a count of millions has oneTBB try to start that many.
 inline constexpr value_range thread_range{1, 1024};
 
 /// `number` at least `min`.
@@ -231,39 +219,63 @@ inline std::vector<std::string> comma_list(const std::string& option, const std:
   return items;
 }
 
+/// What tells two paths of one file apart from two files: an existing file's device and inode
+/// (so a symbolic or hard link, or "./x" and "x", is the same file), else its absolute path once
+/// "." and ".." and the symbolic links of its existing part are resolved.
+struct file_identity {
+  bool exists = false;
+  dev_t device = 0;
+  ino_t inode = 0;
+  std::filesystem::path path;
+  auto operator<=>(const file_identity&) const = default;
+};
+
+inline file_identity identity_of(const std::filesystem::path& p) {
+  namespace fs = std::filesystem;
+  struct stat st {};
+  if (::stat(p.c_str(), &st) == 0) return {true, st.st_dev, st.st_ino, {}};
+  std::error_code e;
+  const fs::path r = fs::weakly_canonical(p, e);
+  return {false, 0, 0, e ? fs::absolute(p, e).lexically_normal() : r};
+}
+
+/// Whether the paths `a` and `b` name one file (`file_identity`).
+inline bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  return identity_of(a) == identity_of(b);
+}
+
 /// A file a command reads, named as its messages name it ("the input mesh").
 struct input_file {
   std::string role;
   std::filesystem::path path;
 };
 
-/// Whether the paths `a` and `b` name one file: for two existing files, the same file (through
-/// a symbolic or hard link, or "./x" and "x"); otherwise the same absolute path once "." and
-/// ".." and the symbolic links of its existing part are resolved.
-inline bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(a, ec) && fs::exists(b, ec)) {
-    const bool same = fs::equivalent(a, b, ec);
-    if (!ec) return same;
+/// The files a command reads, each found by its `file_identity` in one look-up, so that a
+/// collection's outputs are checked against its inputs in n log n, not n^2.
+class input_files {
+ public:
+  input_files(std::initializer_list<input_file> files = {}) {
+    for (const auto& f : files) push_back(f);
   }
-  const auto resolved = [](const fs::path& p) {
-    std::error_code e;
-    const fs::path r = fs::weakly_canonical(p, e);
-    return e ? fs::absolute(p, e).lexically_normal() : r;
-  };
-  return resolved(a) == resolved(b);
-}
+  void push_back(input_file f) { files_.emplace(identity_of(f.path), std::move(f)); }
+  /// The input that `path` names, if any.
+  const input_file* find(const std::filesystem::path& path) const {
+    const auto it = files_.find(identity_of(path));
+    return it == files_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  std::map<file_identity, input_file> files_;
+};
 
 /// Throws a `usage_error` naming both paths when `output`, the value of `option`, is one of
-/// `inputs` (`same_file`): no command writes over a file it reads.
+/// `inputs`: no command writes over a file it reads.
 inline void refuse_input_as_output(std::string_view option, const std::filesystem::path& output,
-                                   const std::vector<input_file>& inputs) {
-  for (const auto& in : inputs)
-    if (same_file(output, in.path))
-      throw usage_error(std::string(option) + " " + output.string() + " is " + in.role + " " +
-                        in.path.string() +
-                        ": refused, a command never writes over a file it reads or writes");
+                                   const input_files& inputs) {
+  if (const input_file* in = inputs.find(output))
+    throw usage_error(std::string(option) + " " + output.string() + " is " + in->role + " " +
+                      in->path.string() +
+                      ": refused, a command never writes over a file it reads or writes");
 }
 
 using arges::json_string;  // JSON string escaping, valid JSON for any bytes

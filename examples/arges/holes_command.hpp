@@ -9,7 +9,6 @@
 #include <arges/mesh/holes.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -90,7 +89,7 @@ inline int run_holes(int argc, char** argv) {
     if (same_file(out_dir, folder.empty() ? fs::path(".") : folder))
       throw usage_error("OUTDIR " + out_dir.string() + " is the folder of " +
                         labels_file.string() + ": the holed meshes would replace its meshes");
-    std::vector<input_file> inputs{{"the labels file", labels_file}};
+    input_files inputs{{"the labels file", labels_file}};
     for (const auto& m : items) inputs.push_back({"the mesh", m.path});
     std::vector<std::string> rows(items.size()), paths(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {

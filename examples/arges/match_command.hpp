@@ -176,7 +176,7 @@ inline int run_match(int argc, char** argv) {
     const std::optional<std::filesystem::path> svg =
         svg_file ? std::optional<std::filesystem::path>(*svg_file) : std::nullopt;
     if (svg) {
-      std::vector<cli::input_file> inputs{{"the object A", pos[0]}, {"the object B", pos[1]}};
+      cli::input_files inputs{{"the object A", pos[0]}, {"the object B", pos[1]}};
       if (db_file) inputs.push_back({"the database", *db_file});
       if (labels) inputs.push_back({"the labels file", *labels});
       cli::refuse_input_as_output("--svg", *svg, inputs);

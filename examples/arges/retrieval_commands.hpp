@@ -65,7 +65,6 @@ using cli::duration;
 using cli::json_string;
 using cli::progress_bar;
 using cli::usage_error;
-using cli::with_recorded_segmentation;
 
 inline std::size_t positive(const std::string& option, const std::string& text) {
   return cli::number<std::size_t>(option, text, 1);
@@ -90,6 +89,12 @@ inline constexpr std::string_view default_attributes = attributes::crsp_profile:
 inline constexpr double default_global_weight = 0.2;
 inline double default_weight_of(std::string_view method) {
   return method == cli::default_method ? default_global_weight : 0.0;
+}
+
+// The range `global_fusion` declares for its weight: --global-weight's and --fuse-weight's.
+inline value_range fusion_weight_range() {
+  const global_fusion f;
+  return range_of(f, f.weight).value();
 }
 
 // The fusion recorded in a header (none before version 6).
@@ -470,7 +475,7 @@ inline int run_index(int argc, char** argv) {
       else if (a == "--attribute-options") attribute_options = args.value(a);
       else if (a == "--method") method = args.value(a);
       else if (a == "--global-weight")
-        global_weight = cli::number<double>(a, args.value(a), 0.0);
+        global_weight = cli::number<double>(a, args.value(a), detail::fusion_weight_range());
       else if (a == "--threads") threads = cli::number<std::size_t>(a, args.value(a), cli::thread_range);
       else if (a == "--save-every") save_every = detail::positive(a, args.value(a));
       else if (a == "--strict") strict = true;
@@ -492,7 +497,7 @@ inline int run_index(int argc, char** argv) {
       throw detail::usage_error("--strict runs no repair: no repair option");
     const std::filesystem::path db_file = *output;
     const auto all = read_labels(*labels);
-    std::vector<cli::input_file> inputs{{"the labels file", *labels}};
+    cli::input_files inputs{{"the labels file", *labels}};
     for (const auto& m : all) inputs.push_back({"the mesh", m.path});
     cli::refuse_input_as_output("-o", db_file, inputs);
     const bool exists = std::filesystem::exists(db_file);
@@ -731,7 +736,7 @@ inline int run_query(int argc, char** argv) {
     if (positional.size() != 2) throw detail::usage_error("wants a database and a mesh");
     if (labels && !html) throw detail::usage_error("--labels is for the pictures of --html");
     if (html) {
-      std::vector<cli::input_file> inputs{{"the database", positional[0]},
+      cli::input_files inputs{{"the database", positional[0]},
                                           {"the query mesh", positional[1]}};
       if (labels) inputs.push_back({"the labels file", *labels});
       cli::refuse_input_as_output("--html", *html, inputs);
@@ -881,7 +886,7 @@ inline int run_eval(int argc, char** argv) {
       else if (a == "--half") half = args.value(a);
       else if (a == "--fuse-weight")
         for (const auto& w : cli::comma_list(a, args.value(a)))
-          fuse_weights.push_back(cli::number<double>(a, w, 0.0));
+          fuse_weights.push_back(cli::number<double>(a, w, detail::fusion_weight_range()));
       else if (a == "--html") html = args.value(a);
       else if (a == "--labels") labels = args.value(a);
       else if (a == "--pr") pr = args.value(a);
@@ -897,7 +902,7 @@ inline int run_eval(int argc, char** argv) {
     if (half && *half != "odd" && *half != "even")
       throw detail::usage_error("--half wants odd or even, not " + *half);
     if (rules.empty()) rules.emplace_back();
-    std::vector<cli::input_file> inputs;
+    cli::input_files inputs;
     for (const auto& f : files) inputs.push_back({"the database", f});
     if (labels) inputs.push_back({"the labels file", *labels});
     if (html) {

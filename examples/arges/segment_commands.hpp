@@ -69,13 +69,13 @@ representative salient point) and the time of each stage.
                   (repair: flipped or duplicated faces, non-manifold edges and vertices,
                   zero-area faces, holes small against the object (repair options below),
                   extra components; what changed is reported on stderr and in --json)
-No output may be the file MESH or another output (refused, exit status 2); each is written
-to a temporary file renamed into place.
   --json          one JSON object on stdout instead of the table:
                   {"mesh", "vertices", "faces", "parts": [{"label", "kind", "faces",
                    "area_fraction", "representative"}], "salient_points", "repair",
                    "timings_ms"}
 
+No output may be the file MESH or another output (refused, exit status 2); each is written
+to a temporary file renamed into place.
 Segmentation options (below) of another method than --method's are refused (exit status 2).
 )";
 
@@ -98,7 +98,7 @@ inline int run_segment(int argc, char** argv) {
     const auto ply = args.option("--ply"), svg = args.option("--svg"), seg = args.option("--seg");
     const auto pos = args.positional();
     if (pos.size() != 1) throw usage_error("segment takes one mesh");
-    std::vector<input_file> taken{{"the input mesh", pos[0]}};  // and each output named so far
+    input_files taken{{"the input mesh", pos[0]}};  // and each output named so far
     for (const auto& [option, out] : {std::pair{"--ply", ply}, {"--svg", svg}, {"--seg", seg}})
       if (out) {
         refuse_input_as_output(option, *out, taken);

@@ -123,6 +123,28 @@ bool enum_from_string(std::string_view text, E& e, const E (&values)[N]) {
 /// without '=' or a key given twice.
 std::vector<std::pair<std::string, std::string>> parameter_pairs(std::string_view text);
 
+/// Reads all of `text` as a T: a bool as 0 or 1, an integer exactly (decimal digits, no
+/// fraction, no exponent, in T's range), a floating-point number finite. False for anything
+/// else. The one reader of an option's value, from a recorded text or a command line.
+template <class T>
+bool parse_value(std::string_view text, T& x) {
+  const char* const end = text.data() + text.size();
+  if constexpr (std::is_same_v<T, bool>) {
+    if (text != "0" && text != "1") return false;
+    x = text == "1";
+    return true;
+  } else if constexpr (std::is_integral_v<T>) {
+    const auto r = std::from_chars(text.data(), end, x);
+    return r.ec == std::errc() && r.ptr == end;
+  } else {
+    double d = 0;
+    const auto r = std::from_chars(text.data(), end, d);
+    if (r.ec != std::errc() || r.ptr != end || !std::isfinite(d)) return false;
+    x = static_cast<T>(d);
+    return true;
+  }
+}
+
 /// "key=value" tokens separated by spaces (`parameter_pairs`), read into options by key.
 class parameter_text {
  public:
@@ -171,27 +193,6 @@ class parameter_text {
   }
 
  private:
-  // Reads all of `text` as a T: a bool as 0 or 1, an integer exactly (no fraction, no
-  // exponent, in T's range), a floating-point number finite. False for anything else.
-  template <class T>
-  static bool parse_value(const std::string& text, T& x) {
-    const char* const end = text.data() + text.size();
-    if constexpr (std::is_same_v<T, bool>) {
-      if (text != "0" && text != "1") return false;
-      x = text == "1";
-      return true;
-    } else if constexpr (std::is_integral_v<T>) {
-      const auto r = std::from_chars(text.data(), end, x);
-      return r.ec == std::errc() && r.ptr == end;
-    } else {
-      double d = 0;
-      const auto r = std::from_chars(text.data(), end, d);
-      if (r.ec != std::errc() || r.ptr != end || !std::isfinite(d)) return false;
-      x = static_cast<T>(d);
-      return true;
-    }
-  }
-
   [[noreturn]] void bad(std::string_view key, const std::string& value) const {
     throw invalid_argument("parameters \"" + text_ + "\": " + std::string(key) + "=" + value +
                            " is not a valid value");

@@ -59,7 +59,8 @@ struct creature_options {
   int vertices = 4000;                          // approximate vertex count wanted
   unsigned seed = 1;                            // drives `jitter` only
   /// Limbs placed by hand (a quadruped's legs, head and tail): when not empty, these replace
-  /// the `limbs` evenly spread ones (`limbs` is then ignored); `jitter` applies to them too.
+  /// the `limbs` evenly spread ones (`limbs` is then not used, though held to its range);
+  /// `jitter` applies to them too.
   std::vector<creature_limb> placed{};
   /// The scalar fields by name with their ranges (parameters.hpp): a jitter of 1 or more
   /// could give a limb no length, and sizes far from the body's a mesher that never ends.

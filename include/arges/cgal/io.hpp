@@ -9,13 +9,9 @@
 //     an `invalid_mesh` whose message starts with the path.
 // `read_surface_mesh(path)` gives the validated mesh as a CGAL::Surface_mesh instead.
 //
-// The files are parsed by arges's own readers (arges/io/: exact numbers, every count checked
-// against the bytes there, no allocation sized by a header), not by CGAL's, which trust the
-// file (a PLY property before any element crashed its reader). They give the points and
-// polygons CGAL's readers give, in the same order (tests/test_cgal_io.cpp compares them on
-// every PSB file and on files of each format), and refuse with a message what CGAL's took
-// without a word (an index of 2^31, a count of 3.5, data after the last face) and the OFF
-// variants they do not read (binary, homogeneous, n-dimensional).
+// The files are parsed by arges's own readers (arges/io/), not by CGAL's, which trust the
+// file: they give the points and polygons CGAL's readers give, in the same order, and refuse
+// with a message what CGAL's took without a word (docs/safety.md says what is refused).
 // Every error is an `invalid_mesh` whose message starts with the path, names the defect and,
 // when known, the line and the element: "m.off: unreadable: line 7: truncated file: ...".
 // Read failures carry `mesh_defect::unreadable`, an empty file `empty`, a bad index
@@ -25,13 +21,11 @@
 // Polygons with more than three vertices are triangulated by a fan from their first vertex
 // when they are convex (the fan is then exact and deterministic) and rejected otherwise: a
 // non-convex polygon needs a constrained triangulation whose result depends on the projection
-// plane, and no file of the collections arges targets has one (PSB: triangles only).
+// plane.
 //
-// Reading speed: a common OFF file of triangles (no comment, no colour: every PSB file) is
-// parsed in one pass by `std::from_chars` into the `eigen_mesh` (`io::parse_triangle_off`) and
-// validated once: 21 ms on PSB mesh 305, 4 % of its segmentation (bench_cgal_io:
-// read_repaired_cgal_path/1 against read_repaired_one_pass/1); any other file goes through
-// the soup.
+// A common OFF file of triangles (no comment, no colour) is parsed in one pass straight into
+// the `eigen_mesh` (`io::parse_triangle_off`) and validated once; any other file goes through
+// the soup. The cost of each path: docs/performance.md (bench_cgal_io).
 //
 // The definitions of the functions below are in io.ipp: included here (header-only, target
 // arges::cgal), or compiled once into libarges_cgal_compiled (target arges::cgal_compiled,
@@ -45,7 +39,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
-#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "arges/cgal/compiled.hpp"
@@ -59,8 +53,9 @@ namespace arges {
 /// The CGAL point type of the soups and surface meshes arges reads (double coordinates).
 using cgal_point = CGAL::Epick::Point_3;
 
-/// Points and polygons as read from a file: polygons of any size (>= 3 after reading),
-/// 0-based indices into `points`, counter-clockwise seen from outside when the file is right.
+/// Points and polygons as read from a file: polygons of any size (`triangulate` refuses fewer
+/// than 3 vertices), 0-based indices into `points`, counter-clockwise seen from outside when
+/// the file is right.
 struct polygon_soup {
   std::vector<cgal_point> points;
   std::vector<std::vector<std::size_t>> polygons;
@@ -96,9 +91,11 @@ ARGES_CGAL_INLINE CGAL::Surface_mesh<cgal_point> read_surface_mesh(
     const std::filesystem::path& path);
 
 namespace detail {
-/// `io::parse_triangle_off` of the file `path` when it is an .off file, nullopt otherwise
-/// (another format, a file that is not a common OFF file, a file that cannot be read).
-ARGES_CGAL_INLINE std::optional<eigen_mesh> read_common_off(const std::filesystem::path& path);
+/// The file `path`, read once: its triangle mesh when it is a common OFF file of triangles
+/// (`io::parse_triangle_off`), else its soup (`read_polygon_soup`'s checks, errors naming the
+/// path). What `read_mesh` and `read_repaired` start from.
+ARGES_CGAL_INLINE std::variant<eigen_mesh, polygon_soup> read_mesh_or_soup(
+    const std::filesystem::path& path);
 }  // namespace detail
 
 /// A `triangle_mesh` as a CGAL::Surface_mesh, vertex i and face f keeping their indices.

@@ -34,15 +34,22 @@ ARGES_CGAL_INLINE std::vector<std::array<std::size_t, 3>> convex_fan(
 
 }  // namespace detail
 
+namespace detail {
+
+// The soup of `m` with CGAL's points.
+ARGES_CGAL_INLINE polygon_soup cgal_soup(io::mesh_soup m) {
+  polygon_soup s;
+  s.points.reserve(m.points.size());
+  for (const auto& p : m.points) s.points.emplace_back(p[0], p[1], p[2]);
+  s.polygons = std::move(m.polygons);
+  return s;
+}
+
+}  // namespace detail
+
 ARGES_CGAL_INLINE polygon_soup read_polygon_soup(const std::filesystem::path& path) {
   io::mesh_soup m = io::read_mesh_soup(path);
-  return io::reading(path, [&] {
-    polygon_soup s;
-    s.points.reserve(m.points.size());
-    for (const auto& p : m.points) s.points.emplace_back(p[0], p[1], p[2]);
-    s.polygons = std::move(m.polygons);
-    return s;
-  });
+  return io::reading(path, [&] { return detail::cgal_soup(std::move(m)); });
 }
 
 ARGES_CGAL_INLINE eigen_mesh triangulate(const polygon_soup& soup,
@@ -82,21 +89,23 @@ ARGES_CGAL_INLINE eigen_mesh triangulate(const polygon_soup& soup,
 
 namespace detail {
 
-ARGES_CGAL_INLINE std::optional<eigen_mesh> read_common_off(const std::filesystem::path& path) {
-  if (io::extension_of(path) != ".off") return std::nullopt;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-  return io::reading(path, [&] {
-    const std::string text = io::file_bytes(path);
-    return text.empty() ? std::nullopt : io::parse_triangle_off(text);
+ARGES_CGAL_INLINE std::variant<eigen_mesh, polygon_soup> read_mesh_or_soup(
+    const std::filesystem::path& path) {
+  const std::string bytes = io::read_mesh_bytes(path);
+  const std::string ext = io::extension_of(path);
+  return io::reading(path, [&]() -> std::variant<eigen_mesh, polygon_soup> {
+    if (ext == ".off")
+      if (auto m = io::parse_triangle_off(bytes)) return std::move(*m);
+    return cgal_soup(io::parse_mesh(bytes, ext, path.string()));
   });
 }
 
 }  // namespace detail
 
 ARGES_CGAL_INLINE eigen_mesh read_mesh(const std::filesystem::path& path) {
-  if (auto m = detail::read_common_off(path)) return std::move(*m);
-  const polygon_soup soup = read_polygon_soup(path);
+  auto read = detail::read_mesh_or_soup(path);
+  if (auto* m = std::get_if<eigen_mesh>(&read)) return std::move(*m);
+  const polygon_soup& soup = std::get<polygon_soup>(read);
   return io::reading(path, [&] { return triangulate(soup, path); });
 }
 

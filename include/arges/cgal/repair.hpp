@@ -95,7 +95,7 @@ struct repair_options {
   /// At most this share of the input's faces, and of its area, may be lost: removed or
   /// reshaped by the repair (degenerate faces, dropped components, edge collapses and flips;
   /// not a duplicate of a kept face); more refuses the mesh, saying how much would be lost.
-  /// The default passes every PSB mesh with a margin (docs/safety.md).
+  /// The default's choice: docs/safety.md.
   double max_loss = 0.05;
 
   /// The fields by name with their ranges (parameters.hpp), in the order they are recorded.

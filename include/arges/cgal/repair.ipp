@@ -496,15 +496,10 @@ ARGES_CGAL_INLINE repaired_mesh repair(const polygon_soup& soup, const repair_op
 
 ARGES_CGAL_INLINE repaired_mesh read_repaired(const std::filesystem::path& path,
                                               const repair_options& options) {
+  // Read once; a common OFF file of triangles: one parse, one validation (that of `repair`).
+  const auto read = detail::read_mesh_or_soup(path);
   try {
-    // A common OFF file of triangles: one parse, one validation (that of `repair`).
-    if (auto m = detail::read_common_off(path)) return repair(*m, options);
-  } catch (const invalid_mesh& e) {
-    throw invalid_mesh(e.defect(), path.string() + ": " + e.what());
-  }
-  const polygon_soup soup = read_polygon_soup(path);
-  try {
-    return repair(soup, options);
+    return std::visit([&](const auto& m) { return repair(m, options); }, read);
   } catch (const invalid_mesh& e) {
     throw invalid_mesh(e.defect(), path.string() + ": " + e.what());
   }

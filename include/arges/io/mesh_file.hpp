@@ -86,21 +86,26 @@ inline mesh_soup parse_mesh(std::string_view bytes, std::string_view extension,
   return s;
 }
 
-/// The points and polygons of the mesh file `path` (OFF, OBJ, PLY or STL by the extension,
-/// case-insensitive). Throws `invalid_mesh` ("<path>: <defect>: ...") when the file is
-/// missing, empty, of an unknown format, malformed or truncated, or has an index out of range
-/// or a NaN or infinite coordinate.
-inline mesh_soup read_mesh_soup(const std::filesystem::path& path) {
+/// The bytes of the mesh file `path`, read once. Throws `invalid_mesh` ("<path>: <defect>:
+/// ...") when the file is missing, empty or cannot be read.
+inline std::string read_mesh_bytes(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   const std::string name = path.string();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) read_error(name, mesh_defect::unreadable, "no such file");
   if (fs::file_size(path, ec) == 0) read_error(name, mesh_defect::empty, "empty file");
-  return reading(path, [&] {
-    const std::string bytes = file_bytes(path);
-    if (bytes.empty()) read_error(name, mesh_defect::unreadable, "the file cannot be read");
-    return parse_mesh(bytes, extension_of(path), name);
-  });
+  std::string bytes = reading(path, [&] { return file_bytes(path); });
+  if (bytes.empty()) read_error(name, mesh_defect::unreadable, "the file cannot be read");
+  return bytes;
+}
+
+/// The points and polygons of the mesh file `path` (OFF, OBJ, PLY or STL by the extension,
+/// case-insensitive). Throws `invalid_mesh` ("<path>: <defect>: ...") when the file is
+/// missing, empty, of an unknown format, malformed or truncated, or has an index out of range
+/// or a NaN or infinite coordinate.
+inline mesh_soup read_mesh_soup(const std::filesystem::path& path) {
+  const std::string bytes = read_mesh_bytes(path);
+  return reading(path, [&] { return parse_mesh(bytes, extension_of(path), path.string()); });
 }
 
 }  // namespace arges::io

@@ -115,6 +115,29 @@ std::optional<T> parse_real(std::string_view t) {
   return x;
 }
 
+/// The point of the three tokens `t[first..first+2]`: finite numbers, else an `invalid_mesh`
+/// prefixed by `name` naming the element `where()` ("line 7: vertex 5"), which is called only
+/// on an error, so that a valid file builds no message.
+template <class Where>
+std::array<double, 3> parse_point(const std::vector<std::string_view>& t, std::size_t first,
+                                  std::string_view name, Where&& where) {
+  if (t.size() < first + 3)
+    read_error(name, mesh_defect::unreadable,
+               where() + " has " + std::to_string(t.size() - first) + " coordinates, not 3");
+  std::array<double, 3> p{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto x = parse_real<double>(t[first + k]);
+    if (!x)
+      read_error(name, mesh_defect::unreadable,
+                 where() + ": " + excerpt(t[first + k]) + " is not a number");
+    if (!std::isfinite(*x))
+      read_error(name, mesh_defect::non_finite_coordinate,
+                 where() + " has the coordinate " + excerpt(t[first + k]));
+    p[k] = *x;
+  }
+  return p;
+}
+
 inline bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 
 /// The lines of a text with their numbers, comments ('#' to the end of the line) and blank

@@ -41,24 +41,13 @@ inline mesh_soup parse_obj(std::string_view text, std::string_view name = {}) {
   std::vector<std::size_t> face_lines;
   while (s.next(tk)) {
     if (tk[0] == "v") {
-      const std::string where = at_line(s.line()) + "vertex " + std::to_string(soup.points.size());
-      if (tk.size() < 4)
-        read_error(name, mesh_defect::unreadable,
-                   where + " has " + std::to_string(tk.size() - 1) + " coordinates, not 3");
-      std::array<double, 3> p{};
-      for (std::size_t k = 0; k < 3; ++k) {
-        const auto x = parse_real<double>(tk[k + 1]);
-        if (!x)
-          read_error(name, mesh_defect::unreadable,
-                     where + ": " + excerpt(tk[k + 1]) + " is not a number");
-        if (!std::isfinite(*x))
-          read_error(name, mesh_defect::non_finite_coordinate,
-                     where + " has the coordinate " + excerpt(tk[k + 1]));
-        p[k] = *x;
-      }
-      soup.points.push_back(p);
+      soup.points.push_back(parse_point(tk, 1, name, [&] {
+        return at_line(s.line()) + "vertex " + std::to_string(soup.points.size());
+      }));
     } else if (tk[0] == "f") {
-      const std::string where = at_line(s.line()) + "face " + std::to_string(soup.polygons.size());
+      const auto where = [&] {
+        return at_line(s.line()) + "face " + std::to_string(soup.polygons.size());
+      };
       std::vector<std::size_t> polygon;
       polygon.reserve(tk.size() - 1);
       const auto known = static_cast<long long>(soup.points.size());
@@ -66,11 +55,11 @@ inline mesh_soup parse_obj(std::string_view text, std::string_view name = {}) {
         const std::string_view t = tk[k].substr(0, tk[k].find('/'));
         const auto i = parse_integer(t);
         if (!i || *i == 0)
-          read_error(name, mesh_defect::unreadable, where + ": " + excerpt(tk[k]) + " is not an index");
+          read_error(name, mesh_defect::unreadable, where() + ": " + excerpt(tk[k]) + " is not an index");
         // Negative indices count back from the last vertex read so far.
         if (*i < 0 && *i < -known)
           read_error(name, mesh_defect::index_out_of_range,
-                     where + " names vertex " + excerpt(t, 24) + " with " + std::to_string(known) +
+                     where() + " names vertex " + excerpt(t, 24) + " with " + std::to_string(known) +
                          " vertices read so far");
         // 1-based indices up to the largest int (an eigen_mesh's index), checked at the end.
         const long long zero_based = *i > 0 ? *i - 1 : known + *i;

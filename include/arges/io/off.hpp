@@ -4,8 +4,8 @@
 // n and n indices first). '#' starts a comment anywhere. The homogeneous (4OFF), n-dimensional
 // (nOFF), skeleton and binary variants are refused by name.
 //
-// `parse_triangle_off` is a one-pass fast path for the common file (every PSB file): triangles
-// only, no comment, no colour; it gives the same mesh as `parse_off` or declines (nullopt).
+// `parse_triangle_off` is a one-pass fast path for the common file: triangles only, no
+// comment, no colour; it gives the same mesh as `parse_off` or declines (nullopt).
 #pragma once
 
 #include <Eigen/Core>
@@ -90,39 +90,26 @@ inline mesh_soup parse_off(std::string_view text, std::string_view name = {}) {
   };
   for (std::size_t v = 0; v < vertices; ++v) {
     if (!s.next(tk)) truncated(v, "vertices");
-    const std::string where = at_line(s.line()) + "vertex " + std::to_string(v);
-    if (tk.size() < 3)
-      read_error(name, mesh_defect::unreadable,
-                 where + " has " + std::to_string(tk.size()) + " coordinates, not 3");
-    std::array<double, 3> p{};
-    for (std::size_t k = 0; k < 3; ++k) {
-      const auto x = parse_real<double>(tk[k]);
-      if (!x)
-        read_error(name, mesh_defect::unreadable,
-                   where + ": " + excerpt(tk[k]) + " is not a number");
-      if (!std::isfinite(*x))
-        read_error(name, mesh_defect::non_finite_coordinate,
-                   where + " has the coordinate " + excerpt(tk[k]));
-      p[k] = *x;
-    }
-    soup.points.push_back(p);
+    soup.points.push_back(parse_point(tk, 0, name, [&] {
+      return at_line(s.line()) + "vertex " + std::to_string(v);
+    }));
   }
   for (std::size_t f = 0; f < faces; ++f) {
     if (!s.next(tk)) truncated(f, "faces");
-    const std::string where = at_line(s.line()) + "face " + std::to_string(f);
+    const auto where = [&] { return at_line(s.line()) + "face " + std::to_string(f); };
     const auto n = parse_integer(tk[0]);
     if (!n || *n < 0 || static_cast<unsigned long long>(*n) > tk.size() - 1)
       read_error(name, mesh_defect::unreadable,
-                 where + ": expected a vertex count and as many indices");
+                 where() + ": expected a vertex count and as many indices");
     std::vector<std::size_t> polygon(static_cast<std::size_t>(*n));
     for (std::size_t k = 0; k < polygon.size(); ++k) {
       const std::string_view t = tk[k + 1];
       const auto i = parse_integer(t);
       if (!i)
-        read_error(name, mesh_defect::unreadable, where + ": " + excerpt(t) + " is not an index");
+        read_error(name, mesh_defect::unreadable, where() + ": " + excerpt(t) + " is not an index");
       if (*i < 0 || static_cast<unsigned long long>(*i) >= vertices)
         read_error(name, mesh_defect::index_out_of_range,
-                   where + " names vertex " + detail::value_text(t, *i) + " of " +
+                   where() + " names vertex " + detail::value_text(t, *i) + " of " +
                        std::to_string(vertices));
       polygon[k] = static_cast<std::size_t>(*i);
     }
@@ -161,14 +148,19 @@ inline std::optional<eigen_mesh> parse_triangle_off(std::string_view text) {
   auto skip_blanks = [&] {  // within the line
     while (p < end && blank(*p)) ++p;
   };
+  // One number, after blanks, that ends where its token ends ("1-0" and "1.5.5" are no
+  // numbers of this path: parse_off refuses them by name).
+  auto number = [&](auto& x) {
+    skip_blanks();
+    const auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc() || (r.ptr < end && !blank(*r.ptr) && *r.ptr != '\n')) return false;
+    p = r.ptr;
+    return true;
+  };
   long long counts[3];
   skip_space();
-  for (long long& c : counts) {
-    skip_blanks();
-    const auto r = std::from_chars(p, end, c);
-    if (r.ec != std::errc() || c < 0) return std::nullopt;
-    p = r.ptr;
-  }
+  for (long long& c : counts)
+    if (!number(c) || c < 0) return std::nullopt;
   if (!at_line_end() || counts[0] == 0 || counts[1] == 0 ||
       counts[0] > std::numeric_limits<int>::max() || counts[1] > std::numeric_limits<int>::max())
     return std::nullopt;
@@ -180,25 +172,17 @@ inline std::optional<eigen_mesh> parse_triangle_off(std::string_view text) {
   std::vector<double> xyz(static_cast<std::size_t>(3 * nv));
   for (std::size_t i = 0; i < xyz.size(); ++i) {
     if (i % 3 == 0) skip_space();
-    skip_blanks();
-    const auto r = std::from_chars(p, end, xyz[i]);
-    if (r.ec != std::errc() || !std::isfinite(xyz[i])) return std::nullopt;
-    p = r.ptr;
+    if (!number(xyz[i]) || !std::isfinite(xyz[i])) return std::nullopt;
     if (i % 3 == 2 && !at_line_end()) return std::nullopt;
   }
   std::vector<int> tri(static_cast<std::size_t>(3 * nf));
   for (Eigen::Index f = 0; f < nf; ++f) {
     skip_space();
     int n = 0;
-    auto r = std::from_chars(p, end, n);
-    if (r.ec != std::errc() || n != 3) return std::nullopt;
-    p = r.ptr;
+    if (!number(n) || n != 3) return std::nullopt;
     for (int k = 0; k < 3; ++k) {
-      skip_blanks();
       int i = 0;
-      r = std::from_chars(p, end, i);
-      if (r.ec != std::errc() || i < 0 || i >= nv) return std::nullopt;
-      p = r.ptr;
+      if (!number(i) || i < 0 || i >= nv) return std::nullopt;
       tri[static_cast<std::size_t>(3 * f + k)] = i;
     }
     if (!at_line_end()) return std::nullopt;

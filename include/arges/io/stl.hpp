@@ -75,19 +75,19 @@ inline mesh_soup parse_ascii_stl(std::string_view text, std::string_view name) {
       solid_ended = true;
       s.skip_line();
     } else if (t == "facet" && in_solid) {
-      const std::string where = "facet " + std::to_string(soup.polygons.size());
+      const auto where = [&] { return "facet " + std::to_string(soup.polygons.size()); };
       std::vector<std::size_t> triangle;
       for (t = s.next(); t != "endfacet"; t = s.next()) {
-        if (t.empty()) fail("truncated file: " + where + " has no endfacet");
+        if (t.empty()) fail("truncated file: " + where() + " has no endfacet");
         if (t == "facet" || t == "endsolid" || t == "solid")
-          fail(where + ": " + excerpt(t) + " before its endfacet");
+          fail(where() + ": " + excerpt(t) + " before its endfacet");
         if (t != "vertex") continue;  // normal, its values, outer loop, endloop
-        if (triangle.size() == 3) fail(where + " has more than 3 vertices");
+        if (triangle.size() == 3) fail(where() + " has more than 3 vertices");
         std::array<double, 3> p{};
         for (double& x : p) {
           const std::string_view v = s.next();
           const auto r = parse_real<double>(v);
-          if (!r) fail(where + ": " + excerpt(v) + " is not a number");
+          if (!r) fail(where() + ": " + excerpt(v) + " is not a number");
           if (!std::isfinite(*r))
             read_error(name, mesh_defect::non_finite_coordinate,
                        at_line(s.line()) + "vertex has the coordinate " + excerpt(v));
@@ -96,7 +96,7 @@ inline mesh_soup parse_ascii_stl(std::string_view text, std::string_view name) {
         triangle.push_back(points.index(p));
       }
       if (triangle.size() != 3)
-        fail(where + " has " + std::to_string(triangle.size()) + " vertices, not 3");
+        fail(where() + " has " + std::to_string(triangle.size()) + " vertices, not 3");
       soup.polygons.push_back(std::move(triangle));
     } else {
       fail("unexpected " + excerpt(t) + (in_solid ? " in a solid" : " outside a solid"));

@@ -63,7 +63,6 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <optional>
 #include <limits>
@@ -86,6 +85,8 @@
 #include "arges/mesh/topology.hpp"
 #include "arges/retrieval/fusion.hpp"
 #include "arges/retrieval/labels.hpp"
+#include "arges/retrieval/mesh_fingerprint.hpp"
+#include "arges/retrieval/object_arg.hpp"
 #include "arges/retrieval/prefetch.hpp"
 #include "arges/retrieval/sketch_index.hpp"
 #include "arges/segmentation/segment.hpp"
@@ -93,41 +94,6 @@
 #include "arges/segmentation/whole_object.hpp"
 
 namespace arges {
-
-/// The attributes of the whole mesh unsegmented, one part (`arg::whole`).
-template <attribute_policy P>
-typename P::unary_type whole_attributes(const topology& t, const P& policy) {
-  return build_arg(t, whole_object{}(t).labels, policy).unary[0];
-}
-
-/// The ARG of mesh `t` segmented as `s`, as the database builds it: `build_arg` on the
-/// segmentation's `arg_labels` (a body cut at a neck is part of the core); with `whole`, also
-/// its `whole_attributes`, which a database that fuses needs (retrieval/fusion.hpp).
-template <attribute_policy P>
-arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
-                                                                const segmentation& s,
-                                                                const P& policy,
-                                                                bool whole = false) {
-  auto g = build_arg(t, arg_labels(s), policy);
-  if (whole) g.whole.push_back(whole_attributes(t, policy));
-  return g;
-}
-
-/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then as above.
-template <segmentation_policy S, attribute_policy P>
-arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
-                                                                const S& segmenter,
-                                                                const P& policy,
-                                                                bool whole = false) {
-  return object_arg(t, segmenter(t), policy, whole);
-}
-
-/// The ARG of a mesh with the default segmentation (segmentation/segment.hpp).
-template <attribute_policy P>
-arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
-                                                                const P& policy) {
-  return object_arg(t, default_segmentation{}, policy);
-}
 
 /// A mesh the database could not index, and why (the exception's message).
 struct skipped_mesh {
@@ -137,44 +103,6 @@ struct skipped_mesh {
   std::string reason;
   bool operator==(const skipped_mesh&) const = default;
 };
-
-/// A mesh file's size and the FNV-1a hash of its bytes: how a database tells that the file of
-/// one of its objects changed (`database::add_meshes`).
-struct mesh_fingerprint {
-  std::uint64_t size = 0;
-  std::uint64_t hash = 0;
-  bool operator==(const mesh_fingerprint&) const = default;
-};
-
-namespace detail {
-
-inline constexpr std::uint64_t fnv1a_basis = 14695981039346656037ull;
-
-// The 64-bit FNV-1a hash of `bytes`, continuing from `h`.
-inline std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = fnv1a_basis) {
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-}  // namespace detail
-
-/// The fingerprint of the file at `path`; that of an empty file when it cannot be read (a
-/// missing file: the fingerprint changes when it appears).
-inline mesh_fingerprint fingerprint_file(const std::filesystem::path& path) {
-  mesh_fingerprint f{0, detail::fnv1a_basis};
-  std::ifstream in(path, std::ios::binary);
-  std::vector<char> buffer(std::size_t{1} << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    f.size += n;
-    f.hash = detail::fnv1a({buffer.data(), n}, f.hash);
-  }
-  return f;
-}
 
 /// One ranked answer of a query: the object's index in the database and its distance.
 struct match {
@@ -374,12 +302,18 @@ class database {
     fingerprints_[name] = f;
   }
 
-  /// Removes the object or skipped mesh `name` and its fingerprint; false when absent.
-  bool remove(const std::string& name) {
-    if (!names_.erase(name)) return false;
-    fingerprints_.erase(name);
-    std::erase_if(skipped_, [&](const skipped_mesh& s) { return s.name == name; });
-    if (std::erase_if(entries_, [&](const entry& e) { return e.name == name; }) == 0) return true;
+  /// Removes the objects and skipped meshes named `names` and their fingerprints, the
+  /// sketches rebuilt once; returns how many of the names were present.
+  std::size_t remove(std::span<const std::string> names) {
+    std::set<std::string, std::less<>> gone;
+    for (const auto& name : names)
+      if (names_.erase(name)) {
+        fingerprints_.erase(name);
+        gone.insert(name);
+      }
+    std::erase_if(skipped_, [&](const skipped_mesh& s) { return gone.contains(s.name); });
+    if (std::erase_if(entries_, [&](const entry& e) { return gone.contains(e.name); }) == 0)
+      return gone.size();
     if constexpr (prunes) {
       sketches_ = make_sketches(policy_);
       whole_sketches_ = make_sketches(policy_);
@@ -388,8 +322,10 @@ class database {
         if (fusion_.fuses()) whole_sketches_.insert(i, whole_node(entries_[i].graph));
       }
     }
-    return true;
+    return gone.size();
   }
+  /// Removes the object or skipped mesh `name` and its fingerprint; false when absent.
+  bool remove(const std::string& name) { return remove(std::span(&name, 1)) == 1; }
 
   /// Adds an indexed object; throws `invalid_argument` when its name is present, when the
   /// database fuses and its ARG has no whole attributes, or when its `weights()` need area
@@ -422,7 +358,8 @@ class database {
   /// batches. A failing mesh (any exception) is skipped with its message as the reason.
   /// Each mesh's file fingerprint (`fingerprint_file`) is recorded. A name already present is
   /// computed again, replacing what was recorded (`build_report::changed`), when its class
-  /// differs or its fingerprint differs from the recorded one; otherwise it is not computed.
+  /// differs or its file's fingerprint differs from the recorded one; otherwise, and when its
+  /// file cannot be read now (an object is never lost to a missing disk), it is not computed.
   template <class Read>
     requires std::invocable<const Read&, const std::filesystem::path&>
   build_report add_meshes(std::span<const labelled_mesh> items, const Read& read,
@@ -442,7 +379,7 @@ class database {
     std::map<std::string, const std::string*> recorded;  // the class of each name present
     for (const auto& e : entries_) recorded.emplace(e.name, &e.label);
     for (const auto& s : skipped_) recorded.emplace(s.name, &s.label);
-    std::vector<mesh_fingerprint> files(items.size());
+    std::vector<std::optional<mesh_fingerprint>> files(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       const labelled_mesh& item = items[i];
       files[i] = fingerprint_file(item.path);
@@ -452,10 +389,10 @@ class database {
         std::string why;
         if (*it->second != item.label)
           why = "its class changed (" + *it->second + ", now " + item.label + ")";
-        else if (was && *was != files[i])
+        else if (was && files[i] && *was != *files[i])
           why = "its mesh file changed (" + std::to_string(was->size) + " bytes, now " +
-                std::to_string(files[i].size) +
-                (was->size == files[i].size ? ", another content" : "") + ")";
+                std::to_string(files[i]->size) +
+                (was->size == files[i]->size ? ", another content" : "") + ")";
         if (why.empty()) {
           ++report.already_present;
           for (const auto& s : skipped_)
@@ -467,7 +404,9 @@ class database {
       todo.push_back(i);
     }
     recorded.clear();  // its pointers are into what remove() erases
-    for (const auto& c : report.changed) remove(c.name);
+    std::vector<std::string> changed_names;
+    for (const auto& c : report.changed) changed_names.push_back(c.name);
+    remove(changed_names);
     const std::size_t batch = std::max<std::size_t>(1, options.save_every);
     std::atomic<std::size_t> done{0};
     struct outcome {
@@ -515,7 +454,7 @@ class database {
           report.skipped.push_back(s);
           add_skipped(std::move(s));
         }
-        fingerprints_[items[i].name] = files[i];
+        fingerprints_[items[i].name] = files[i].value_or(unreadable_file);
       }
       const bool last = stopping || stop == todo.size();
       if (last && fusion_.fuses() && report.indexed > 0) calibrate_fusion();

@@ -21,7 +21,7 @@
 //                    whole attributes and the area shares of its nodes)
 //   skipped meshes   uint64 m, then per mesh: name, class, reason (strings), ordinal (uint64),
 //                    its mesh file's fingerprint
-// A fingerprint (database.hpp `mesh_fingerprint`) is a uint8, 1 when known, then the file's
+// A fingerprint (mesh_fingerprint.hpp) is a uint8, 1 when known, then the file's
 // size and the FNV-1a hash of its bytes (uint64 each; 0 when unknown).
 //   checksum         uint64 FNV-1a of every byte before it
 // A file that is truncated, corrupt (checksum), of another version or byte order, or built with

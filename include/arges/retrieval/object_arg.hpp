@@ -1,0 +1,49 @@
+// arges/retrieval/object_arg.hpp: the ARG of one object as a database builds it: its
+// segmentation's `arg_labels` described by an attribute policy, with the attributes of the
+// whole mesh when the database fuses them (retrieval/fusion.hpp).
+#pragma once
+
+#include "arges/graph/build_arg.hpp"
+#include "arges/mesh/topology.hpp"
+#include "arges/segmentation/segment.hpp"
+#include "arges/segmentation/segmenter.hpp"
+#include "arges/segmentation/whole_object.hpp"
+
+namespace arges {
+
+/// The attributes of the whole mesh unsegmented, one part (`arg::whole`).
+template <attribute_policy P>
+typename P::unary_type whole_attributes(const topology& t, const P& policy) {
+  return build_arg(t, whole_object{}(t).labels, policy).unary[0];
+}
+
+/// The ARG of mesh `t` segmented as `s`, as the database builds it: `build_arg` on the
+/// segmentation's `arg_labels` (a body cut at a neck is part of the core); with `whole`, also
+/// its `whole_attributes`, which a database that fuses needs (retrieval/fusion.hpp).
+template <attribute_policy P>
+arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
+                                                                const segmentation& s,
+                                                                const P& policy,
+                                                                bool whole = false) {
+  auto g = build_arg(t, arg_labels(s), policy);
+  if (whole) g.whole.push_back(whole_attributes(t, policy));
+  return g;
+}
+
+/// The ARG of a mesh as the database builds it: segmented by `segmenter`, then as above.
+template <segmentation_policy S, attribute_policy P>
+arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
+                                                                const S& segmenter,
+                                                                const P& policy,
+                                                                bool whole = false) {
+  return object_arg(t, segmenter(t), policy, whole);
+}
+
+/// The ARG of a mesh with the default segmentation (segmentation/segment.hpp).
+template <attribute_policy P>
+arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& t,
+                                                                const P& policy) {
+  return object_arg(t, default_segmentation{}, policy);
+}
+
+}  // namespace arges
