@@ -21,10 +21,17 @@ namespace arges::test {
 
 /// The folder holding the unpacked Princeton Segmentation Benchmark (labels.tsv, off/, seg/), or
 /// an empty path when the build was configured without it (scripts/test sets it when
-/// ../shared/data/psb exists).
-inline std::filesystem::path psb_folder() { return std::string(ARGES_PSB_DIR); }
+/// ../shared/data/psb exists) or when it is not unpacked there (no off/ or seg/).
+inline std::filesystem::path psb_folder() {
+  const std::filesystem::path folder = std::string(ARGES_PSB_DIR);
+  std::error_code ignored;
+  if (folder.empty() || !std::filesystem::is_directory(folder / "off", ignored) ||
+      !std::filesystem::is_directory(folder / "seg", ignored))
+    return {};
+  return folder;
+}
 
 inline constexpr const char* psb_missing =
-    "the Princeton Segmentation Benchmark is absent (ARGES_PSB_DIR is empty)";
+    "the Princeton Segmentation Benchmark is absent or not unpacked (ARGES_PSB_DIR: run its unpack)";
 
 }  // namespace arges::test

@@ -71,7 +71,7 @@ def creatures(tool, workdir):
 def psb():
     """The unpacked Princeton Segmentation Benchmark (its folder), or a skip."""
     path = os.environ.get("ARGES_PSB_DIR", "")
-    if not path or not pathlib.Path(path).is_dir():
+    if not path or not (pathlib.Path(path) / "off").is_dir() or not (pathlib.Path(path) / "seg").is_dir():
         pytest.skip("the Princeton Segmentation Benchmark is not unpacked (ARGES_PSB_DIR)")
     return pathlib.Path(path)
 
