@@ -2,7 +2,7 @@
 //
 // Inputs: a generated part (a level-4 icosphere scaled to an ellipsoid, 2562 vertices, one
 // label) and a generated creature of about 8k vertices whose ground-truth labels give a body
-// and 5 limbs (include/arges/cgal/creature.hpp). Target (issue 5): the ARG of an 8k-vertex
+// and 5 limbs (include/arges/cgal/creature.hpp). Target: the ARG of an 8k-vertex
 // segmented mesh in under 100 ms with CRSP.
 #include <benchmark/benchmark.h>
 

@@ -2,16 +2,16 @@
 //
 // Inputs: a level-6 icosphere (40,962 vertices, 81,920 faces) written as OFF with 17 digits,
 // about three times the faces of a median PSB mesh; for repair, the same sphere valid (the
-// pass-through check) and with its northern half flipped. Reference (issue 2): the PSB reads
+// pass-through check) and with its northern half flipped. Reference: the PSB reads
 // at about 1.4 us per face of CPU time.
 //
-// Holes (issue 18): the time the hole repair adds to a mesh, holed against closed, on a
+// Holes: the time the hole repair adds to a mesh, holed against closed, on a
 // level-5 icosphere (20,480 faces, about a median PSB mesh) and on a generated creature with
 // 5 limbs (about 12,000 faces), each with 4 seeded geodesic holes of 6 to 60 boundary edges
 // (mesh/holes.hpp, at most 2 % of the area each: four of 2.5 % make patches above the 10 %
 // limit on the creature); closed, `repair` only validates.
 //
-// Reading a valid mesh (issue 18): `read_repaired` as the tool calls it, today's path (CGAL's
+// Reading a valid mesh: `read_repaired` as the tool calls it, today's path (CGAL's
 // OFF reader to a polygon soup, copied, triangulated, validated) beside the one-pass parser
 // (one parse, one validation), on the sphere and, when ARGES_PSB_DIR is set, on PSB mesh 305
 // (27.8k vertices) with the paper's segmentation of the same mesh for scale.

@@ -1,4 +1,4 @@
-// Benchmarks of the foundation (issue 2): topology build, one Dijkstra search, and the
+// Benchmarks of the foundation: topology build, one Dijkstra search, and the
 // protrusion function (exact and sampled), on geodesic spheres of about 2k, 10k and 50k
 // vertices. Targets: make_topology under 50 ms (a fresh build, bm_make_topology) and
 // protrusion::sampled under 1 s on one core, both at 50k vertices.

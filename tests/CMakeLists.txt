@@ -67,3 +67,10 @@ foreach(source ${concept_sources})
   set_tests_properties(concept.${concept}.rejects PROPERTIES
     PASS_REGULAR_EXPRESSION "(satisfaction of [^a-z]*|does not satisfy [^a-z]*)${concept}[^a-z_]")
 endforeach()
+
+# Every path a comment or a doc cites, and every heading a link names, exists.
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs.cited_paths
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cited_paths_test.py ${PROJECT_SOURCE_DIR})
+endif()

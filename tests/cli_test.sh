@@ -80,7 +80,7 @@ grep -q '"matched": 6' nwq.json || fail "query --node-weights: not a full scan: 
 "$arges" index labels.tsv -o s1.arges --shard 1/2 >/dev/null 2>&1 || fail "index --shard 1/2"
 "$arges" merge s1.arges s0.arges -o merged.arges 2>/dev/null || fail "merge"
 cmp -s merged.arges db.arges || fail "merged shards differ from the single run's database"
-# The same with GNU parallel, as the README shows it (skipped where parallel is absent).
+# The same with GNU parallel, as docs/python.md shows it (skipped where parallel is absent).
 if command -v parallel >/dev/null; then
   parallel --will-cite "$arges" index labels.tsv -o gp{}.arges --shard {}/3 ::: 0 1 2 \
     >/dev/null 2>&1 || fail "index --shard under GNU parallel"
@@ -108,7 +108,7 @@ kept=$(grep -o '[0-9]* already present' again.txt | tr -dc 0-9)
 [[ $kept -gt 0 && $kept -lt 60 ]] || fail "index kept $kept meshes of 60 when stopped: $(cat again.txt)"
 grep -q "; 60 objects" again.txt || fail "index after a stop: $(cat again.txt)"
 
-# Why two objects match (issue 21): the pairs of parts as JSON and a picture, from meshes or
+# Why two objects match (docs/matching.md): the pairs of parts as JSON and a picture, from meshes or
 # from a database by name, at the distance query ranks by.
 "$arges" match c5_1.off c5_2.off --json --svg match.svg >match.json || fail "match"
 [[ $(grep -o '"a": [0-9]*, "b": [0-9]*' match.json | wc -l) -eq 6 ]] ||

@@ -1,6 +1,6 @@
 // The segmentation scores on the Princeton Segmentation Benchmark itself: each human
 // segmentation scored against the other humans of its mesh must reproduce the human row of
-// ../shared/data/psb/README.md. This checks the evaluator (segmentation/scores.hpp) on real data.
+// the benchmark folder's README.md. This checks the evaluator (segmentation/scores.hpp) on real data.
 // Both cases skip when ARGES_PSB_DIR is empty. The run over all 380 meshes reads and scores
 // (it does not segment): about a minute on one core, so it runs with the others.
 #include <doctest/doctest.h>
@@ -33,7 +33,7 @@ namespace {
 
 const fs::path psb_dir = test::psb_folder();
 
-// The class of mesh N by its number (README, "Classes by mesh number").
+// The class of mesh N by its number (the benchmark folder's README.md, "Classes by mesh number").
 std::string class_of(int n) {
   static const char* names[] = {"Human",   "Cup",   "Glasses", "Airplane", "Ant",
                                 "Chair",   "Octopus", "Table", "Teddy",    "Hand",
@@ -133,7 +133,7 @@ segmentation_scores human_scores(int n, human_counts* counts = nullptr) {
   return mean_scores(score_against_each_other(t, humans));
 }
 
-// The README's human row, all 380 meshes: RI, HD, Rm, Rf, GCE, LCE, CD.
+// The benchmark README's human row, all 380 meshes: RI, HD, Rm, Rf, GCE, LCE, CD.
 constexpr double readme_human[7] = {0.103, 0.099, 0.099, 0.099, 0.067, 0.045, 0.172};
 constexpr const char* score_names[7] = {"RI", "HD", "Rm", "Rf", "GCE", "LCE", "CD"};
 

@@ -1,4 +1,4 @@
-// Tests of the hole repair (cgal/repair.hpp, issue 18) on seeded holes (mesh/holes.hpp) cut
+// Tests of the hole repair (cgal/repair.hpp) on seeded holes (mesh/holes.hpp) cut
 // into spheres, generated creatures and PSB meshes: holes within the limits are filled by a
 // faired patch, the segmentation and the EMD-CRSP ranking of the holed mesh are those of the
 // closed one, and a larger opening is refused with its size or, with raised limits, filled and
@@ -499,6 +499,6 @@ TEST_CASE("holes: PSB meshes with holes are nearer to their original than to the
     MESSAGE(e.names[i], ": EMD-CRSP to the original ", e.own[i], ", to the nearest other of the "
             "class ", e.nearest_other[i], "; RI error over the kept faces ", e.rand_error[i]);
     CHECK(e.own[i] < e.nearest_other[i]);
-    CHECK(e.rand_error[i] <= 0.02);  // issue 18's bound, mesh by mesh
+    CHECK(e.rand_error[i] <= 0.02);  // the bound of docs/results.md, "Meshes with holes", mesh by mesh
   }
 }

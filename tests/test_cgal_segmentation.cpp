@@ -809,8 +809,8 @@ TEST_CASE("merge tree: a fish's head, cut across its convex body, is body") {
   CHECK(s.protrusion_count() == 1);
 }
 
-// Faces right: 0.94 (the paper's segmentation reaches 0.95 on these creatures; the merge tree
-// cuts a straight two-limbed creature at 0.943, README).
+// Faces right: 0.94, below what both segmentations reach on these creatures
+// (docs/results.md, "Generated creatures").
 TEST_CASE("merge tree: creatures of 2 to 8 limbs, every limb found") {
   for (int limbs = 2; limbs <= 8; ++limbs)
     for (double bend : {0.0, 0.6}) {

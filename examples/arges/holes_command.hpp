@@ -1,5 +1,5 @@
 // examples/arges/holes_command.hpp: `arges holes`, a labelled collection with seeded holes
-// (mesh/holes.hpp): the test data of the hole repair (issue 18), written to a folder.
+// (mesh/holes.hpp): the test data of the hole repair, written to a folder.
 #pragma once
 
 #include <tbb/parallel_for.h>

@@ -1,5 +1,5 @@
 // arges/cgal/repair.hpp: turning the defective meshes of real collections into valid closed
-// manifolds with CGAL's Polygon Mesh Processing, and saying what changed (issue 7).
+// manifolds with CGAL's Polygon Mesh Processing, and saying what changed (docs/safety.md).
 //
 // About 2 to 3 % of the files of public articulated-shape collections are not closed
 // manifolds although each is meant to be one: a few faces or a whole region with flipped
@@ -33,7 +33,7 @@
 // an index out of range, a non-finite coordinate), keeps the `invalid_mesh` of the validation
 // of the input, its message followed by what stopped the repair.
 //
-// Holes (issue 18). Scans and cut-outs leave 1 to 4 boundary loops of 6 to about 60 edges on
+// Holes. Scans and cut-outs leave 1 to 4 boundary loops of 6 to about 60 edges on
 // surfaces that are otherwise one closed manifold. Whether a hole is small is measured against
 // the object, not counted in edges (a 60-edge hole is a pinprick on a 50k-face scan and half a
 // limb on a 3k-face mesh), by two limits, both free of the object's scale and pose:

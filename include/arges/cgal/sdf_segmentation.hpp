@@ -21,8 +21,7 @@
 // mesh 1; the smoothing can also merge everything (PSB hand 185: one segment at lambda 0.26).
 // `min_area_fraction` (off by default) merges the slivers away, for retrieval.
 //
-// Cost (PSB meshes 1, 85, 185: 9.4k, 16.8k, 5.0k faces; one thread, Release): 1.2, 1.9 and
-// 0.8 s, over 95% of it in sdf_values' ray casting, the graph cut 40-75 ms.
+// Cost: nearly all of it is sdf_values' ray casting (docs/performance.md, "Segmentation").
 //
 // Determinism: the rays come from a fixed (Vogel) disk sampling, the mixture is initialised by
 // k-means whose centres come from a `CGAL::Random` seeded with CGAL_DEFAULT_SEED, and the mesh

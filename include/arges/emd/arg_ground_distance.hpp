@@ -15,9 +15,8 @@
 //   amplify::coefficient  A(x) = 3x / (1 + x),     B(x) = 5x / (0.1 + x)
 //   amplify::power        A(x) = (x / (1 + x))^3,  B(x) = (x / (0.1 + x))^5
 // `power` is the default: in the extraction the 5 of the delete row sits between the numerator
-// and its subscripts, as an exponent would, and on the PSB (all 380 meshes, README) it wins by
-// far with CRSP attributes (First Tier 55.6 against 40.8) and loses slightly with MPEG-7
-// (36.7 against 39.3).
+// and its subscripts, as an exponent would, and on the PSB it wins by far with CRSP attributes
+// and loses slightly with MPEG-7 (docs/results.md, "Eq. 4's two readings").
 //
 // With this ground distance the cores match each other and nothing else, and with uniform
 // weights and equal (padded) sizes the EMD is an assignment problem: the `assignment` solver is
@@ -230,7 +229,7 @@ void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
 // arg_costs' matched and deleted costs with the vectorised kernel (column_distances.hpp), for
 // the L2 and L1 norms: l's protrusions are its columns, s's its rows, u_delete one more row;
 // the kernel applies the amplifiers. Out of line: inlined, it made the small matches of a
-// database scan, which take the pairs' way, 5% slower (bench_retrieval, query/100000/1).
+// database scan, which take the pairs' way, slower (docs/performance.md; bench_retrieval).
 template <class U, class B, class Amplifier, class Norm>
 [[gnu::noinline]] void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l,
                                             const arg_ground_distance<Amplifier, Norm>& d,

@@ -1,5 +1,5 @@
 // arges/emd/correspondence.hpp: why two objects match: the part pairs of an ARG distance,
-// read from the EMD's flows (issue 21).
+// read from the EMD's flows (docs/matching.md).
 //
 // `arg_distance(g, h, d)` moves the nodes' weight of g onto h's (padding the smaller graph
 // with delete nodes, paper 3.2); each flow says which part of g went where:

@@ -3,8 +3,8 @@
 // Geodesic distances in arges are Dijkstra distances along mesh edges, as in the paper
 // (section 3.1: the protrusion function, the salient-point neighbourhoods, the distance D of
 // eq. 2). They overestimate the true surface geodesic by a factor that depends on the mesh
-// (about 1.05 to 1.15 on a regular triangulation; tests/test_geodesic.cpp states the bound
-// measured on an icosphere).
+// (tests/test_mesh.cpp, "Dijkstra geodesics on the icosphere", states the bound measured on an
+// icosphere).
 //
 // `dijkstra_search` keeps its buffers between runs and resets only the vertices a run touched,
 // so many small radius-limited searches (salient points) cost what they visit, not O(V) each.

@@ -213,10 +213,9 @@ struct crsp {
   /// The blocks of a query's lower bound (emd/block_sketch.hpp): one per kept coefficient and
   /// group of `sketch_shell_groups` consecutive shells, over both frames. A coefficient's
   /// energies on neighbouring shells of one part rise and fall together, so their sum loses
-  /// little of the L1 distance. One group (16 values a node, 26 with the profile's): a query
-  /// against 100k objects drawn around the PSB's (benchmarks/bench_cgal_retrieval.cpp, 2
-  /// cores) took 16.9-17.2 ms against 23.0-23.5 ms with two groups, which match fewer objects
-  /// in full (0.31% against 0.36%) but take longer to bound.
+  /// little of the L1 distance. One group (16 values a node, 26 with the profile's) answers
+  /// faster than two, which match fewer objects in full but take longer to bound
+  /// (docs/performance.md, "A query against a large database").
   static constexpr int sketch_shell_groups = 1;
   std::vector<std::uint32_t> sketch_blocks() const {
     check();

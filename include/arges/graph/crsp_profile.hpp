@@ -6,12 +6,11 @@
 // Both are compared with the L1 norm, so the L1 norm of the concatenation is the CRSP
 // distance plus profile_weight times the profile distance: the ground distance of eq. 4 sees
 // one distance that grows with either difference. Delete nodes are the zero vector of both, no
-// binary attributes. Needs CGAL (CRSP's ray casting). Not from the paper (issue 20).
+// binary attributes. Needs CGAL (CRSP's ray casting). Not from the paper.
 //
-// profile_weight = 120 by default: between two parts of the PSB the L1 distance is 71 on
-// average for CRSP and 0.58 for the profile, so 120 gives both the same say; two-fold
-// cross-validation over the PSB's objects chose 120 on one half and 30 on the other (First
-// Tier on all 19 classes; README, "Part attributes that do not change with pose").
+// profile_weight gives the two the same say on the PSB's parts (their mean L1 distances'
+// ratio), a choice two-fold cross-validation kept (docs/experiments/attributes.md, "Part
+// attributes that do not change with pose").
 #pragma once
 
 #include <algorithm>
@@ -39,7 +38,7 @@ struct crsp_profile {
   static constexpr std::string_view name = "crsp+profile";
 
   struct options {
-    double profile_weight = 120;  // the profile's share against CRSP's (README: cross-validated)
+    double profile_weight = 120;  // the profile's share against CRSP's
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {

@@ -4,7 +4,7 @@
 // axes, times `edge_weight`. What the paper's eq. 5 compares beside the unary attributes (its
 // EMD-MPEG7 has them; CRSP has none): where a part sits on the core, and how it is turned.
 // Compared, as the unary values, with the L1 norm: D_normal = sqrt(|u - u'|^2 + |b - b'|^2).
-// Not from the paper (issue 20); README, "Binary attributes".
+// Not from the paper; measured in docs/experiments/attributes.md, "Binary attributes".
 #pragma once
 
 #include <array>

@@ -19,7 +19,7 @@
 // Compared with the L1 norm (`norm_type`); delete nodes are the zero vector, no binary
 // attributes. w_area = w_length = 1 by default: each is then worth, at most, what a whole
 // profile is (the profile sums to 1); both are options.
-// Not from the paper (issue 20): the paper's attributes are MPEG-7 and CRSP.
+// Not from the paper: the paper's attributes are MPEG-7 and CRSP.
 #pragma once
 
 #include <Eigen/Core>

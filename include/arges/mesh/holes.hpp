@@ -1,5 +1,5 @@
-// arges/mesh/holes.hpp: seeded holes cut into a closed mesh, as scans and cut-outs leave them
-// (issue 18): the test data of the hole repair (cgal/repair.hpp), never a step of the method.
+// arges/mesh/holes.hpp: seeded holes cut into a closed mesh, as scans and cut-outs leave them:
+// the test data of the hole repair (cgal/repair.hpp), never a step of the method.
 //
 // Each hole is a geodesic disc: the faces nearest to a centre vertex (Dijkstra over the edges,
 // a face at the largest distance of its corners), added one by one until the disc's boundary

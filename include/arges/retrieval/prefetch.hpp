@@ -3,8 +3,8 @@
 //
 // A database's objects each hold their attributes in allocations of their own, scattered in
 // memory, which the processor's prefetcher cannot foresee: a scan waited on them for most of
-// its time (sketch_index.hpp, the bounds: 44% of theirs). Asking for the lines of the object
-// a few places ahead hides that wait (README, "Speed").
+// its time. Asking for the lines of the object a few places ahead hides that wait
+// (docs/performance.md, "A query against a large database").
 #pragma once
 
 #include <cstddef>

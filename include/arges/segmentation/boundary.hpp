@@ -21,7 +21,7 @@
 //  paper assumes the core approximation reaches close to every protrusion, which fails on
 //  round bodies whose pf is nearly flat (the core is then a small cap far from some limbs).
 //  `extend_below` then steps below the interval, in the same steps, while the contour below
-//  is more than r_max times shorter, and keeps the last one (README: measured on the PSB).
+//  is more than r_max times shorter, and keeps the last one (measured: docs/method.md#9-choices-where-the-paper-is-silent).
 //  A sweep without a jump finds no protrusion: the volume never changes abruptly, as on an
 //  ellipsoid's ends, so the group has no valid boundary (`valid` false, `jump_found` false)
 //  and is dropped. `keep_without_jump` instead falls back to the level D_coremin, the border
@@ -89,7 +89,7 @@ struct paper {
     double d1 = 0.1;      // sweep from (1 - d1) D_coremin, 3.1.3
     double d2 = 0.4;      // to (1 + d2) D_coremin, 3.1.3
     double r_max = 1.3;   // perimeter ratio that stops the sweep, 3.1.3
-    int steps = 5;        // "fixed steps": not in the paper; 5 steps of 10% D_coremin (README)
+    int steps = 5;        // "fixed steps", each of 10% D_coremin (docs/method.md, section 9)
     bool keep_without_jump = false;  // no jump: drop the group (false) or cut at D_coremin
     bool extend_below = true;        // a jump at the sweep's first step: look below it
     /// The fields by name (parameters.hpp).

@@ -10,8 +10,8 @@
 //   - `exact`: every vertex is a source, O(V) Dijkstra runs, parallel over sources (oneTBB);
 //     the reference.
 //   - `sampled`: Hilaga et al. (SIGGRAPH 2001): B base vertices by farthest-point sampling,
-//     each weighted by the area of its geodesic Voronoi cell; B Dijkstra runs. The default B
-//     comes from the error table in the README (sampled against exact on PSB meshes).
+//     each weighted by the area of its geodesic Voronoi cell; B Dijkstra runs. The default B:
+//     sampled against exact on PSB meshes, docs/method.md#9-choices-where-the-paper-is-silent.
 // Definitions: protrusion.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
@@ -54,7 +54,7 @@ struct exact {
 struct sampled {
   static constexpr std::string_view name = "sampled";  // in `segmenter::parameters()`
   struct options {
-    int base_vertices = 64;  // B; chosen from the sampled-vs-exact error table (README)
+    int base_vertices = 64;  // B (docs/method.md, section 9)
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {

@@ -14,11 +14,11 @@
 // prefer concavities, after Hoffman and Richards' minima rule), the mean taken over all edges
 // of the mesh. LEMON's Preflow computes the maximum flow. `length_weighted` multiplies each
 // capacity by its edge's length (relative to the mean), so that among cuts through equally
-// flat regions the shorter one wins; off by default, as in Katz and Tal (README: measured).
+// flat regions the shorter one wins; off by default, as in Katz and Tal (measured: docs/method.md#9-choices-where-the-paper-is-silent).
 // `smoothing` > 0 takes alpha on the surface after that many umbrella steps
 // (mesh/smoothed_dihedrals.hpp), so that on a noisy surface the cut follows the crease and not
-// the noise; 0, the paper's, takes the mesh's own angles (the merge-tree segmentation uses 5:
-// README, measured on noisy copies of the PSB).
+// the noise; 0, the paper's, takes the mesh's own angles (the merge-tree segmentation's
+// choice: docs/experiments/merge-tree.md#a-scans-noise-the-cut-on-smoothed-angles-default).
 // Definitions: refine.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 

@@ -1,6 +1,6 @@
 // arges/segmentation/scores.hpp: the segmentation scores of the Princeton Segmentation Benchmark
 // (Chen, Golovinskiy and Funkhouser, "A Benchmark for 3D Mesh Segmentation", SIGGRAPH 2009),
-// computed as the benchmark's own evaluator does (../shared/data/psb/README.md, "How the
+// computed as the benchmark's own evaluator does (the benchmark folder's README.md, "How the
 // benchmark's own evaluator computes its measures"), quirks included. Lower is better for all.
 //
 // s1 = `test` (the labels under test), s2 = `reference` (one human segmentation), N faces:

@@ -1,5 +1,5 @@
 // arges/segmentation/seg_file.hpp: face labels in the `.seg` format of the Princeton
-// Segmentation Benchmark (Chen et al. 2009; ../shared/data/psb/README.md): one line per face, in
+// Segmentation Benchmark (Chen et al. 2009; the benchmark folder's README.md): one line per face, in
 // face order, holding the face's segment number (a non-negative integer, 0-based). The
 // benchmark's own tools and other published segmenters read and write this format.
 // Definitions: seg_file.ipp (compiled.hpp: header-only, or compiled once).

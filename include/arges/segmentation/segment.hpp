@@ -1,11 +1,9 @@
 // arges/segmentation/segment.hpp: the library's default segmentation, and one call to run it.
 //
 // The default is the merge tree (segmentation/merge_tree.hpp: one part per persistent maximum
-// of the protrusion function, cut where the limb meets the body). On the PSB it finds the
-// limbs of 97% of the articulated meshes against 60% for the paper's procedure, at a lower
-// Rand Index error (0.194 against 0.218 on all 19 classes, 0.158 against 0.199 on the
-// articulated ones) and with better retrieval (README, "One part per limb"); it is worse on
-// the rigid classes' boundary scores. The paper's procedure (section 3.1) stays one name away:
+// of the protrusion function, cut where the limb meets the body). On the PSB it finds more
+// limbs than the paper's procedure, at a lower Rand Index error and with better retrieval
+// (docs/results.md, "The default segmentation"). The paper's procedure (section 3.1) stays one name away:
 // `segmenter<>` (segmentation/segmenter.hpp), or `segment_paper(t)`.
 // Definitions: segment.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once

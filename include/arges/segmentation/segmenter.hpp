@@ -94,9 +94,9 @@ struct segmentation {
 /// a neck) and every handle joined to the core, the protrusions numbered 1..k in their order,
 /// then the body limbs k+1, k+2, ... (their faces, of the core or a handle since). The paper's
 /// ARG is a star of one core and its protrusions; a body is not a protrusion of the other, and
-/// as one it cost retrieval on the PSB (README, "A core with a neck"), as did a handle (README,
-/// "A vessel's walls and handles"); a body limb (a fish's head) in the core cost retrieval too
-/// (README, "A head in its body").
+/// as one it cost retrieval on the PSB (docs/experiments/merge-tree.md, "A core with a neck"),
+/// as did a handle ("A vessel's walls and handles"); a body limb (a fish's head) in the core
+/// cost retrieval too ("A head in its body").
 inline std::vector<int> arg_labels(const segmentation& s) {
   std::vector<int> to(s.parts.size(), 0);
   int next = 1;
