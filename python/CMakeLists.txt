@@ -52,6 +52,10 @@ if(ARGES_BUILD_TESTS)
                      ${CMAKE_CURRENT_BINARY_DIR}/install_test ${ARGES_PYTHON_INSTALL_DIR}
                      ${Python_EXECUTABLE})
   endif()
+  # `pip install .` and `pip wheel .` in a fresh virtual environment (pyproject.toml).
+  add_test(NAME python.pip_install
+           COMMAND bash ${tests}/pip_install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/pip_install_test ${Python_EXECUTABLE})
   foreach(t pytest dask)
     set_tests_properties(python.${t} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ARGES_TOOL=${arges_tool_file};ARGES_PSB_DIR=${ARGES_PSB_DIR};ARGES_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/${t}_work")
