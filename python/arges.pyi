@@ -9,9 +9,9 @@ import numpy.typing as npt
 __version__: str
 
 Path = Union[str, os.PathLike[str]]
-Vertices = npt.NDArray[np.float64]  # (n, 3), C-contiguous
-Faces = Union[npt.NDArray[np.int32], npt.NDArray[np.int64]]  # (m, 3), C-contiguous
-Labels = Union[npt.NDArray[np.int32], npt.NDArray[np.int64]]  # (m,), one per face
+Vertices = npt.ArrayLike  # (n, 3) real numbers, any dtype or layout; or a mesh object (vertices, faces)
+Faces = Optional[npt.ArrayLike]  # (m, 3) integers, any integer dtype; None when V is a mesh object
+Labels = npt.ArrayLike  # (m,) integers, one per face
 OptionValue = Union[int, float, str, bool]
 
 class MeshError(ValueError):
@@ -56,7 +56,7 @@ def read_mesh(
 ) -> tuple[Vertices, npt.NDArray[np.int32], Optional[dict[str, Any]]]:
     """Reads (and by default repairs) an OFF, OBJ, PLY or STL file: (V, F, repair report)."""
 
-def segment(V: Vertices, F: Faces, *, method: str = "merge_tree",
+def segment(V: Vertices, F: Faces = None, *, method: str = "merge_tree",
             **options: OptionValue) -> Segmentation:
     """Segments a closed manifold into a core and protrusions (arges segment)."""
 
@@ -104,12 +104,12 @@ class Database:
               *, names: Optional[Sequence[str]] = None, threads: int = 0,
               progress: Optional[Callable[[int, int], None]] = None, save_every: int = 32,
               save_to: Optional[Path] = None) -> dict[str, Any]: ...
-    def query(self, V: Vertices, F: Faces, k: int = 10, *, amplifier: str = "power",
+    def query(self, V: Vertices, F: Faces = None, k: int = 10, *, amplifier: str = "power",
               node_weights: str = "uniform", threads: int = 0) -> list[tuple[str, str, float]]: ...
     def query_arg(self, g: ARG, k: int = 10, *, amplifier: str = "power",
                   node_weights: str = "uniform",
                   threads: int = 0) -> list[tuple[str, str, float]]: ...
-    def arg_of(self, V: Vertices, F: Faces) -> ARG: ...
+    def arg_of(self, V: Vertices, F: Faces = None) -> ARG: ...
     def distance_matrix(self, *, amplifier: str = "power", node_weights: str = "uniform",
                         threads: int = 0) -> npt.NDArray[np.float64]: ...
     def evaluate(self, *, classes: Optional[Sequence[str]] = None, amplifier: str = "power",

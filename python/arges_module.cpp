@@ -589,10 +589,12 @@ validated or repaired (its message names the file and the defect).)");
                std::to_string(s.labels.size()) + " faces>";
       });
 
-  m.def("segment", &segment, "V"_a, "F"_a, py::kw_only(), "method"_a = "merge_tree",
+  m.def("segment", &segment, "V"_a, "F"_a = py::none(), py::kw_only(), "method"_a = "merge_tree",
         R"(segment(V, F, *, method="merge_tree", **options) -> Segmentation
 
 Segments a closed manifold into a core and protrusions, as `arges segment MESH --method M`.
+V: (n, 3) real numbers, F: (m, 3) integers (arrays of any such dtype, lists, views), or V a
+mesh object with `vertices` and `faces` (trimesh, Open3D) and F omitted.
 method: "merge_tree" (default: one part per persistent maximum of the protrusion function),
 "paper" (the paper's section 3.1), "sdf" (CGAL's shape diameter function) or "whole".
 options: the tool's segmentation options of that method, with underscores: base_vertices,
@@ -782,7 +784,7 @@ KeyboardInterrupt is raised, and the database keeps every mesh finished before i
 save_to): indexing again continues with the others.
 Returns {"requested", "already_present", "indexed", "skipped": [(name, class, reason)],
 "skipped_before", "changed"}.)")
-      .def("query", &py_database::query, "V"_a, "F"_a, "k"_a = 10, py::kw_only(),
+      .def("query", &py_database::query, "V"_a, "F"_a = py::none(), "k"_a = 10, py::kw_only(),
            "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
            R"(query(V, F, k=10, *, amplifier="power", node_weights="uniform", threads=0) -> [(name, class, distance), ...]
 
@@ -794,7 +796,7 @@ described with its policies. The GIL is released; Ctrl-C cancels the query (Keyb
            "query_arg(g, k=10, *, amplifier=\"power\", node_weights=\"uniform\", threads=0) -> "
            "[(name, class, distance)]: "
            "query() with an ARG already built (arg_of() or graph()).")
-      .def("arg_of", &py_database::describe, "V"_a, "F"_a,
+      .def("arg_of", &py_database::describe, "V"_a, "F"_a = py::none(),
            "arg_of(V, F) -> ARG: the mesh's ARG as the database builds its objects' (repaired, "
            "segmented and described with its policies).")
       .def("distance_matrix", &py_database::distance_matrix, py::kw_only(),

@@ -59,27 +59,68 @@ def mesh(creatures):
     return V, F
 
 
-def test_vertices_must_be_float64_c_contiguous_n_by_3(mesh):
+def test_vertices_of_any_real_dtype_or_layout_are_converted(mesh):
+    """V as numpy users hold it: another float dtype, a list, a Fortran-ordered or strided view,
+    integers; each segments as the float64 array does (float32 widened exactly: the float32
+    mesh's own result)."""
     V, F = mesh
-    with pytest.raises(ValueError, match="V must be a float64 array.*not a float32 array"):
-        arges.segment(V.astype(np.float32), F)
-    with pytest.raises(ValueError, match="V must be C-contiguous"):
-        arges.segment(np.asfortranarray(V), F)
+    want = arges.segment(V, F).labels
+    W = np.zeros((len(V), 4))
+    W[:, :3] = V
+    for given in (V.tolist(), np.asfortranarray(V), W[:, :3]):
+        assert np.array_equal(arges.segment(given, F).labels, want)
+    V32 = V.astype(np.float32)
+    assert np.array_equal(arges.segment(V32, F).labels, arges.segment(V32.astype(np.float64), F).labels)
+    assert arges.segment(np.round(V * 1000).astype(np.int64), F).labels.shape == want.shape
+
+
+def test_what_cannot_stand_for_vertices_is_refused(mesh):
+    V, F = mesh
+    with pytest.raises(ValueError, match=r"V must be an array of shape \(n, 3\) of real numbers, not a complex128"):
+        arges.segment(V.astype(np.complex128), F)
+    with pytest.raises(ValueError, match="not a bool"):
+        arges.segment(V > 0, F)
     with pytest.raises(ValueError, match=r"V must be .*shape \(n, 3\).*shape \(\d+, 2\)"):
         arges.segment(np.ascontiguousarray(V[:, :2]), F)
-    with pytest.raises(ValueError, match="V must be a numpy array, not list"):
-        arges.segment(V.tolist(), F)
+    with pytest.raises(ValueError, match="V must be .* not a list numpy cannot read"):
+        arges.segment([[0, 0, 0], [1, 2]], F)
+    with pytest.raises(ValueError, match="F is missing"):
+        arges.segment(V)
 
 
-def test_faces_must_be_int_c_contiguous_in_range(mesh):
+def test_faces_of_any_integer_dtype_or_layout_are_converted(mesh):
     V, F = mesh
-    arges.segment(V, F.astype(np.int64))  # int64 is taken as well
-    with pytest.raises(ValueError, match="F must be an int32 or int64 array.*float64"):
+    want = arges.segment(V, F).labels
+    G = np.zeros((len(F), 6), np.int64)
+    G[:, ::2] = F
+    for given in (F.astype(np.int64), F.astype(np.uint32), F.astype(np.uint16), F.tolist(),
+                  np.asfortranarray(F), G[:, ::2]):
+        assert np.array_equal(arges.segment(V, given).labels, want)
+    with pytest.raises(ValueError, match=r"F must be an array of shape \(m, 3\) of integers.*float64.*astype\(numpy.int64\)"):
         arges.segment(V, F.astype(np.float64))
-    with pytest.raises(ValueError, match="F must be C-contiguous"):
-        arges.segment(V, F[::2])
     with pytest.raises(ValueError, match=r"F must be .*\(m, 3\)"):
         arges.segment(V, F.reshape(-1))
+    huge = F.astype(np.uint64)
+    huge[0, 0] = 2**63
+    with pytest.raises(ValueError, match="2\\^63 or more"):
+        arges.segment(V, huge)
+
+
+def test_a_mesh_object_stands_for_v_and_f(mesh):
+    """Any object with `vertices` and `faces` (trimesh.Trimesh, Open3D's arrays) is V and F."""
+    V, F = mesh
+
+    class Mesh:
+        vertices = V.astype(np.float32).astype(np.float64)
+        faces = F.astype(np.int64)
+
+    assert np.array_equal(arges.segment(Mesh()).labels, arges.segment(V, F).labels)
+    with pytest.raises(ValueError, match="F must be omitted"):
+        arges.segment(Mesh(), F)
+
+
+def test_face_indices_must_be_in_range(mesh):
+    V, F = mesh
     out = F.copy()
     out[5, 2] = len(V)
     with pytest.raises(arges.MeshError, match=r"F\[5, 2\] = \d+ is out of range") as e:
@@ -105,6 +146,7 @@ def test_labels_must_be_one_int_per_face(mesh):
     labels = arges.segment(V, F).labels
     with pytest.raises(ValueError, match=r"labels has \d+ labels for \d+ faces"):
         arges.arg(V, F, labels[1:])
-    with pytest.raises(ValueError, match="labels must be a 1-D int32 or int64 array"):
+    with pytest.raises(ValueError, match="labels must be a 1-D array of integers"):
         arges.arg(V, F, labels.astype(np.float64))
     arges.arg(V, F, labels.astype(np.int64))
+    arges.arg(V, F, labels.astype(np.uint8).tolist())

@@ -152,10 +152,10 @@ def test_distance_matrix_and_evaluate_retrieval(py_db):
     ev = arges.evaluate_retrieval(perfect, ["a", "a", "b", "b"])
     assert ev["all"]["NN"] == ev["all"]["FT"] == ev["all"]["DCG"] == 100
     assert set(ev["classes"]) == {"a", "b"} and ev["queries"] == 4
-    with pytest.raises(ValueError, match="square float64"):
+    with pytest.raises(ValueError, match="square array of real numbers"):
         arges.evaluate_retrieval(perfect[:3], ["a", "a", "b"])
-    with pytest.raises(ValueError, match="float64"):
-        arges.evaluate_retrieval(perfect.astype(np.float32), ["a", "a", "b", "b"])
+    assert arges.evaluate_retrieval(perfect.astype(np.float32), ["a", "a", "b", "b"]) == ev
+    assert arges.evaluate_retrieval(perfect.tolist(), ["a", "a", "b", "b"]) == ev
 
 
 def test_fuse_distances():
