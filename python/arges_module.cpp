@@ -5,6 +5,7 @@
 // file built here and one built by `arges index` are the same file. Long calls release the GIL
 // and stop on Ctrl-C (interrupt.hpp).
 #include <pybind11/functional.h>
+#include <pybind11/eval.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -74,6 +75,39 @@ std::function<segmentation(const topology&)> pipeline_from(const std::string& me
 // The ambient thread limit of one call: all cores for 0.
 std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
   return tool::detail::thread_limit(threads);
+}
+
+// How `index` reports its progress: a callable as given; None, a tqdm bar when tqdm is installed
+// (on a terminal; tqdm keeps quiet elsewhere), else nothing; False, nothing. The bar is a
+// callable object too: bar(done, total) moves it, close() ends it.
+py::object progress_reporter(const py::object& progress, std::size_t total) {
+  if (py::isinstance<py::bool_>(progress) && !progress.cast<bool>()) return py::none();
+  if (!progress.is_none()) {
+    if (!PyCallable_Check(progress.ptr()))
+      throw invalid_argument("progress must be a callable progress(done, total), None or False");
+    return progress;
+  }
+  py::object tqdm;
+  try {
+    tqdm = py::module_::import("tqdm").attr("tqdm");
+  } catch (const py::error_already_set&) {
+    return py::none();
+  }
+  const py::dict scope;
+  scope["tqdm"] = tqdm;
+  scope["total"] = total;
+  py::exec(R"(
+class _Bar:
+    def __init__(self):
+        self.bar = tqdm(total=total, unit="mesh", desc="index", disable=None)
+    def __call__(self, done, total):
+        self.bar.total = total
+        self.bar.update(done - self.bar.n)
+    def close(self):
+        self.bar.close()
+bar = _Bar()
+)", scope);
+  return scope["bar"];
 }
 
 topology topology_of(const py::handle& v, const py::handle& f) {
@@ -359,6 +393,7 @@ class py_database {
     std::atomic<std::size_t> done{0}, total{items.size()};
     std::atomic<bool> stop{false};
     std::size_t reported = ~std::size_t{0};
+    const py::object report = progress_reporter(progress, items.size());
     const auto limit = thread_limit(threads);
     const build_options options{
         .save_every = save_every,
@@ -372,10 +407,11 @@ class py_database {
     const build_report r = run_interruptible(
         [&] { return db_->index(items, ordinals, labels_file, options); }, [&] { stop = true; },
         [&] {
-          if (progress.is_none() || done == reported) return;
+          if (report.is_none() || done == reported) return;
           reported = done;
-          progress(reported, total.load());
+          report(reported, total.load());
         });
+    if (!report.is_none() && py::hasattr(report, "close")) report.attr("close")();
     if (file) db_->save(*file);
     py::list skipped, skipped_before, changed;
     for (const auto& s : r.skipped) skipped.append(py::make_tuple(s.name, s.label, s.reason));
@@ -777,7 +813,8 @@ reads it: names and classes from it; recorded as labels_file), or a list of mesh
 list. A mesh that fails is recorded as skipped with the reason. A name present whose class or
 mesh file (its size and content hash) changed is computed again ("changed", with the reason);
 an unchanged one is not. threads: 0 for all cores;
-progress(done, total) is called on the calling thread; save_to: a file saved after every
+progress: a tqdm bar on a terminal when tqdm is installed (None, the default), a callable
+progress(done, total) called on the calling thread, or False for none; save_to: a file saved after every
 `save_every` meshes and at the end (a stopped run started again continues).
 Ctrl-C (or an exception of progress) stops the build after the meshes being computed:
 KeyboardInterrupt is raised, and the database keeps every mesh finished before it (saved to

@@ -277,3 +277,34 @@ def test_progress_threads_and_resume(creatures, py_db, tmp_path, monkeypatch):
     busy = arges.Database()
     with pytest.raises(ValueError, match="being indexed"):  # from another thread, or progress
         busy.index(labels, progress=lambda d, t: len(busy))
+
+
+def test_progress_bar_when_tqdm_is_installed(creatures, monkeypatch):
+    """progress=None draws a tqdm bar (here a stand-in module recording what it is told) that
+    reaches the total and is closed; False draws none; without tqdm, nothing either."""
+    import sys
+    import types
+
+    bars = []
+
+    class FakeTqdm:
+        def __init__(self, total, unit, desc, disable):
+            self.total, self.n, self.closed = total, 0, False
+            bars.append(self)
+
+        def update(self, k):
+            self.n += k
+
+        def close(self):
+            self.closed = True
+
+    labels = [str(p) for p in sorted(creatures.glob("*.off"))[:2]]
+    monkeypatch.setitem(sys.modules, "tqdm", types.SimpleNamespace(tqdm=FakeTqdm))
+    arges.Database().index(labels, ["a", "b"], threads=1)
+    assert len(bars) == 1 and bars[0].n == bars[0].total == 2 and bars[0].closed
+    arges.Database().index(labels, ["a", "b"], threads=1, progress=False)
+    assert len(bars) == 1
+    monkeypatch.setitem(sys.modules, "tqdm", None)  # import tqdm fails
+    assert arges.Database().index(labels, ["a", "b"], threads=1)["indexed"] == 2
+    with pytest.raises(ValueError, match="progress must be a callable"):
+        arges.Database().index(labels, ["a", "b"], progress=3)
