@@ -351,6 +351,17 @@ TEST_CASE(".seg files: round trip and errors") {
   std::stringstream sink;
   CHECK_THROWS_AS(write_seg(sink, std::vector<int>{0, -2}), invalid_argument);
   CHECK(sink.str().empty());
+  // A file is written whole or not at all: a bad label leaves the previous file as it was, and
+  // no temporary file beside it.
+  write_seg(path, labels);
+  CHECK_THROWS_AS(write_seg(path, std::vector<int>{0, -2}), invalid_argument);
+  CHECK(read_seg(path) == labels);
+  CHECK_THROWS_AS(write_seg(path.parent_path() / "no such folder" / "a.seg", labels), format_error);
+  std::size_t beside = 0;
+  for (const auto& e : std::filesystem::directory_iterator(path.parent_path()))
+    beside += e.path().filename().string().starts_with("arges_test_scores.seg.tmp");
+  CHECK(beside == 0);
+  std::filesystem::remove(path);
 }
 
 // --- Retrieval measures --------------------------------------------------------------------

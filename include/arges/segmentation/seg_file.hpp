@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "arges/atomic_file.hpp"
 #include "arges/compiled.hpp"
 #include "arges/error.hpp"
 
@@ -41,8 +42,8 @@ std::vector<int> read_seg(const std::filesystem::path& path,
 /// per line.
 void write_seg(std::ostream& out, std::span<const int> labels);
 
-/// Writes `labels` to the file at `path`; throws `format_error` naming it if it cannot be
-/// written.
+/// Writes `labels` to the file at `path` whole or not at all (atomic_file.hpp: a temporary file
+/// renamed into place); throws `format_error` naming it if it cannot be written.
 void write_seg(const std::filesystem::path& path, std::span<const int> labels);
 
 }  // namespace arges

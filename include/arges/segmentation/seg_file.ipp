@@ -7,6 +7,7 @@
 #include <fstream>
 #include <istream>
 #include <ostream>
+#include <sstream>
 
 #include "arges/segmentation/seg_file.hpp"
 
@@ -67,12 +68,9 @@ ARGES_INLINE void write_seg(std::ostream& out, std::span<const int> labels) {
 }
 
 ARGES_INLINE void write_seg(const std::filesystem::path& path, std::span<const int> labels) {
-  detail::check_seg_labels(labels);  // before the file is created or truncated
-  std::ofstream out(path);
-  if (!out) throw format_error(path.string() + ": cannot open for writing");
-  write_seg(out, labels);
-  out.flush();
-  if (!out) throw format_error(path.string() + ": write failed");
+  std::ostringstream out;
+  write_seg(out, labels);  // checks the labels before the file is touched
+  write_file_atomically(path, out.str(), "the .seg file");
 }
 
 }  // namespace arges
