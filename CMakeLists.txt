@@ -76,6 +76,9 @@ if(ARGES_WITH_CGAL)
   # CGAL::CGAL is an alias of CGAL's target `CGAL`, which an export would name instead: the
   # installed package links CGAL::CGAL itself, after finding CGAL (argesConfig.cmake.in).
   target_link_libraries(arges_cgal INTERFACE arges $<BUILD_INTERFACE:CGAL::CGAL>)
+  # The headers of include/arges/cgal/ stop with an #error without it (cgal/component.hpp): a
+  # program on the core alone that includes one fails to compile, naming the component.
+  target_compile_definitions(arges_cgal INTERFACE ARGES_WITH_CGAL)
   # arges::cgal_compiled: the same, with the readers, the repair, the creature mesher, the hull
   # and the ray casting compiled once into a static library instead of in every translation
   # unit that includes them, over arges::compiled (example 01: a quarter of the header-only

@@ -2,14 +2,14 @@
 //
 // Inputs: a generated part (a level-4 icosphere scaled to an ellipsoid, 2562 vertices, one
 // label) and a generated creature of about 8k vertices whose ground-truth labels give a body
-// and 5 limbs (include/arges/cgal/creature.hpp). Target (issue 5): the ARG of an 8k-vertex
+// and 5 limbs (include/arges/cgal/generate/creature.hpp). Target (issue 5): the ARG of an 8k-vertex
 // segmented mesh in under 100 ms with CRSP.
 #include <benchmark/benchmark.h>
 
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/graph/build_arg.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/mpeg7.hpp>
 #include <arges/mesh/topology.hpp>
 
 #include "shapes.hpp"

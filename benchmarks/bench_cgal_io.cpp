@@ -8,7 +8,7 @@
 // Holes (issue 18): the time the hole repair adds to a mesh, holed against closed, on a
 // level-5 icosphere (20,480 faces, about a median PSB mesh) and on a generated creature with
 // 5 limbs (about 12,000 faces), each with 4 seeded geodesic holes of 6 to 60 boundary edges
-// (mesh/holes.hpp, at most 2 % of the area each: four of 2.5 % make patches above the 10 %
+// (generate/holes.hpp, at most 2 % of the area each: four of 2.5 % make patches above the 10 %
 // limit on the creature); closed, `repair` only validates.
 //
 // Reading a valid mesh (issue 18): `read_repaired` as the tool calls it, today's path (CGAL's
@@ -19,10 +19,10 @@
 #include <unistd.h>
 
 #include <CGAL/IO/OFF.h>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
-#include <arges/cgal/creature.hpp>
 #include <arges/cgal/repair.hpp>
-#include <arges/mesh/holes.hpp>
+#include <arges/generate/holes.hpp>
 #include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <cstdlib>

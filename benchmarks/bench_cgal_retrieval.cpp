@@ -8,12 +8,12 @@
 // such draw of one of 16 PSB objects. The noise is independent value by value, which the
 // sketches' block sums average out: their bound is looser here than between real parts.
 // `full_scan` matches every object (the ground distance given as a plain functor, which the
-// database cannot bound); `query` prunes by the sketches (emd/block_sketch.hpp). Counter
+// database cannot bound); `query` prunes by the sketches (retrieval/block_sketch.hpp). Counter
 // `matched`: the share of the objects matched in full. Arguments: noise (percent), threads.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
-#include <arges/graph/crsp_profile.hpp>
+#include <arges/cgal/attributes/crsp_profile.hpp>
 #include <arges/retrieval/database_file.hpp>
 #include <cmath>
 #include <cstdlib>

@@ -7,7 +7,7 @@
 // protrusion::exact is parallel, and it is not timed here).
 #include <benchmark/benchmark.h>
 
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/segment.hpp>

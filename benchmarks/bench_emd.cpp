@@ -5,9 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <arges/emd/arg_ground_distance.hpp>
 #include <arges/emd/emd.hpp>
-#include <arges/emd/weighted_arg_distance.hpp>
+#include <arges/matching/arg_ground_distance.hpp>
+#include <arges/matching/weighted_arg_distance.hpp>
 #include <random>
 #include <vector>
 
@@ -204,8 +204,8 @@ void arg_part_costs(benchmark::State& state) {
              arg_ground_distance<>{.delete_unary = {0, 1, 1, 1}});
 }
 
-// The costs of CRSP attributes (graph/crsp.hpp): one unary vector of 768 values (2 frames x 24
-// spheres x 16 degrees), the L1 norm, no binary attributes; pairs as arg_pool's.
+// The costs of CRSP attributes (cgal/attributes/crsp.hpp): one unary vector of 768 values (2 frames
+// x 24 spheres x 16 degrees), the L1 norm, no binary attributes; pairs as arg_pool's.
 using crsp_like = arg<std::vector<double>, no_binary>;
 
 void arg_part_costs_crsp(benchmark::State& state) {

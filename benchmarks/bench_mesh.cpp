@@ -4,8 +4,8 @@
 // protrusion::sampled under 1 s on one core, both at 50k vertices.
 //
 // The meshes are class-I geodesic spheres (each icosahedron face cut into n^2 triangles,
-// 10 n^2 + 2 vertices) rather than creatures (cgal/creature.hpp): this target links the core
-// only, and none of the measured stages depends on the shape beyond the vertex count and the
+// 10 n^2 + 2 vertices) rather than creatures (cgal/generate/creature.hpp): this target links the
+// core only, and none of the measured stages depends on the shape beyond the vertex count and the
 // valence, which is 6 almost everywhere on both.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>

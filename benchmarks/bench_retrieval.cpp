@@ -2,8 +2,8 @@
 // and 100k generated ARGs, and the all-pairs distance matrix of 380 objects (the PSB's size).
 // ARGs have 1 + 0..8 parts (PSB: 1 + 2..6 typically), attributes uniform, from a fixed seed,
 // of two kinds: MPEG-7's types (4 unary and 3 binary values, L2) and those of the tool's
-// default, crsp+profile (778 unary values, no binary, L1; graph/crsp_profile.hpp), with its
-// sketches' blocks, so that a query is pruned as the default's (retrieval/sketch_index.hpp).
+// default, crsp+profile (778 unary values, no binary, L1; cgal/attributes/crsp_profile.hpp), with
+// its sketches' blocks, so that a query is pruned as the default's (retrieval/sketch_index.hpp).
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -31,7 +31,7 @@ struct generated_attributes {
 
 using generated_db = arges::database<generated_attributes>;
 
-// The crsp+profile attribute types (graph/crsp_profile.hpp: 2 x 24 x 16 CRSP values, then
+// The crsp+profile attribute types (cgal/attributes/crsp_profile.hpp: 2 x 24 x 16 CRSP values, then
 // 2 + 8 profile values) without their geometry.
 struct generated_default_attributes {
   static constexpr std::size_t size = 2 * 24 * 16 + 10;

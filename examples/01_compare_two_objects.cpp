@@ -2,13 +2,13 @@
 // then swap the attribute policy. `01_compare_two_objects A.off B.off`, or no argument for
 // two generated creatures.
 #include <arges/arges.hpp>
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/surface_mesh.hpp>
-#include <arges/emd/arg_ground_distance.hpp>
 #include <arges/graph/build_arg.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/mpeg7.hpp>
+#include <arges/matching/arg_ground_distance.hpp>
 #include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
 #include <cstdio>

@@ -7,10 +7,10 @@
 //
 // This one describes a part by its share of the surface area and its elongation, and an edge
 // by nothing: two numbers per node, all in [0, 1].
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/graph/build_arg.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/mpeg7.hpp>
 #include <arges/mesh/topology.hpp>
 #include <array>
 #include <cmath>

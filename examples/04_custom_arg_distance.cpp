@@ -5,7 +5,7 @@
 // share of the object's area and an elongation, and the distance weighs the elongation twice
 // and caps every cost at 1; the paper's distance (arg_ground_distance) is one model among
 // others, and both take the same structured solve.
-#include <arges/emd/arg_ground_distance.hpp>
+#include <arges/matching/arg_ground_distance.hpp>
 #include <algorithm>
 #include <array>
 #include <cmath>

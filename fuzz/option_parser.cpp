@@ -4,12 +4,12 @@
 // `parameter_text` and `options_from` underneath) over the rest as a parameter text. What
 // parses must print parameters that parse back to the same; anything else must throw an
 // arges::error or a usage error.
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/crsp_profile.hpp>
+#include <arges/cgal/attributes/crsp_profile_edges.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
 #include <arges/cgal/repair.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/crsp_profile.hpp>
-#include <arges/graph/crsp_profile_edges.hpp>
 #include <arges/graph/geodesic_profile.hpp>
-#include <arges/graph/mpeg7.hpp>
 #include <arges/retrieval/fusion.hpp>
 #include <cstdint>
 #include <cstdlib>

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "arges/cgal/creature.hpp"
+#include "arges/cgal/generate/creature.hpp"
 #include "arges/retrieval/fusion.hpp"
 #include "arges/segmentation/scores.hpp"
 #include "arges/segmentation/seg_file.hpp"

@@ -17,7 +17,7 @@
 
 #include "arges/cgal/io.hpp"
 #include "arges/cgal/repair.hpp"
-#include "arges/emd/correspondence.hpp"
+#include "arges/matching/correspondence.hpp"
 #include "arges/retrieval/database.hpp"
 #include "arges/retrieval/database_file.hpp"
 #include "retrieval_commands.hpp"
@@ -40,7 +40,7 @@ class any_arg {
   virtual std::vector<std::vector<double>> unary() const = 0;
   virtual std::vector<std::vector<double>> binary() const = 0;
   /// The EMD to `other` under the policy's ground distance with the amplifier `amplifier` and
-  /// the node weights `weights` (emd/weighted_arg_distance.hpp), and its part pairs
+  /// the node weights `weights` (matching/weighted_arg_distance.hpp), and its part pairs
   /// (`correspond`, uniform weights only) when `pairs`.
   virtual std::pair<double, std::optional<correspondence>> distance(
       const any_arg& other, bool pairs, const std::string& amplifier,

@@ -67,3 +67,16 @@ foreach(source ${concept_sources})
   set_tests_properties(concept.${concept}.rejects PROPERTIES
     PASS_REGULAR_EXPRESSION "(satisfaction of [^a-z]*|does not satisfy [^a-z]*)${concept}[^a-z_]")
 endforeach()
+
+# The layers of include/arges (tests/layers.cmake: the table; docs/design.md, "The layers").
+add_test(NAME layers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+
+# A core-only program (arges::arges) that includes a cgal header fails to compile with the
+# #error of cgal/component.hpp: the target is built by the test only, and must fail so.
+add_executable(core_only_includes_cgal EXCLUDE_FROM_ALL component/core_includes_cgal.cpp)
+target_link_libraries(core_only_includes_cgal PRIVATE arges::arges)
+add_test(NAME component.core_only
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_only_includes_cgal)
+set_tests_properties(component.core_only PROPERTIES
+  PASS_REGULAR_EXPRESSION "arges: this header belongs to the arges cgal component")

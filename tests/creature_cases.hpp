@@ -1,7 +1,7 @@
 // tests/creature_cases.hpp: the generated creatures that several checks share.
 #pragma once
 
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/generate/creature.hpp>
 
 namespace arges::test {
 

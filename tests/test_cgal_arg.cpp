@@ -4,18 +4,18 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/squared_distance_3.h>
 
-#include <arges/cgal/creature.hpp>
-#include <arges/emd/correspondence.hpp>
-#include <arges/emd/block_sketch.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/crsp_profile.hpp>
+#include <arges/cgal/attributes/crsp_profile_edges.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/emd/emd.hpp>
-#include <arges/emd/policy_ground_distance.hpp>
 #include <arges/graph/build_arg.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/crsp_profile.hpp>
-#include <arges/graph/crsp_profile_edges.hpp>
 #include <arges/graph/geodesic_profile.hpp>
-#include <arges/graph/mpeg7.hpp>
+#include <arges/matching/correspondence.hpp>
+#include <arges/matching/policy_ground_distance.hpp>
 #include <arges/mesh/topology.hpp>
+#include <arges/retrieval/block_sketch.hpp>
 #include <cmath>
 #include <functional>
 #include <limits>

@@ -1,9 +1,10 @@
-// Tests of the generated creatures (arges/cgal/creature.hpp): closed manifolds with one labelled
-// part per limb, deterministic, and with their protrusion-function maxima at the limb tips.
+// Tests of the generated creatures (arges/cgal/generate/creature.hpp): closed manifolds with one
+// labelled part per limb, deterministic, and with their protrusion-function maxima at the limb
+// tips.
 #include <doctest/doctest.h>
 
 #include <arges/arges.hpp>
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <algorithm>
 #include <queue>
 #include <set>

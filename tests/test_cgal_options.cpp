@@ -4,10 +4,10 @@
 #include <doctest/doctest.h>
 
 #include <arges/arges.hpp>
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/crsp_profile.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/sdf_segmentation.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/crsp_profile.hpp>
 #include <arges/graph/geodesic_profile.hpp>
 #include <arges/retrieval/fusion.hpp>
 #include <arges/segmentation/merge_tree.hpp>

@@ -1,4 +1,4 @@
-// Tests of the hole repair (cgal/repair.hpp, issue 18) on seeded holes (mesh/holes.hpp) cut
+// Tests of the hole repair (cgal/repair.hpp, issue 18) on seeded holes (generate/holes.hpp) cut
 // into spheres, generated creatures and PSB meshes: holes within the limits are filled by a
 // faired patch, the segmentation and the EMD-CRSP ranking of the holed mesh are those of the
 // closed one, and a larger opening is refused with its size or, with raised limits, filled and
@@ -6,13 +6,13 @@
 #include <doctest/doctest.h>
 #include <tbb/parallel_for.h>
 
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
-#include <arges/emd/arg_ground_distance.hpp>
+#include <arges/generate/holes.hpp>
 #include <arges/graph/build_arg.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/mesh/holes.hpp>
+#include <arges/matching/arg_ground_distance.hpp>
 #include <arges/retrieval/database.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <arges/segmentation/segment.hpp>
@@ -82,7 +82,7 @@ holed_and_repaired cut_and_repair(const topology& t, const hole_options& o) {
     largest = std::max(largest, c.boundary_edges);
     removed += c.area_fraction;
     CHECK(c.boundary_edges >= o.min_edges);
-    // No deeper than a hemisphere (mesh/holes.hpp): a hole, not a limb cut off.
+    // No deeper than a hemisphere (generate/holes.hpp): a hole, not a limb cut off.
     const double hemisphere = c.boundary_length * c.boundary_length / (2 * std::numbers::pi);
     CHECK(c.area_fraction * t.area <= hemisphere * (1 + 1e-12));
   }

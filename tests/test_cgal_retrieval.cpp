@@ -5,13 +5,13 @@
 
 #include <tbb/global_control.h>
 
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
 #include <arges/cgal/sdf_segmentation.hpp>
-#include <arges/emd/weighted_arg_distance.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/mpeg7.hpp>
+#include <arges/matching/weighted_arg_distance.hpp>
 #include <arges/retrieval/database.hpp>
 #include <arges/retrieval/database_file.hpp>
 #include <arges/retrieval/fusion.hpp>
@@ -901,7 +901,7 @@ TEST_CASE("a PSB subset of three articulated and two rigid classes: retrieval fa
 namespace {
 
 // A policy of long attributes in blocks (no geometry: ARGs are generated), whose queries the
-// database prunes by the sketches' bounds (emd/block_sketch.hpp, retrieval/sketch_index.hpp).
+// database prunes by the sketches' bounds (retrieval/block_sketch.hpp, retrieval/sketch_index.hpp).
 struct blocky_attributes {
   static constexpr std::size_t blocks = 12, size = 16;
   using unary_type = std::vector<double>;

@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <arges/arges.hpp>
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/sdf_segmentation.hpp>
 #include <algorithm>
 #include <chrono>

@@ -5,9 +5,10 @@
 #include <tbb/global_control.h>
 
 #include <arges/arges.hpp>
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
+#include <arges/cgal/surface_mesh.hpp>
 #include <arges/geodesic/dijkstra.hpp>
 #include <arges/geodesic/iso_contour.hpp>
 #include <arges/segmentation/cut_crease.hpp>

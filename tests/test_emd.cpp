@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <array>
-#include <arges/emd/arg_ground_distance.hpp>
-#include <arges/emd/block_sketch.hpp>
 #include <arges/emd/emd.hpp>
 #include <arges/emd/ground_distance.hpp>
-#include <arges/emd/weighted_arg_distance.hpp>
+#include <arges/matching/arg_ground_distance.hpp>
+#include <arges/matching/weighted_arg_distance.hpp>
+#include <arges/retrieval/block_sketch.hpp>
 #include <arges/retrieval/sketch_index.hpp>
 #include <cmath>
 #include <limits>

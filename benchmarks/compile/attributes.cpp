@@ -1,7 +1,7 @@
 // The paper's two attribute policies and the EMD between ARGs (benchmarks/compile_times).
 #include <arges/arges.hpp>
-#include <arges/graph/crsp.hpp>
-#include <arges/graph/mpeg7.hpp>
+#include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/mpeg7.hpp>
 
 int main(int argc, char**) {
   if (argc < 2) return 0;

@@ -3,7 +3,7 @@
 
 #include <CGAL/IO/polygon_soup_io.h>
 
-#include <arges/cgal/creature.hpp>
+#include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
 #include <arges/segmentation/seg_file.hpp>
 #include <cctype>

@@ -6,7 +6,7 @@
 
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
-#include <arges/mesh/holes.hpp>
+#include <arges/generate/holes.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <filesystem>
 #include <iomanip>

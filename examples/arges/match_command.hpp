@@ -4,7 +4,7 @@
 #pragma once
 
 #include <arges/draw/correspondence_svg.hpp>
-#include <arges/emd/correspondence.hpp>
+#include <arges/matching/correspondence.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>

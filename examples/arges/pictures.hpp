@@ -20,8 +20,8 @@
 #include <arges/draw/orthographic_svg.hpp>
 #include <arges/draw/precision_recall_svg.hpp>
 #include <arges/draw/vertex_clustering.hpp>
-#include <arges/emd/arg_ground_distance.hpp>
-#include <arges/emd/correspondence.hpp>
+#include <arges/matching/arg_ground_distance.hpp>
+#include <arges/matching/correspondence.hpp>
 #include <arges/retrieval/database.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <arges/retrieval/measures.hpp>

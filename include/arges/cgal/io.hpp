@@ -7,7 +7,8 @@
 //   - `read_mesh(path)`: the same, triangulated, as an `eigen_mesh` (no topological check).
 //   - `read_topology(path)`: `make_topology(read_mesh(path))`: a validated closed manifold, or
 //     an `invalid_mesh` whose message starts with the path.
-// `read_surface_mesh(path)` gives the validated mesh as a CGAL::Surface_mesh instead.
+// `read_surface_mesh(path)` gives the validated mesh as a CGAL::Surface_mesh instead
+// (cgal/surface_mesh.hpp: only what takes or returns a Surface_mesh includes it).
 //
 // The files are parsed by arges's own readers (arges/io/), not by CGAL's, which trust the
 // file: they give the points and polygons CGAL's readers give, in the same order, and refuse
@@ -32,8 +33,9 @@
 // cgal/compiled.hpp).
 #pragma once
 
+#include "arges/cgal/component.hpp"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -43,7 +45,6 @@
 #include <vector>
 
 #include "arges/cgal/compiled.hpp"
-#include "arges/cgal/surface_mesh.hpp"
 #include "arges/error.hpp"
 #include "arges/mesh/eigen_mesh.hpp"
 #include "arges/mesh/topology.hpp"
@@ -85,11 +86,6 @@ ARGES_CGAL_INLINE eigen_mesh read_mesh(const std::filesystem::path& path);
 /// "m.off: non-manifold edge: edge (3, 9) belongs to 4 faces (1, 2, 7, 8)".
 ARGES_CGAL_INLINE topology read_topology(const std::filesystem::path& path);
 
-/// Reads and validates a mesh (as `read_topology`) and returns it as a CGAL::Surface_mesh
-/// with the file's vertex and face order.
-ARGES_CGAL_INLINE CGAL::Surface_mesh<cgal_point> read_surface_mesh(
-    const std::filesystem::path& path);
-
 namespace detail {
 /// The file `path`, read once: its triangle mesh when it is a common OFF file of triangles
 /// (`io::parse_triangle_off`), else its soup (`read_polygon_soup`'s checks, errors naming the
@@ -97,29 +93,6 @@ namespace detail {
 ARGES_CGAL_INLINE std::variant<eigen_mesh, polygon_soup> read_mesh_or_soup(
     const std::filesystem::path& path);
 }  // namespace detail
-
-/// A `triangle_mesh` as a CGAL::Surface_mesh, vertex i and face f keeping their indices.
-/// Precondition: `mesh` is valid (make_topology accepts it), so that every face can be added.
-template <triangle_mesh M>
-CGAL::Surface_mesh<cgal_point> to_surface_mesh(const M& mesh) {
-  using traits = mesh_traits<M>;
-  using sm = CGAL::Surface_mesh<cgal_point>;
-  sm out;
-  const std::size_t nv = traits::vertex_count(mesh), nf = traits::face_count(mesh);
-  out.reserve(static_cast<sm::size_type>(nv), static_cast<sm::size_type>(3 * nf / 2),
-              static_cast<sm::size_type>(nf));
-  for (std::size_t v = 0; v < nv; ++v) {
-    const Eigen::Vector3d p = traits::position(mesh, v);
-    out.add_vertex(cgal_point(p.x(), p.y(), p.z()));
-  }
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto q = traits::face(mesh, f);
-    out.add_face(sm::Vertex_index(static_cast<sm::size_type>(q[0])),
-                 sm::Vertex_index(static_cast<sm::size_type>(q[1])),
-                 sm::Vertex_index(static_cast<sm::size_type>(q[2])));
-  }
-  return out;
-}
 
 }  // namespace arges
 

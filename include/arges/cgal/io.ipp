@@ -118,15 +118,4 @@ ARGES_CGAL_INLINE topology read_topology(const std::filesystem::path& path) {
   }
 }
 
-ARGES_CGAL_INLINE CGAL::Surface_mesh<cgal_point> read_surface_mesh(
-    const std::filesystem::path& path) {
-  const eigen_mesh m = read_mesh(path);
-  try {
-    validate(m);
-  } catch (const invalid_mesh& e) {
-    throw invalid_mesh(e.defect(), path.string() + ": " + e.what());
-  }
-  return to_surface_mesh(m);
-}
-
 }  // namespace arges

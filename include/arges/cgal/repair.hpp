@@ -57,6 +57,8 @@
 // compiled once into libarges_cgal_compiled).
 #pragma once
 
+#include "arges/cgal/component.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>

@@ -32,6 +32,8 @@
 // includes this header is bound by it, unlike the rest of arges (MIT).
 #pragma once
 
+#include "arges/cgal/component.hpp"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/mesh_segmentation.h>

@@ -1,6 +1,6 @@
 // arges/draw/correspondence_svg.hpp: a picture of why two objects match: both side by side,
-// each pair of corresponding parts in one colour (emd/correspondence.hpp), the parts matched to
-// a delete node hatched grey.
+// each pair of corresponding parts in one colour (matching/correspondence.hpp), the parts matched
+// to a delete node hatched grey.
 //
 // The colours follow the first object's part labels (its part i in `part_colour(i)`), so the
 // first object looks as in its segmentation picture, and each part of the second takes the
@@ -17,7 +17,7 @@
 
 #include "arges/draw/orthographic_svg.hpp"
 #include "arges/draw/segmentation_svg.hpp"
-#include "arges/emd/correspondence.hpp"
+#include "arges/matching/correspondence.hpp"
 
 namespace arges {
 

@@ -2,10 +2,10 @@
 //
 // A star: node 0 is the core (the paper's "fixed" node), nodes 1..k the protrusions ("normal"
 // nodes), and one edge from the core to each protrusion. Each node carries unary attributes,
-// each edge binary attributes; their types come from the attribute policy (graph/mpeg7.hpp,
-// graph/crsp.hpp, or a user's own). Because the graph is a star, the binary attributes of
-// protrusion i (the attributes of its edge to the core) are stored with the node: binary[i],
-// with binary[0] (the core has no edge to itself) value-initialised.
+// each edge binary attributes; their types come from the attribute policy
+// (cgal/attributes/mpeg7.hpp, cgal/attributes/crsp.hpp, or a user's own). Because the graph is a
+// star, the binary attributes of protrusion i (the attributes of its edge to the core) are stored
+// with the node: binary[i], with binary[0] (the core has no edge to itself) value-initialised.
 //
 // An attribute type is either `std::array<double, N>`, `std::vector<double>`, or `no_binary`
 // (for policies without binary attributes); `write`/`read` serialise any of them.
@@ -56,7 +56,7 @@ concept binary_attributes = unary_attributes<T> || std::same_as<T, no_binary>;
 /// compares (retrieval/fusion.hpp); the EMD of two ARGs does not look at it. `area`: empty
 /// (unknown: an ARG of a database file before version 7), or one value per node, the share of
 /// the object's surface area that node's part covers (`build_arg` records it); the EMD with
-/// node weights from the areas reads it (emd/weighted_arg_distance.hpp), the paper's does not.
+/// node weights from the areas reads it (matching/weighted_arg_distance.hpp), the paper's does not.
 template <unary_attributes Unary, binary_attributes Binary>
 struct arg {
   using unary_type = Unary;

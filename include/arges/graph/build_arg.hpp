@@ -1,7 +1,8 @@
 // arges/graph/build_arg.hpp: the ARG of a segmented mesh (paper, section 3.2), its attributes
 // computed by an attribute policy.
 //
-//   arges::attributes::mpeg7 mpeg7;                        // graph/mpeg7.hpp (needs CGAL)
+//   arges::attributes::mpeg7 mpeg7;                        // cgal/attributes/mpeg7.hpp (needs
+// CGAL)
 //   auto g = arges::build_arg(topo, labels, mpeg7);        // arg<array<double,4>, array<double,3>>
 //
 // The parts are first closed into solids (graph/part_geometry.hpp); the policy then sees each
@@ -44,7 +45,7 @@ concept attribute_policy = requires(const P& p, const part_geometry& part,
 /// label of 0..k used): node i is label i, `binary[i]` the edge core - i, `binary[0]`
 /// value-initialised, `area[i]` the share of the object's surface area of part i's faces (the
 /// segmentation's `segment_part::area_fraction`; node weights may follow it,
-/// emd/weighted_arg_distance.hpp). Throws `invalid_argument` on bad labels.
+/// matching/weighted_arg_distance.hpp). Throws `invalid_argument` on bad labels.
 /// (The return type is deduced, so that a policy that is not an `attribute_policy` is rejected
 /// by that concept rather than by `arg`'s.)
 template <attribute_policy P>

@@ -35,10 +35,10 @@
 #include <utility>
 #include <vector>
 
-#include "arges/emd/ground_distance.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
 #include "arges/graph/part_geometry.hpp"
+#include "arges/math/norms.hpp"
 #include "arges/parameters.hpp"
 
 namespace arges::attributes {

@@ -1,5 +1,6 @@
 // arges/graph/part_geometry.hpp: the parts of a segmented mesh as closed solids, with their
-// volume moments; what every attribute policy (graph/mpeg7.hpp, graph/crsp.hpp) starts from.
+// volume moments; what every attribute policy (cgal/attributes/mpeg7.hpp, cgal/attributes/crsp.hpp)
+// starts from.
 //
 // A part (the faces of one label) is an open surface: its boundary loops are where the cut
 // ran. Each loop is capped by a fan from the loop's centroid (the length-weighted mean of its

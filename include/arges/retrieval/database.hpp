@@ -32,17 +32,17 @@
 // class or their file (its size and content hash, `mesh_fingerprint`) changed: then they are
 // computed again, never kept stale under a new class.
 //
-// Distances: the EMD of eq. 3 with the ground distance of eqs. 4-5 (emd/arg_ground_distance.hpp),
-// its delete-node attributes from the policy, its norm L2 (MPEG-7) or L1 (CRSP, the policy named
-// "crsp"), or the policy's own `norm_type` when it declares one; solved by `assignment`, exact
-// for the paper's uniform weights. A database whose third policy, `global_fusion`
-// (retrieval/fusion.hpp), has a weight fuses that distance with the ground distance of the two
-// objects' whole attributes (`arg::whole`, their core cost): each ARG it builds then holds
-// them, and every object it is given must. A query of a policy with `sketch_blocks()` (CRSP,
-// the default crsp+profile) matches in full only the objects that lower bounds from their
+// Distances: the EMD of eq. 3 with the ground distance of eqs. 4-5
+// (matching/arg_ground_distance.hpp), its delete-node attributes from the policy, its norm L2
+// (MPEG-7) or L1 (CRSP, the policy named "crsp"), or the policy's own `norm_type` when it declares
+// one; solved by `assignment`, exact for the paper's uniform weights. A database whose third
+// policy, `global_fusion` (retrieval/fusion.hpp), has a weight fuses that distance with the ground
+// distance of the two objects' whole attributes (`arg::whole`, their core cost): each ARG it builds
+// then holds them, and every object it is given must. A query of a policy with `sketch_blocks()`
+// (CRSP, the default crsp+profile) matches in full only the objects that lower bounds from their
 // sketches cannot rule out (retrieval/sketch_index.hpp), with the answers of matching all.
 // Node weights, a choice of the moment rather than of the file (`set_weights`,
-// emd/weighted_arg_distance.hpp): the paper's uniform ones by default, or the parts' areas,
+// matching/weighted_arg_distance.hpp): the paper's uniform ones by default, or the parts' areas,
 // which the ARGs of database files from version 7 hold; a query under them matches every
 // object (the sketches bound the uniform distance only), and a database that fuses measures
 // its part scale under them. Queries and the
@@ -76,13 +76,13 @@
 #include <utility>
 #include <vector>
 
-#include "arges/emd/arg_ground_distance.hpp"
-#include "arges/emd/block_sketch.hpp"
-#include "arges/emd/policy_ground_distance.hpp"
-#include "arges/emd/weighted_arg_distance.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/build_arg.hpp"
+#include "arges/matching/arg_ground_distance.hpp"
+#include "arges/matching/policy_ground_distance.hpp"
+#include "arges/matching/weighted_arg_distance.hpp"
 #include "arges/mesh/topology.hpp"
+#include "arges/retrieval/block_sketch.hpp"
 #include "arges/retrieval/fusion.hpp"
 #include "arges/retrieval/labels.hpp"
 #include "arges/retrieval/mesh_fingerprint.hpp"
@@ -122,7 +122,7 @@ inline void keep_nearest(std::vector<match>& m, std::size_t k) {
 }
 
 /// What one query did: the objects it matched in full (the others were ruled out by the
-/// lower bound of their sketches, emd/block_sketch.hpp).
+/// lower bound of their sketches, retrieval/block_sketch.hpp).
 struct query_stats {
   std::size_t objects = 0;  // in the database
   std::size_t matched = 0;  // whose full distance was computed
@@ -165,7 +165,7 @@ template <attribute_policy Policy, segmentation_policy Segmentation = default_se
 class database {
   static_assert(!declares_sketch_blocks<Policy> || sketched_policy<Policy>,
                 "the policy's sketch_blocks() must return std::vector<std::uint32_t> "
-                "(sketched_policy, emd/block_sketch.hpp)");
+                "(sketched_policy, retrieval/block_sketch.hpp)");
 
  public:
   using policy_type = Policy;
@@ -235,7 +235,7 @@ class database {
   /// The objects `calibrate_fusion` measures at most.
   static constexpr std::size_t calibration_objects = 400;
 
-  /// The node weights of the EMD (emd/weighted_arg_distance.hpp): uniform (the paper's), the
+  /// The node weights of the EMD (matching/weighted_arg_distance.hpp): uniform (the paper's), the
   /// default, or from the parts' areas. Not recorded in the file: chosen per query or
   /// evaluation.
   const node_weights& weights() const { return weights_; }
@@ -476,7 +476,7 @@ class database {
   /// default crsp+profile), `d` is the paper's ground distance with the policy's norm and the
   /// weights are uniform (the sketches bound that EMD only: other weights match every object),
   /// the scan first bounds every distance from below by the objects' sketches
-  /// (emd/block_sketch.hpp) and matches in full only the objects whose bound does not exceed
+  /// (retrieval/block_sketch.hpp) and matches in full only the objects whose bound does not exceed
   /// the k-th best distance found so far, in increasing order of their bounds: the same answers,
   /// to the bit, as matching all. `stats`, if given, receives how many were matched.
   template <class D>

@@ -1,5 +1,6 @@
-// arges/retrieval/sketch_index.hpp: the sketches of a database's objects (emd/block_sketch.hpp)
-// in a compact form, and the lower bound of a query's distance to each of them.
+// arges/retrieval/sketch_index.hpp: the sketches of a database's objects
+// (retrieval/block_sketch.hpp) in a compact form, and the lower bound of a query's distance to each
+// of them.
 //
 //   arges::sketch_index<arges::norm::l1> index(arges::block_sketch<arges::norm::l1>(blocks),
 //                                              policy.delete_unary());
@@ -12,7 +13,7 @@
 // their magnitudes, and the norm of its sketch against u_delete's: with the default's
 // attributes 34 floats (136 bytes) a node against 778 doubles (6,224 bytes): what a query
 // streams for every object. Every bound is then taken as the paper's ground distance takes the
-// full one (emd/arg_ground_distance.hpp: cores with cores, protrusions with protrusions or
+// full one (matching/arg_ground_distance.hpp: cores with cores, protrusions with protrusions or
 // deleted, bounds of the rectangular assignment), each norm lowered by the largest error its
 // float sums can make: (values / 8 + 4) 2^-24 of the magnitudes it sums (8 lanes of float
 // sums, the roundings of the values and of their differences), so the bound stays a bound of
@@ -32,10 +33,10 @@
 #include <type_traits>
 #include <vector>
 
-#include "arges/emd/arg_ground_distance.hpp"
-#include "arges/emd/block_sketch.hpp"
 #include "arges/emd/ground_distance.hpp"
 #include "arges/graph/arg.hpp"
+#include "arges/matching/arg_ground_distance.hpp"
+#include "arges/retrieval/block_sketch.hpp"
 #include "arges/retrieval/prefetch.hpp"
 
 namespace arges {
@@ -164,9 +165,9 @@ class sketch_index {
     const float* gc = node(g, 0);
     const float* hc = node(h, 0);
     const double core = d.amplify.matched(norm_bound(gc, hc, width_, magnitude(gc, hc)));
-    // The assignment (arg_ground_distance.hpp) gives each of l's protrusions j a cost, its
-    // row's or its delete cost, and each of s's protrusions i its own column c(i), so its
-    // cost is at least both of:
+    // The assignment (matching/arg_ground_distance.hpp) gives each of l's protrusions j a
+    // cost, its row's or its delete cost, and each of s's protrusions i its own column c(i),
+    // so its cost is at least both of:
     //   by columns: sum_j min(deleted_j, min_i matched_ij);
     //   by rows: sum_j deleted_j + sum_i min_j (matched_ij - deleted_j).
     // Bounds that need no solve; with the amplified costs near their saturation, as the PSB's

@@ -1,4 +1,4 @@
-// arges/emd/correspondence.hpp: why two objects match: the part pairs of an ARG distance,
+// arges/matching/correspondence.hpp: why two objects match: the part pairs of an ARG distance,
 // read from the EMD's flows (issue 21).
 //
 // `arg_distance(g, h, d)` moves the nodes' weight of g onto h's (padding the smaller graph
@@ -18,10 +18,10 @@
 #include <string_view>
 #include <vector>
 
-#include "arges/emd/arg_ground_distance.hpp"
 #include "arges/emd/signature.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
+#include "arges/matching/arg_ground_distance.hpp"
 
 namespace arges {
 

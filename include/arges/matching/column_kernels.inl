@@ -1,4 +1,4 @@
-// arges/emd/column_kernels.inl: the kernels of column_distances.hpp, written once for every
+// arges/matching/column_kernels.inl: the kernels of column_distances.hpp, written once for every
 // lane set L and compiled once per instruction set: column_distances.hpp includes this file
 // (no include guard) in a region whose functions all carry that set's target (GCC's
 // `#pragma GCC target`, Clang's `#pragma clang attribute`), as the struct ARGES_KERNELS. So no

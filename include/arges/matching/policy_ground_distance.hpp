@@ -1,4 +1,4 @@
-// arges/emd/policy_ground_distance.hpp: the paper's ground distance (eqs. 4-5) made from an
+// arges/matching/policy_ground_distance.hpp: the paper's ground distance (eqs. 4-5) made from an
 // attribute policy, so that its delete-node attributes and its norm come with the attributes
 // and cannot be forgotten.
 //
@@ -13,9 +13,9 @@
 #include <string_view>
 #include <type_traits>
 
-#include "arges/emd/arg_ground_distance.hpp"
 #include "arges/emd/ground_distance.hpp"
 #include "arges/graph/build_arg.hpp"
+#include "arges/matching/arg_ground_distance.hpp"
 
 namespace arges {
 

@@ -1,5 +1,6 @@
-// arges/graph/crsp.ipp: the ray casting of the CRSP descriptor (graph/crsp.hpp), on CGAL's AABB
-// tree. Included by crsp.hpp when header-only, by src/cgal_compiled.cpp otherwise.
+// arges/cgal/attributes/crsp.ipp: the ray casting of the CRSP descriptor
+// (cgal/attributes/crsp.hpp), on CGAL's AABB tree. Included by crsp.hpp when header-only, by
+// src/cgal_compiled.cpp otherwise.
 #pragma once
 
 #include <CGAL/AABB_traits.h>
@@ -7,7 +8,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#include "arges/graph/crsp.hpp"
+#include "arges/cgal/attributes/crsp.hpp"
 
 namespace arges::attributes {
 

@@ -1,7 +1,7 @@
-// arges/graph/crsp_profile.hpp: a part described by its shape and by its intrinsic profile
-// at once: the CRSP descriptor (graph/crsp.hpp, extrinsic, the paper's EMD-PPPT attributes)
-// followed by `profile_weight` times the geodesic profile (graph/geodesic_profile.hpp, which
-// does not change with pose).
+// arges/cgal/attributes/crsp_profile.hpp: a part described by its shape and by its intrinsic
+// profile at once: the CRSP descriptor (cgal/attributes/crsp.hpp, extrinsic, the paper's EMD-PPPT
+// attributes) followed by `profile_weight` times the geodesic profile (graph/geodesic_profile.hpp,
+// which does not change with pose).
 //
 // Both are compared with the L1 norm, so the L1 norm of the concatenation is the CRSP
 // distance plus profile_weight times the profile distance: the ground distance of eq. 4 sees
@@ -14,18 +14,20 @@
 // Tier on all 19 classes; README, "Part attributes that do not change with pose").
 #pragma once
 
+#include "arges/cgal/component.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "arges/emd/ground_distance.hpp"
+#include "arges/cgal/attributes/crsp.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
-#include "arges/graph/crsp.hpp"
 #include "arges/graph/geodesic_profile.hpp"
 #include "arges/graph/part_geometry.hpp"
+#include "arges/math/norms.hpp"
 #include "arges/parameters.hpp"
 
 namespace arges::attributes {
@@ -71,7 +73,7 @@ struct crsp_profile {
     return unary_type(shape.descriptor_size() + profile.descriptor_size(), 0.0);
   }
 
-  /// crsp's blocks of a query's lower bound (emd/block_sketch.hpp), then one block per value
+  /// crsp's blocks of a query's lower bound (retrieval/block_sketch.hpp), then one block per value
   /// of the profile: there are few of them, and weighted they count as much as CRSP's.
   std::vector<std::uint32_t> sketch_blocks() const {
     std::vector<std::uint32_t> out = shape.sketch_blocks();

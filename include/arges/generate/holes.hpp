@@ -1,4 +1,4 @@
-// arges/mesh/holes.hpp: seeded holes cut into a closed mesh, as scans and cut-outs leave them
+// arges/generate/holes.hpp: seeded holes cut into a closed mesh, as scans and cut-outs leave them
 // (issue 18): the test data of the hole repair (cgal/repair.hpp), never a step of the method.
 //
 // Each hole is a geodesic disc: the faces nearest to a centre vertex (Dijkstra over the edges,

@@ -1,4 +1,4 @@
-// arges/graph/crsp.hpp: the spherical-harmonic part descriptor of the paper's best method
+// arges/cgal/attributes/crsp.hpp: the spherical-harmonic part descriptor of the paper's best method
 // (EMD-PPPT, section 3.2): the concrete radialized spherical projection (CRSP) of Papadakis,
 // Pratikakis, Perantonis and Theoharis (Pattern Recognition 40(9), 2007), one vector per part,
 // compared with the L1 norm; delete nodes are the zero vector; no binary attributes. Needs CGAL
@@ -42,6 +42,8 @@
 // these are choices made here, not its values.)
 // Size: 2 frames x spheres x bandwidth values (per_degree), or x bandwidth (bandwidth + 1) / 2.
 #pragma once
+
+#include "arges/cgal/component.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -210,7 +212,7 @@ struct crsp {
 
   unary_type delete_unary() const { return unary_type(descriptor_size(), 0.0); }
 
-  /// The blocks of a query's lower bound (emd/block_sketch.hpp): one per kept coefficient and
+  /// The blocks of a query's lower bound (retrieval/block_sketch.hpp): one per kept coefficient and
   /// group of `sketch_shell_groups` consecutive shells, over both frames. A coefficient's
   /// energies on neighbouring shells of one part rise and fall together, so their sum loses
   /// little of the L1 distance. One group (16 values a node, 26 with the profile's): a query
@@ -291,5 +293,5 @@ struct crsp {
 }  // namespace arges::attributes
 
 #ifndef ARGES_CGAL_COMPILED
-#include "arges/graph/crsp.ipp"
+#include "arges/cgal/attributes/crsp.ipp"
 #endif

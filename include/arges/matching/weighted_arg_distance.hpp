@@ -1,4 +1,4 @@
-// arges/emd/weighted_arg_distance.hpp: the EMD of two ARGs with node weights other than the
+// arges/matching/weighted_arg_distance.hpp: the EMD of two ARGs with node weights other than the
 // paper's uniform ones: the protrusions weigh by their share of the object's surface area (not
 // from the paper).
 //
@@ -51,10 +51,10 @@
 #include <system_error>
 #include <vector>
 
-#include "arges/emd/arg_ground_distance.hpp"
 #include "arges/emd/emd.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
+#include "arges/matching/arg_ground_distance.hpp"
 #include "arges/parameters.hpp"
 
 namespace arges {

@@ -1,5 +1,5 @@
-// arges/emd/block_sketch.hpp: a lower bound of the ARG distance from a few sums of each node's
-// attributes, which lets a query skip most full matches and still rank exactly.
+// arges/retrieval/block_sketch.hpp: a lower bound of the ARG distance from a few sums of each
+// node's attributes, which lets a query skip most full matches and still rank exactly.
 //
 //   const arges::block_sketch<arges::norm::l1> s(policy.sketch_blocks());
 //   std::vector<double> x = s(u);    // one value per block of the attributes u
@@ -15,7 +15,8 @@
 // u_delete) is at most the cost of the full problem, and the EMD, a minimum over the same
 // flows of the costs, is at most the full EMD (retrieval/sketch_index.hpp computes it). The
 // bound is tight where the values of a block differ with one sign: CRSP's energies of one
-// degree over neighbouring shells grow and shrink together (graph/crsp.hpp `sketch_blocks`).
+// degree over neighbouring shells grow and shrink together (cgal/attributes/crsp.hpp
+// `sketch_blocks`).
 #pragma once
 
 #include <algorithm>

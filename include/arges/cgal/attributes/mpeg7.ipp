@@ -1,5 +1,6 @@
-// arges/graph/mpeg7.ipp: the convex hull volume of the MPEG-7 convexity (graph/mpeg7.hpp).
-// Included by mpeg7.hpp when header-only, by src/cgal_compiled.cpp otherwise.
+// arges/cgal/attributes/mpeg7.ipp: the convex hull volume of the MPEG-7 convexity
+// (cgal/attributes/mpeg7.hpp). Included by mpeg7.hpp when header-only, by src/cgal_compiled.cpp
+// otherwise.
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -10,7 +11,7 @@
 #include <algorithm>
 #include <array>
 
-#include "arges/graph/mpeg7.hpp"
+#include "arges/cgal/attributes/mpeg7.hpp"
 
 namespace arges::attributes::detail {
 

@@ -1,10 +1,10 @@
-// arges/emd/column_distances.hpp: the attribute distances of many pairs at once, vectorised
+// arges/matching/column_distances.hpp: the attribute distances of many pairs at once, vectorised
 // across columns; the kernel of the ARG costs (arg_ground_distance.hpp).
 //
 // For rows r (each a unary and a binary attribute vector) against columns j stored transposed
 // (value k of column j at values[k * stride + j]), every lane of a SIMD register takes one
 // column: per component k it adds f(x_r[k] - y_j[k]), f the square (L2) or the magnitude (L1),
-// in the order k = 0, 1, ... of the norms of ground_distance.hpp, from 0, and with correctly
+// in the order k = 0, 1, ... of the norms of math/norms.hpp, from 0, and with correctly
 // rounded operations only (sub, mul, add, sqrt; products kept out of fused multiply-adds), so
 // each lane's value is the scalar norm's bit for bit, on any instruction set. (Unless the
 // build lets the compiler fuse the norms' products into multiply-adds: -mfma or an -march
@@ -238,7 +238,7 @@ struct scalar_lanes {
 // The kernels, once per instruction set (column_kernels.inl): kernels_of<L> is the struct of
 // those compiled for L's target. Scalar and SSE2 are the baseline of x86-64, without a target.
 #define ARGES_KERNELS baseline_kernels
-#include "arges/emd/column_kernels.inl"
+#include "arges/matching/column_kernels.inl"
 #undef ARGES_KERNELS
 
 #ifdef ARGES_X86_LANES
@@ -254,13 +254,13 @@ struct scalar_lanes {
 
 ARGES_PUSH_TARGET("avx2")
 #define ARGES_KERNELS avx2_kernels
-#include "arges/emd/column_kernels.inl"
+#include "arges/matching/column_kernels.inl"
 #undef ARGES_KERNELS
 ARGES_POP_TARGET()
 
 ARGES_PUSH_TARGET("avx512f")
 #define ARGES_KERNELS avx512_kernels
-#include "arges/emd/column_kernels.inl"
+#include "arges/matching/column_kernels.inl"
 #undef ARGES_KERNELS
 ARGES_POP_TARGET()
 #undef ARGES_PUSH_TARGET

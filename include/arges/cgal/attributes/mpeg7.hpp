@@ -1,5 +1,5 @@
-// arges/graph/mpeg7.hpp: the MPEG-7 perceptual 3D shape attributes of Kim, Park, Yun and Lee
-// (PCM 2004), as the paper assigns them to its ARG (section 3.2). Needs CGAL (arges::cgal) for
+// arges/cgal/attributes/mpeg7.hpp: the MPEG-7 perceptual 3D shape attributes of Kim, Park, Yun and
+// Lee (PCM 2004), as the paper assigns them to its ARG (section 3.2). Needs CGAL (arges::cgal) for
 // the convex hull.
 //
 // Unary, per part, all in [0, 1]:
@@ -23,6 +23,8 @@
 // Where two principal values coincide (a ball, a cube, a cylinder's cross-section) the axes
 // in that eigenspace are arbitrary and a1, a2 with them; no descriptor of axes avoids that.
 #pragma once
+
+#include "arges/cgal/component.hpp"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -102,5 +104,5 @@ struct mpeg7 {
 }  // namespace arges::attributes
 
 #ifndef ARGES_CGAL_COMPILED
-#include "arges/graph/mpeg7.ipp"
+#include "arges/cgal/attributes/mpeg7.ipp"
 #endif

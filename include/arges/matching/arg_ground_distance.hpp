@@ -1,4 +1,4 @@
-// arges/emd/arg_ground_distance.hpp: the paper's ground distance between ARG nodes and the EMD
+// arges/matching/arg_ground_distance.hpp: the paper's ground distance between ARG nodes and the EMD
 // of two ARGs (paper, 3.2, eqs. 3-5).
 //
 // The graph with fewer nodes (m) is padded with n - m delete nodes; every node weighs 1/n.
@@ -35,10 +35,10 @@
 #include <span>
 #include <vector>
 
-#include "arges/emd/column_distances.hpp"
 #include "arges/emd/emd.hpp"
 #include "arges/emd/ground_distance.hpp"
 #include "arges/graph/arg.hpp"
+#include "arges/matching/column_distances.hpp"
 
 
 namespace arges {

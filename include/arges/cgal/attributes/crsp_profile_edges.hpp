@@ -1,11 +1,14 @@
-// arges/graph/crsp_profile_edges.hpp: crsp+profile (graph/crsp_profile.hpp) with binary
-// attributes on the edges from the core to each part: MPEG-7's (graph/mpeg7.hpp), the distance
-// of the two centroids over the object's diameter and the angles of their first two principal
-// axes, times `edge_weight`. What the paper's eq. 5 compares beside the unary attributes (its
-// EMD-MPEG7 has them; CRSP has none): where a part sits on the core, and how it is turned.
-// Compared, as the unary values, with the L1 norm: D_normal = sqrt(|u - u'|^2 + |b - b'|^2).
-// Not from the paper (issue 20); README, "Binary attributes".
+// arges/cgal/attributes/crsp_profile_edges.hpp: crsp+profile (cgal/attributes/crsp_profile.hpp)
+// with binary attributes on the edges from the core to each part: MPEG-7's
+// (cgal/attributes/mpeg7.hpp), the distance of the two centroids over the object's diameter and the
+// angles of their first two principal axes, times `edge_weight`. What the paper's eq. 5 compares
+// beside the unary attributes (its EMD-MPEG7 has them; CRSP has none): where a part sits on the
+// core, and how it is turned. Compared, as the unary values, with the L1 norm:
+// D_normal = sqrt(|u - u'|^2 + |b - b'|^2). Not from the paper (issue 20); README, "Binary
+// attributes".
 #pragma once
+
+#include "arges/cgal/component.hpp"
 
 #include <array>
 #include <cstdint>
@@ -13,11 +16,11 @@
 #include <string_view>
 #include <vector>
 
-#include "arges/emd/ground_distance.hpp"
+#include "arges/cgal/attributes/crsp_profile.hpp"
+#include "arges/cgal/attributes/mpeg7.hpp"
 #include "arges/error.hpp"
-#include "arges/graph/crsp_profile.hpp"
-#include "arges/graph/mpeg7.hpp"
 #include "arges/graph/part_geometry.hpp"
+#include "arges/math/norms.hpp"
 #include "arges/parameters.hpp"
 
 namespace arges::attributes {

@@ -1,5 +1,5 @@
-// arges/cgal/creature.ipp: the definition of make_creature (cgal/creature.hpp): the implicit
-// surface and CGAL's surface mesher. Included by creature.hpp when header-only, by
+// arges/cgal/generate/creature.ipp: the definition of make_creature (cgal/generate/creature.hpp):
+// the implicit surface and CGAL's surface mesher. Included by creature.hpp when header-only, by
 // src/cgal_compiled.cpp otherwise.
 #pragma once
 
@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "arges/cgal/creature.hpp"
+#include "arges/cgal/generate/creature.hpp"
 
 namespace arges {
 

@@ -1,5 +1,5 @@
-// arges/cgal/creature.hpp: generated test shapes with known parts, "creatures": a body with k
-// limbs, each face labelled with the part it belongs to (0 = body, 1..k = limbs).
+// arges/cgal/generate/creature.hpp: generated test shapes with known parts, "creatures": a body
+// with k limbs, each face labelled with the part it belongs to (0 = body, 1..k = limbs).
 //
 // The shape is an implicit surface: the smooth union (polynomial smooth minimum, blend radius
 // `blend`) of an ellipsoid and of k limbs, each a chain of two capsules (thigh and shin) that
@@ -16,6 +16,8 @@
 //
 // make_creature is defined in creature.ipp (cgal/compiled.hpp: header-only or compiled once).
 #pragma once
+
+#include "arges/cgal/component.hpp"
 
 #include <Eigen/Core>
 #include <array>
@@ -100,5 +102,5 @@ ARGES_CGAL_INLINE creature make_creature(const creature_options& opt);
 }  // namespace arges
 
 #ifndef ARGES_CGAL_COMPILED
-#include "arges/cgal/creature.ipp"
+#include "arges/cgal/generate/creature.ipp"
 #endif
