@@ -7,8 +7,8 @@ citation that leads nowhere:
     file, relative to the page, and the anchor, a heading of the target page (GitHub's slugs);
   - a path named in a comment of a source or script, or in a Markdown page's text
     (`segmentation/segment.hpp`, docs/results.md, tests/test_emd.cpp): a file of the project,
-    found from the root, include/arges/, include/, the citing file's folder or docs/; a bare
-    name (`segmenter.hpp`), a file of that name anywhere in the project.
+    found from the root, include/arges/, include/arges/cgal/, include/, the citing file's folder
+    or docs/; a bare name (`segmenter.hpp`), a file of that name anywhere in the project.
 Paths outside the project (the benchmark's data, a system's headers) are not checked.
 
     cited_paths_test.py [ROOT]
@@ -25,7 +25,7 @@ LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 # Files outside the sources that they name on purpose: LEMON's package file, the benchmark's
 # own tools, the package file CMake generates.
 EXTERNAL = {"lemonConfig.cmake", "limb_counts.py", "argesConfig.cmake"}
-SEARCH = [ROOT, ROOT / "include" / "arges", ROOT / "include", ROOT / "docs"]
+SEARCH = [ROOT, ROOT / "include" / "arges", ROOT / "include" / "arges" / "cgal", ROOT / "include", ROOT / "docs"]
 
 
 def slug(heading):

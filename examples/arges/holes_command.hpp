@@ -1,12 +1,12 @@
 // examples/arges/holes_command.hpp: `arges holes`, a labelled collection with seeded holes
-// (mesh/holes.hpp): the test data of the hole repair, written to a folder.
+// (generate/holes.hpp): the test data of the hole repair, written to a folder.
 #pragma once
 
 #include <tbb/parallel_for.h>
 
 #include <arges/cgal/io.hpp>
 #include <arges/cgal/repair.hpp>
-#include <arges/mesh/holes.hpp>
+#include <arges/generate/holes.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <filesystem>
 #include <iomanip>
@@ -27,7 +27,7 @@ Cuts seeded holes into every mesh of a labels file (repaired into a closed manif
 as the other commands do) and writes the holed meshes as OFF files under OUTDIR, with the
 labels file OUTDIR/labels.tsv (the same classes) and OUTDIR/holes.tsv (per mesh: its holes'
 sites, boundary edges, faces and area shares). Each hole is a geodesic disc centred at a
-limb tip, on a limb or on the body (mesh/holes.hpp), bounded by MIN-MAX boundary edges
+limb tip, on a limb or on the body (generate/holes.hpp), bounded by MIN-MAX boundary edges
 (--edges, default 6-60) or, first, by an area of X of the surface (--max-area, default
 0.025) or by the depth of a hemisphere (an area of twice a flat disc's with its boundary's
 length: a hole, not a limb cut off); MIN-MAX holes per mesh (--holes, default 1-4). Mesh i

@@ -1,10 +1,10 @@
 // examples/arges/match_command.hpp: `arges match A B`: why two objects match, the pairs of
-// parts the Earth Mover's Distance's flows join (emd/correspondence.hpp), as a table, JSON or
+// parts the Earth Mover's Distance's flows join (matching/correspondence.hpp), as a table, JSON or
 // a picture of both objects with each pair in one colour (draw/correspondence_svg.hpp).
 #pragma once
 
 #include <arges/draw/correspondence_svg.hpp>
-#include <arges/emd/correspondence.hpp>
+#include <arges/matching/correspondence.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>

@@ -39,17 +39,17 @@
 #include "arges/cgal/repair.hpp"
 #include "arges/cgal/sdf_segmentation.hpp"
 #include "arges/draw/precision_recall_svg.hpp"
-#include "arges/emd/arg_ground_distance.hpp"
-#include "arges/graph/mpeg7.hpp"
+#include "arges/matching/arg_ground_distance.hpp"
+#include "arges/cgal/attributes/mpeg7.hpp"
 #include "arges/parameters.hpp"
 #include "arges/retrieval/database.hpp"
 #include "arges/retrieval/database_file.hpp"
 #include "arges/retrieval/fusion.hpp"
 #include "arges/retrieval/labels.hpp"
 #include "arges/retrieval/measures.hpp"
-#include "arges/graph/crsp.hpp"
-#include "arges/graph/crsp_profile.hpp"
-#include "arges/graph/crsp_profile_edges.hpp"
+#include "arges/cgal/attributes/crsp.hpp"
+#include "arges/cgal/attributes/crsp_profile.hpp"
+#include "arges/cgal/attributes/crsp_profile_edges.hpp"
 #include "arges/graph/geodesic_profile.hpp"
 #include "arges/segmentation/whole_object.hpp"
 #include "cli.hpp"
@@ -194,7 +194,7 @@ inline std::string method_name(const database_header& h, std::optional<double> w
   return "EMD-" + a + fused;
 }
 
-// Calls f with the amplifier of eq. 4 named `name` (emd/arg_ground_distance.hpp).
+// Calls f with the amplifier of eq. 4 named `name` (matching/arg_ground_distance.hpp).
 template <class F>
 int with_amplifier(const std::string& name, F&& f) {
   if (name == "power") return f(amplify::power{});
@@ -202,7 +202,7 @@ int with_amplifier(const std::string& name, F&& f) {
   throw usage_error("--amplifier is coefficient or power, not \"" + name + "\"");
 }
 
-// The node weights named `text` (emd/weighted_arg_distance.hpp), or a usage error of `option`.
+// The node weights named `text` (matching/weighted_arg_distance.hpp), or a usage error of `option`.
 inline node_weights node_weights_named(const std::string& option, const std::string& text) {
   try {
     return node_weights::from_name(text);
@@ -412,12 +412,12 @@ inline int run_index(int argc, char** argv) {
       "                    class or mesh file (recorded by size and content hash) changed,\n"
       "                    which replace what DB held for them (listed on stderr); neither\n"
       "                    LABELS nor a mesh may be DB (exit status 2)\n"
-      "  --attributes A    crsp+profile (default: CRSP and the profile, graph/crsp_profile.hpp),\n"
+      "  --attributes A    crsp+profile (default: CRSP and the profile, cgal/attributes/crsp_profile.hpp),\n"
       "                    mpeg7 or crsp (the paper's two), or profile (intrinsic: a part's\n"
       "                    area, length and area profile along the geodesic distance from its\n"
       "                    base, which do not change with pose; graph/geodesic_profile.hpp),\n"
       "                    or crsp+profile+edges (crsp+profile with MPEG-7's binary attributes\n"
-      "                    of each core-part edge, graph/crsp_profile_edges.hpp); an existing\n"
+      "                    of each core-part edge, cgal/attributes/crsp_profile_edges.hpp); an existing\n"
       "                    DB keeps its own\n"
       "  --attribute-options TEXT  the attribute policy's options as its parameters() write\n"
       "                    them, e.g. \"spheres=16 bandwidth=8\" (crsp) or \"profile_weight=0.5\"\n"
