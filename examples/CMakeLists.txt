@@ -43,6 +43,10 @@ if(ARGES_BUILD_TESTS AND ARGES_BUILD_TOOL)
   add_test(NAME cli.option_ranges
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_ranges_test.sh $<TARGET_FILE:arges_tool>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_ranges_test)
+  # Database files of version 8 load, their keys renamed, their answers unchanged.
+  add_test(NAME cli.version_8
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_v8_test.sh $<TARGET_FILE:arges_tool>
+                   ${PROJECT_SOURCE_DIR}/tests/data/v8 ${CMAKE_CURRENT_BINARY_DIR}/cli_v8_test)
   # seg-eval --labels on the PSB's human segmentations (skipped without the PSB).
   add_test(NAME cli.labels_humans
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_labels_test.sh $<TARGET_FILE:arges_tool>

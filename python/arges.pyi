@@ -51,8 +51,13 @@ class ARG:
     def binary(self) -> list[npt.NDArray[np.float64]]: ...
     def __eq__(self, other: object) -> bool: ...
 
+# The repair options are the fields of arges::repair_options (cgal/repair.hpp), as read_mesh's
+# docstring lists them from their declaration (tests/python/test_docs.py checks that these are
+# they); segment's and arg's options, one set per method, are in their docstrings.
 def read_mesh(
-    path: Path, repair: bool = True, *, max_hole_perimeter: float = ..., max_hole_area: float = ...
+    path: Path, repair: bool = True, *, max_hole_perimeter: float = ...,
+    max_patch_area: float = ..., keep_largest_component: bool = ...,
+    min_kept_fraction: float = ..., max_loss: float = ...
 ) -> tuple[Vertices, npt.NDArray[np.int32], Optional[dict[str, Any]]]:
     """Reads (and by default repairs) an OFF, OBJ, PLY or STL file: (V, F, repair report)."""
 

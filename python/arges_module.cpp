@@ -1,8 +1,10 @@
 // python/arges_module.cpp: the Python module `arges` (pybind11): read and repair meshes,
 // segment them, build ARGs, compare them, and the retrieval database of the `arges` tool, with
-// numpy arrays in and out. Policies and options are chosen by the tool's names (`--min-part-area
-// 0.01` is `min_part_area=0.01`) through the tool's own choosers (examples/arges/), so a database
-// file built here and one built by `arges index` are the same file. Long calls release the GIL
+// numpy arrays in and out. Policies are chosen by name from the library's registry
+// (arges/cgal/policies.hpp), which the tool asks too, and options by the names their
+// declarations give them (options.hpp: `min_area_fraction=0.01` is the tool's
+// `--min-area-fraction 0.01`), so a database file built here and one built by `arges index` are
+// the same file. Long calls release the GIL
 // and stop on Ctrl-C (interrupt.hpp).
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -22,6 +24,8 @@
 
 #include "arges/cgal/creature.hpp"
 #include "arges/retrieval/fusion.hpp"
+#include "arges/retrieval/labels.hpp"
+#include "arges/retrieval/measures.hpp"
 #include "arges/segmentation/scores.hpp"
 #include "arges/segmentation/seg_file.hpp"
 #include "arrays.hpp"
@@ -34,46 +38,33 @@ namespace {
 namespace fs = std::filesystem;
 using namespace pybind11::literals;
 
-// Keyword arguments as the tool's command-line tokens: min_part_area=0.01 is
-// "--min-part-area 0.01", refine=True "--refine", refine=False "--no-refine"; read by the
-// tool's option parsers (segmentation_choice.hpp, repair_choice.hpp), which leave unknown ones.
-std::vector<std::string> option_tokens(const py::kwargs& options) {
-  std::vector<std::string> tokens;
-  for (const auto& [key, value] : options) {
-    std::string name = key.cast<std::string>();
-    if (name.size() > 1 && name.back() == '_') name.pop_back();  // lambda_: --lambda
-    for (char& c : name)
-      if (c == '_') c = '-';
-    if (py::isinstance<py::bool_>(value)) {
-      tokens.push_back((value.cast<bool>() ? "--" : "--no-") + name);
-    } else if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value) ||
-               py::isinstance<py::str>(value)) {
-      tokens.push_back("--" + name);
-      tokens.push_back(py::str(value).cast<std::string>());  // repr: the shortest round trip
-    } else {
-      throw invalid_argument(key.cast<std::string>() + " wants a number, a string or a bool");
-    }
-  }
-  return tokens;
-}
-
-// Refuses what the tool's parsers left in `args`: an option no parser knew.
-void refuse_leftovers(const cli::arguments& args) {
-  for (const auto& a : args.positional()) throw cli::usage_error("unexpected value " + a);
-}
-
-// The segmentation policy `method` with the options of `args` taken from it, refusing those of
-// other methods as the tool does.
+// The segmentation named `method` with the keyword arguments `options` set on the options it
+// declares (options.hpp); a keyword it does not declare is refused, naming the method that
+// does, if any.
 std::function<segmentation(const topology&)> pipeline_from(const std::string& method,
-                                                           cli::arguments& args) {
-  const cli::offered_segmentations offered = cli::segmentations_from(args);
-  cli::refuse_foreign_options({method}, true, args.taken());
-  return cli::segmentation_named(method, offered);
+                                                           const keyword_options& options,
+                                                           const char* who) {
+  return with_segmentation_type(method, [&]<class S>(std::type_identity<S>) {
+    S s;
+    refuse_left(set_policy_options(s, options, who), who, method);
+    return std::function<segmentation(const topology&)>(s);
+  });
+}
+
+// The attribute policy P with the keyword arguments `options` set on it, checked as
+// `from_parameters` checks a recorded one (crsp: grid >= bandwidth).
+template <class P>
+P attributes_from(const keyword_options& options, const char* who) {
+  P p;
+  refuse_left(set_policy_options(p, options, who), who);
+  return P::from_parameters(p.parameters());
 }
 
 // The ambient thread limit of one call: all cores for 0.
 std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
-  return tool::detail::thread_limit(threads);
+  if (threads == 0) return nullptr;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               threads);
 }
 
 topology topology_of(const py::handle& v, const py::handle& f) {
@@ -92,11 +83,11 @@ py::tuple read_mesh(const fs::path& path, bool repair, const py::kwargs& options
   if (!fs::exists(path))
     throw fs::filesystem_error("read_mesh", path,
                                std::make_error_code(std::errc::no_such_file_or_directory));
-  cli::arguments args(option_tokens(options));
-  bool typed = false;
-  const repair_options opts = cli::repair_options_from(args, typed);
-  refuse_leftovers(args);
-  if (!repair && typed) throw invalid_argument("read_mesh: repair=False runs no repair: no repair option");
+  repair_options opts;
+  const keyword_options given = option_pairs(options);
+  refuse_left(set_struct_options(opts, given, "read_mesh"), "read_mesh");
+  if (!repair && !given.empty())
+    throw invalid_argument("read_mesh: repair=False runs no repair: no repair option");
   if (!repair) {
     eigen_mesh m;
     {
@@ -128,9 +119,7 @@ struct segmentation_result {
 
 segmentation_result segment(const py::handle& v, const py::handle& f, const std::string& method,
                             const py::kwargs& options) {
-  cli::arguments args(option_tokens(options));
-  const auto pipeline = pipeline_from(method, args);
-  refuse_leftovers(args);
+  const auto pipeline = pipeline_from(method, option_pairs(options), "segment");
   const topology t = topology_of(v, f);
   const segmentation s = run_interruptible([&] { return pipeline(t); });
   segmentation_result out;
@@ -156,26 +145,14 @@ segmentation_result segment(const py::handle& v, const py::handle& f, const std:
 // An ARG as Python holds it (the interface is abstract: pybind11 holds it by shared_ptr).
 using arg_handle = std::shared_ptr<const any_arg>;
 
-std::optional<std::string> attribute_text(const py::kwargs& options) {
-  if (options.empty()) return std::nullopt;
-  std::string text;
-  for (const auto& [key, value] : options) {
-    if (!text.empty()) text += ' ';
-    text += key.cast<std::string>();
-    text += '=';
-    text += py::str(py::isinstance<py::bool_>(value) ? py::int_(value.cast<bool>()) : value)
-                .cast<std::string>();
-  }
-  return text;
-}
-
 arg_handle make_arg(const py::handle& v, const py::handle& f, const py::handle& labels,
                     const std::string& attributes, const py::kwargs& options) {
-  const auto text = attribute_text(options);
-  with_policy_type(attributes, [](auto) { return 0; });  // the name checked before the work
-  const topology t = topology_of(v, f);
-  const std::vector<int> l = labels_from(labels, t.face_count(), "labels");
-  return run_interruptible([&] { return arg_handle(build_any_arg(t, l, attributes, text)); });
+  return with_attributes_type(attributes, [&]<class P>(std::type_identity<P>) {
+    const P policy = attributes_from<P>(option_pairs(options), "arg");  // before the work
+    const topology t = topology_of(v, f);
+    const std::vector<int> l = labels_from(labels, t.face_count(), "labels");
+    return run_interruptible([&] { return arg_handle(build_any_arg(t, l, policy)); });
+  });
 }
 
 py::dict pair_dict(const part_pair& p) {
@@ -269,30 +246,30 @@ class py_database {
   py_database(const std::string& attributes, const std::string& method,
               const py::object& attribute_options, const py::object& global_weight, bool strict,
               const py::kwargs& options) {
-    // What `arges index` does for a new database: the segmentation options (of the chosen
-    // method only), then the repair options, and the attribute options on the defaults.
-    cli::arguments args(option_tokens(options));
-    const cli::offered_segmentations offered = cli::segmentations_from(args);
-    const std::vector<std::string> typed = args.taken();
-    bool repair_typed = false;
-    const repair_options repair = cli::repair_options_from(args, repair_typed);
-    refuse_leftovers(args);
-    if (strict && repair_typed) throw invalid_argument("strict=True runs no repair: no repair option");
-    std::optional<std::string> text;
-    if (py::isinstance<py::dict>(attribute_options))
-      text = attribute_text(attribute_options.cast<py::kwargs>());
-    else if (!attribute_options.is_none())
-      text = attribute_options.cast<std::string>();
+    // What `arges index` does for a new database: the repair options, the segmentation
+    // options (of the chosen method only) and the attribute options on the defaults.
+    const keyword_options given = option_pairs(options);
+    repair_options repair;
+    const keyword_options rest = set_struct_options(repair, given, "Database");
+    if (strict && rest.size() != given.size())
+      throw invalid_argument("strict=True runs no repair: no repair option");
     database_header h;
     h.policy_name = attributes;
-    h.policy_parameters = with_policy_type(attributes, [&]<class P>(std::type_identity<P>) {
-      return tool::detail::with_options<P>(P{}.parameters(), text);
+    h.policy_parameters = with_attributes_type(attributes, [&]<class P>(std::type_identity<P>) {
+      if (py::isinstance<py::dict>(attribute_options))
+        return attributes_from<P>(option_pairs(attribute_options.cast<py::dict>()), "Database")
+            .parameters();
+      if (attribute_options.is_none()) return P{}.parameters();
+      return parameters_with<P>(P{}.parameters(), attribute_options.cast<std::string>());
     });
     h.segmentation_name = method;
-    cli::refuse_foreign_options({method}, true, typed);
-    h.segmentation_parameters = tool::detail::parameters_named(method, offered);
+    h.segmentation_parameters = with_segmentation_type(method, [&]<class S>(std::type_identity<S>) {
+      S s;
+      refuse_left(set_policy_options(s, rest, "Database"), "Database", method);
+      return s.parameters();
+    });
     h.repair_parameters = strict ? "strict" : repair.parameters();
-    const double weight = global_weight.is_none() ? tool::detail::default_weight_of(method)
+    const double weight = global_weight.is_none() ? default_weight_of(method)
                                                   : global_weight.cast<double>();
     if (method == whole_object::name && weight > 0)
       throw invalid_argument("global_weight is for a method with parts, not whole");
@@ -471,7 +448,7 @@ class py_database {
       return evaluate_retrieval(d, sub);
     });
     py::dict out = evaluation_dict(ev);
-    out["method"] = tool::detail::method_name(db_->header()) + (w.uniform() ? "" : " nw=" + w.name());
+    out["method"] = method_name(db_->header()) + (w.uniform() ? "" : " nw=" + w.name());
     return out;
   }
 
@@ -518,8 +495,8 @@ void translate_errors(std::exception_ptr p) {
     PyErr_SetObject(mesh_error_type, error.ptr());
   } catch (const invalid_argument& e) {
     PyErr_SetString(PyExc_ValueError, e.what());
-  } catch (const cli::usage_error& e) {  // an option the tool's parsers refused
-    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const option_type_error& e) {  // a keyword argument of the wrong type
+    PyErr_SetString(PyExc_TypeError, e.what());
   } catch (const format_error& e) {
     PyErr_SetString(PyExc_OSError, e.what());
   } catch (const fs::filesystem_error& e) {
@@ -528,6 +505,32 @@ void translate_errors(std::exception_ptr p) {
   } catch (const numerical_error& e) {
     PyErr_SetString(PyExc_ArithmeticError, e.what());
   }
+}
+
+// The options of every segmentation, from their declarations, for segment()'s docstring.
+std::string segmentation_options_doc() {
+  std::string out;
+  std::apply(
+      [&](const auto&... s) {
+        ((out += options_doc(s).empty() ? std::string()
+                                        : std::string(s.name) + ":\n" + options_doc(s)),
+         ...);
+      },
+      offered_segmentations{});
+  return out;
+}
+
+// The options of every attribute set, from their declarations, for arg()'s docstring.
+std::string attribute_options_doc() {
+  std::string out;
+  std::apply(
+      [&](const auto&... p) {
+        ((out += options_doc(p).empty() ? std::string()
+                                        : std::string(p.name) + ":\n" + options_doc(p)),
+         ...);
+      },
+      offered_attributes{});
+  return out;
 }
 
 }  // namespace
@@ -541,8 +544,9 @@ PYBIND11_MODULE(arges, m) {
       "Retrieval of 3D articulated objects by their parts (Agathos et al. 2009): segment a closed\n"
       "triangle mesh into a core and protrusions, describe it by an attributed relational graph\n"
       "(ARG), compare ARGs by the Earth Mover's Distance, index and query collections. Meshes are\n"
-      "numpy arrays V (n x 3 float64) and F (m x 3 int32 or int64); policies and options are named\n"
-      "as the arges tool names them (--min-part-area 0.01 is min_part_area=0.01), and database\n"
+      "numpy arrays V (n x 3 float64) and F (m x 3 int32 or int64); policies are named as the arges\n"
+      "tool names them, options by their C++ fields' names (the tool's --min-area-fraction 0.01 is\n"
+      "min_area_fraction=0.01), and database\n"
       "files are those of `arges index`.";
   m.attr("__version__") = "0.1.0";
 
@@ -555,17 +559,19 @@ PYBIND11_MODULE(arges, m) {
   py::register_exception_translator(&translate_errors);
 
   m.def("read_mesh", &read_mesh, "path"_a, "repair"_a = true,
-        R"(read_mesh(path, repair=True, **repair_options) -> (V, F, report)
+        (R"(read_mesh(path, repair=True, **repair_options) -> (V, F, report)
 
 Reads an OFF, OBJ, PLY or STL file. With repair (the default, as the arges tool), a mesh that
 is not a closed manifold is repaired (flipped, duplicated and degenerate faces, non-manifold
 edges and vertices, small holes, extra components) and `report` is the repair report (a dict,
 as `arges segment --json` prints it: "changed", "input_defect", "holes_filled", ...); with
 repair=False (the tool's --strict) the mesh is validated as it is and report is None.
-repair_options: max_hole_perimeter (default 1.5, times sqrt(area)), max_hole_area (0.1 of the
-area). V: float64 (n, 3); F: int32 (m, 3).
+V: float64 (n, 3); F: int32 (m, 3).
 Raises FileNotFoundError for a missing file, MeshError for a mesh that cannot be read,
-validated or repaired (its message names the file and the defect).)");
+validated or repaired (its message names the file and the defect), TypeError or ValueError
+for a repair option of the wrong type or out of its range.
+repair_options (the fields of arges::repair_options, cgal/repair.hpp):
+)" + struct_doc(arges::repair_options{})).c_str());
 
   py::class_<segmentation_result>(m, "Segmentation",
                                   "A segmentation: per-face labels (0 = the core) and the parts.")
@@ -590,23 +596,19 @@ validated or repaired (its message names the file and the defect).)");
       });
 
   m.def("segment", &segment, "V"_a, "F"_a, py::kw_only(), "method"_a = "merge_tree",
-        R"(segment(V, F, *, method="merge_tree", **options) -> Segmentation
+        (R"(segment(V, F, *, method="merge_tree", **options) -> Segmentation
 
 Segments a closed manifold into a core and protrusions, as `arges segment MESH --method M`.
 method: "merge_tree" (default: one part per persistent maximum of the protrusion function),
 "paper" (the paper's section 3.1), "sdf" (CGAL's shape diameter function) or "whole".
-options: the tool's segmentation options of that method, with underscores: base_vertices,
-min_relative_pf, group_factor, grouping, delta, steps, rmax, d1, d2, keep_without_jump=True,
-extend_below=False, length_weighted=True (paper); persistence, absorb, nested=True, cut,
-cut_steps, cut_window, cut_search, cut_ratio, blade, blade_aspect, blade_reach,
-refine=True/False, refine_smoothing, crease, crease_length, crease_band,
-crease_smoothing, crease_reach, crease_levels, neck,
-neck_narrowing, wall, wall_share, wall_min_area, handles, handle_ratio, handle_min_area
-(merge_tree); clusters,
-lambda_ (the tool's --lambda), min_part_area (sdf). An option of another method is a
+options: the options of that method, by the names of their C++ fields (the tool's flags are
+these names with '-' for '_': base_vertices=64 is --base-vertices 64), each of its field's
+type (an int for an integer, an int or a float for a number, a bool, a str for a choice):
+a TypeError otherwise, a ValueError out of its range. An option of another method is a
 ValueError, as in the tool. The GIL is released; Ctrl-C raises KeyboardInterrupt when the
 segmentation returns. Raises MeshError when V, F is not a valid closed manifold (read_mesh
-repairs files), ValueError on a bad array or option.)");
+repairs files), ValueError on a bad array or option.
+)" + segmentation_options_doc()).c_str());
 
   py::class_<any_arg, std::shared_ptr<any_arg>>(
       m, "ARG",
@@ -648,14 +650,16 @@ repairs files), ValueError on a bad array or option.)");
 
   m.def("arg", &make_arg, "V"_a, "F"_a, "labels"_a, py::kw_only(),
         "attributes"_a = "crsp+profile",
-        R"(arg(V, F, labels, *, attributes="crsp+profile", **attribute_options) -> ARG
+        (R"(arg(V, F, labels, *, attributes="crsp+profile", **attribute_options) -> ARG
 
 The ARG of the segmentation `labels` (one int per face, 0 the core) of the mesh V, F.
 attributes: "crsp+profile" (default, as the tool), "crsp", "mpeg7", "profile" or
 "crsp+profile+edges";
-attribute_options: the policy's parameters as `arges index --attribute-options` takes them
-(spheres=16, bandwidth=8 for crsp; profile_weight=0.5 for crsp+profile, ...), set on the
-defaults. The GIL is released.)");
+attribute_options: the policy's options by the names of their C++ fields, as
+`arges index --attribute-options` takes them (spheres=16, bandwidth=8 for crsp;
+profile_weight=0.5 for crsp+profile, ...), set on the defaults, typed as segment()'s. The GIL
+is released.
+)" + attribute_options_doc()).c_str());
 
   m.def("distance", &distance, "g"_a, "h"_a, "correspondence"_a = false,
         "amplifier"_a = "power", "node_weights"_a = "uniform",
@@ -755,7 +759,7 @@ arg() and segment(); attribute_options a dict or the tool's text ("spheres=16 ba
 global_weight the share of the global distance fused with the parts' (arges index
 --global-weight; None: 0.2 with merge_tree, 0 otherwise);
 options: the segmentation options of `method` (segment()) and the repair options
-max_hole_perimeter, max_hole_area; strict=True: meshes are validated, not repaired.)")
+(read_mesh()); strict=True: meshes are validated, not repaired.)")
       .def_static("open", &py_database::open, "path"_a,
                   "Database.open(path) -> Database: a database file (of arges index or save()). "
                   "Raises FileNotFoundError, or OSError for a file that is not a database.")
@@ -852,7 +856,7 @@ The GIL is released; Ctrl-C cancels it.)")
       .def_property_readonly(
           "fusion",
           [](const py_database& d) {
-            const arges::global_fusion f = arges::tool::detail::fusion_of(d.db().header());
+            const arges::global_fusion f = arges::global_fusion::from_parameters(d.db().header().fusion_parameters);
             return py::dict("weight"_a = f.weight, "part_scale"_a = f.part_scale,
                             "whole_scale"_a = f.whole_scale);
           },

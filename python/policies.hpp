@@ -1,5 +1,6 @@
-// python/policies.hpp: the attribute and segmentation policies chosen by name at run time, as
-// the `arges` tool chooses them (examples/arges/: the same names, parameters and checks), behind
+// python/policies.hpp: the attribute and segmentation policies chosen by name at run time from
+// the library's registry (arges/cgal/policies.hpp, which the `arges` tool asks too: the same
+// names, parameters and checks), behind
 // two interfaces the bindings hold: `any_arg` (an ARG with its attribute policy) and
 // `any_database` (a `database<P, S>` of any of the tool's policy pairs). A database file written
 // by one is read by the other.
@@ -20,12 +21,11 @@
 #include "arges/emd/correspondence.hpp"
 #include "arges/retrieval/database.hpp"
 #include "arges/retrieval/database_file.hpp"
-#include "retrieval_commands.hpp"
-#include "segmentation_choice.hpp"
+#include "arges/cgal/policies.hpp"
+#include "options.hpp"
 
 namespace arges::python {
 
-using tool::detail::with_policy_type;
 
 /// An ARG and the attribute policy that built it (the ground distance comes from the policy).
 class any_arg {
@@ -82,7 +82,7 @@ class arg_of final : public any_arg {
                              weights.name());
     const auto& h = static_cast<const arg_of&>(other).g_;  // same name: same type
     std::pair<double, std::optional<correspondence>> out;
-    tool::detail::with_amplifier(amplifier, [&]<class A>(A) {
+    arges::with_amplifier(amplifier, [&]<class A>(A) {
       const auto d = policy_ground_distance<A>(policy_);
       const emd_result r = weighted_arg_distance(g_, h, d, weights);
       out.first = r.distance;
@@ -107,15 +107,11 @@ class arg_of final : public any_arg {
   graph_type g_;
 };
 
-/// The ARG of `labels` on `t` with the policy named `name`, of the tool's default parameters
-/// with `options` ("key=value ...", as `arges index --attribute-options`) set on them.
-inline std::unique_ptr<any_arg> build_any_arg(const topology& t, std::span<const int> labels,
-                                              const std::string& name,
-                                              const std::optional<std::string>& options) {
-  return with_policy_type(name, [&]<class P>(std::type_identity<P>) -> std::unique_ptr<any_arg> {
-    const P policy = P::from_parameters(tool::detail::with_options<P>(P{}.parameters(), options));
-    return std::make_unique<arg_of<P>>(policy, build_arg(t, labels, policy));
-  });
+/// The ARG of `labels` on `t` with the policy `policy`.
+template <attribute_policy P>
+std::unique_ptr<any_arg> build_any_arg(const topology& t, std::span<const int> labels,
+                                       const P& policy) {
+  return std::make_unique<arg_of<P>>(policy, build_arg(t, labels, policy));
 }
 
 /// A mesh file as the tool's index reads it: validated with `strict`, else repaired with
@@ -218,7 +214,7 @@ class database_of final : public any_database {
     const auto& arg = static_cast<const arg_of<P>&>(g).graph();  // same name: same type
     db_.set_weights(weights);
     std::vector<match> out;
-    tool::detail::with_amplifier(amplifier, [&]<class A>(A) {
+    arges::with_amplifier(amplifier, [&]<class A>(A) {
       out = db_.query(arg, k, policy_ground_distance<A>(db_.policy()));
       return 0;
     });
@@ -228,7 +224,7 @@ class database_of final : public any_database {
                                   const node_weights& weights) override {
     db_.set_weights(weights);
     Eigen::MatrixXd out;
-    tool::detail::with_amplifier(amplifier, [&]<class A>(A) {
+    arges::with_amplifier(amplifier, [&]<class A>(A) {
       out = db_.distance_matrix(policy_ground_distance<A>(db_.policy()));
       return 0;
     });
@@ -258,8 +254,9 @@ class database_of final : public any_database {
 /// A new, empty database of the policies and repair of `h` (its names checked by the caller).
 inline std::unique_ptr<any_database> make_database(const database_header& h) {
   std::unique_ptr<any_database> out;
-  tool::detail::with_policies("(a new database)", h, [&]<class P, class S>(P policy, S seg) {
-    database<P, S> db(std::move(policy), std::move(seg), tool::detail::fusion_of(h));
+  with_recorded_policies("(a new database)", h, [&]<class P, class S>(P policy, S seg) {
+    database<P, S> db(std::move(policy), std::move(seg),
+                      global_fusion::from_parameters(h.fusion_parameters));
     db.set_repair_parameters(h.repair_parameters);
     out = std::make_unique<database_of<P, S>>(std::move(db));
     return 0;
@@ -271,7 +268,7 @@ inline std::unique_ptr<any_database> make_database(const database_header& h) {
 inline std::unique_ptr<any_database> load_any_database(const std::filesystem::path& file) {
   const database_header h = read_database_header(file);
   std::unique_ptr<any_database> out;
-  tool::detail::with_policies(file, h, [&]<class P, class S>(P policy, S seg) {
+  with_recorded_policies(file, h, [&]<class P, class S>(P policy, S seg) {
     out = std::make_unique<database_of<P, S>>(load_database<P, S>(file, policy, seg));
     return 0;
   });

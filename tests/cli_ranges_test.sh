@@ -27,16 +27,16 @@ for s in 1 2; do
 done
 
 # The segmentation options: counts and sizes out of range, each named with its range.
-for opt in --steps --handles --refine-smoothing --crease-smoothing --base-vertices --cut-steps \
-           --crease-levels --cut-window; do
+for opt in --steps --handles --smoothing --crease-smoothing --base-vertices --steps \
+           --crease-levels --window; do
   expect 2 "^arges segment: $opt wants an integer in \[[0-9]+, [0-9]+\], not \"99999999\"" \
     "$arges" segment c1.off $opt 99999999
 done
 expect 2 'arges segment: --steps wants an integer in \[1, 100\], not "3.5"' \
   "$arges" segment c1.off --method paper --steps 3.5
 expect 2 '--crease wants a number in \[0, 3.2\], not "1e308"' "$arges" segment c1.off --crease 1e308
-expect 2 '--cut-step wants a number in 0 or \[0.001, 1\], not "1e-300"' \
-  "$arges" segment c1.off --cut-step 1e-300
+expect 2 '--step wants a number in 0 or \[0.001, 1\], not "1e-300"' \
+  "$arges" segment c1.off --step 1e-300
 expect 2 '--persistence wants a number in \[0, 1\], not "nan"' \
   "$arges" segment c1.off --persistence nan
 expect 2 '--clusters wants an integer in \[1, 64\], not "99999999"' \
@@ -44,7 +44,7 @@ expect 2 '--clusters wants an integer in \[1, 64\], not "99999999"' \
 expect 2 '--clusters wants an integer in \[1, 64\], not "0"' \
   "$arges" segment c1.off --method sdf --clusters 0
 # In range: the ends run.
-"$arges" segment c1.off --cut-step 0 --cut-steps 1000 --handles 1024 >/dev/null ||
+"$arges" segment c1.off --step 0 --steps 1000 --handles 1024 >/dev/null ||
   fail "segment at the ends of the ranges"
 
 # The creature's options.

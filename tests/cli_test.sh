@@ -185,9 +185,9 @@ grep -q "$built, not 0.3 (the command line: --group-factor 0.3)" g3.txt ||
   fail "index: $(cat g3.txt)"
 # Every option that differs, a number, an enum, a bool, each with the recorded and the given
 # value, in the order of the database's parameters.
-"$arges" index labels.tsv -o g4.arges --length-weighted --delta 0.55 --grouping representative \
+"$arges" index labels.tsv -o g4.arges --length-weighted --delta 0.55 --linkage representative \
   --group-factor 0.3 >gmany.txt 2>&1 && fail "index accepted other segmentation options"
-many="$built, not 0.3; grouping=transitive, not representative; delta=0.4, not 0.55"
+many="$built, not 0.3; linkage=transitive, not representative; delta=0.4, not 0.55"
 grep -q "$many; length_weighted=0, not 1 (the command line: " gmany.txt ||
   fail "index: $(cat gmany.txt)"
 # An option typed at its default value is another value than the database's all the same; the
@@ -220,18 +220,18 @@ grep -q "global.arges: $no_option --delta (an option of paper)" foreign.txt ||
   fail "index: $(cat foreign.txt)"
 # An sdf database of one mesh: its options are taken, the paper's refused.
 printf 'path\tclass\nc2_1.off\tlimbs2\n' >one.tsv
-"$arges" index one.tsv -o sdf.arges --method sdf --clusters 3 --lambda 0.3 >sdf.txt 2>&1 ||
+"$arges" index one.tsv -o sdf.arges --method sdf --clusters 3 --smoothing-lambda 0.3 >sdf.txt 2>&1 ||
   fail "index --method sdf --clusters: $(cat sdf.txt)"
-"$arges" index one.tsv -o sdf.arges --clusters 3 --lambda 0.30 >sdf.txt 2>&1 ||
+"$arges" index one.tsv -o sdf.arges --clusters 3 --smoothing-lambda 0.30 >sdf.txt 2>&1 ||
   fail "index refused an sdf database's own options: $(cat sdf.txt)"
 "$arges" index one.tsv -o sdf.arges --clusters 4 >sdf.txt 2>&1 &&
   fail "index accepted --clusters 4"
 grep -q "sdf.arges: built with the segmentation options clusters=3, not 4 (" sdf.txt ||
   fail "index: $(cat sdf.txt)"
-"$arges" index one.tsv -o sdf.arges --rmax 1.2 >sdf.txt 2>&1 &&
-  fail "index accepted --rmax (paper)"
+"$arges" index one.tsv -o sdf.arges --r-max 1.2 >sdf.txt 2>&1 &&
+  fail "index accepted --r-max (paper)"
 no_option="built with the segmentation sdf, which has no option"
-grep -q "sdf.arges: $no_option --rmax (an option of paper)" sdf.txt || fail "index: $(cat sdf.txt)"
+grep -q "sdf.arges: $no_option --r-max (an option of paper)" sdf.txt || fail "index: $(cat sdf.txt)"
 # (Into a file: grep -q stops reading at the match, and a help longer than one write would
 # then die of SIGPIPE, which pipefail reports as a failure.)
 "$arges" seg-eval --help >help.txt
@@ -298,7 +298,7 @@ for command in $commands; do
         status.txt || fail "segment --clusters: $(cat status.txt)"
       expect 2 segment c5_1.off --method sdf --length-weighted
       expect 2 segment c5_1.off --max-hole-perimeter x
-      expect 2 segment c5_1.off --strict --max-hole-area 0.2
+      expect 2 segment c5_1.off --strict --max-patch-area 0.2
       expect 1 segment no-such.off ;;
     seg-eval)
       expect 2 seg-eval . --labels
@@ -306,7 +306,7 @@ for command in $commands; do
       expect 2 seg-eval bench --method sdf,whole --delta 0.3
       grep -q "the segmentations sdf, whole have no option --delta (an option of --method paper)" \
         status.txt || fail "seg-eval --method sdf,whole --delta: $(cat status.txt)"
-      expect 2 seg-eval bench --rmax 1.2 --method sdf
+      expect 2 seg-eval bench --r-max 1.2 --method sdf
       # --labels runs no segmentation: its options and --method would be ignored.
       expect 2 seg-eval bench --labels bench --delta 0.3
       grep -q "no segmentation runs, so --delta has no effect" status.txt ||
@@ -432,19 +432,19 @@ cp c5_2.off Y/a.off  # the same class, another file
 grep -q "computed again a.off: its mesh file changed" xy.txt || fail "index Y: $(cat xy.txt)"
 
 # A repair that would lose most of the mesh (one vertex sent to 1e7): refused, naming the file
-# and how much; allowed with --repair-max-loss.
+# and how much; allowed with --max-loss.
 awk 'NR > 2 && NF == 3 && !done { $1 = "1e7"; done = 1 } { print }' c2_1.off >far.off
 status=0
 "$arges" segment far.off 2>far.txt >/dev/null || status=$?
 [[ $status -eq 1 ]] || fail "segment of a far vertex: exit status $status: $(cat far.txt)"
 grep -q "far.off: .*it would remove or reshape [0-9]* of the [0-9]* faces (100 % of the faces" \
   far.txt || fail "segment of a far vertex: $(cat far.txt)"
-"$arges" segment far.off --repair-max-loss 1 >/dev/null 2>&1 || fail "--repair-max-loss 1"
-"$arges" index labels.tsv -o loss.arges --repair-max-loss 0.5 >/dev/null 2>&1 ||
-  fail "index --repair-max-loss"
-"$arges" index labels.tsv -o loss.arges --repair-max-loss 0.2 >loss.txt 2>&1 &&
-  fail "index resumed with another --repair-max-loss"
-grep -q "max_loss=0.5" loss.txt || fail "index --repair-max-loss: $(cat loss.txt)"
+"$arges" segment far.off --max-loss 1 >/dev/null 2>&1 || fail "--max-loss 1"
+"$arges" index labels.tsv -o loss.arges --max-loss 0.5 >/dev/null 2>&1 ||
+  fail "index --max-loss"
+"$arges" index labels.tsv -o loss.arges --max-loss 0.2 >loss.txt 2>&1 &&
+  fail "index resumed with another --max-loss"
+grep -q "max_loss=0.5" loss.txt || fail "index --max-loss: $(cat loss.txt)"
 
 # --seg writes a label per face of the file, whatever the repair removed: a duplicated face.
 faces=$(awk 'NR == 2 { print $2 }' c2_1.off)

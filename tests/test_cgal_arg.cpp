@@ -439,7 +439,7 @@ TEST_CASE("attribute policies are rebuilt from their recorded parameters") {
   CHECK(b.opt.kept == crsp::coefficients::per_order);
   CHECK(crsp::from_parameters("").parameters() == crsp{}.parameters());
   CHECK_THROWS_AS(crsp::from_parameters("spheres=twelve"), arges::invalid_argument);
-  CHECK_THROWS_AS(crsp::from_parameters("coefficients=all"), arges::invalid_argument);
+  CHECK_THROWS_AS(crsp::from_parameters("kept=all"), arges::invalid_argument);
   CHECK_THROWS_AS(crsp::from_parameters("rays=3"), arges::invalid_argument);
   using arges::attributes::mpeg7;
   CHECK(mpeg7::from_parameters(mpeg7{}.parameters()).parameters() == mpeg7{}.parameters());

@@ -5,6 +5,7 @@
 
 #include <arges/arges.hpp>
 #include <arges/cgal/creature.hpp>
+#include <arges/cgal/repair.hpp>
 #include <arges/cgal/sdf_segmentation.hpp>
 #include <arges/graph/crsp.hpp>
 #include <arges/graph/crsp_profile.hpp>
@@ -32,10 +33,10 @@ struct number_field {
 template <class Options>
 std::vector<number_field> numbers_of(const Options& o) {
   std::vector<number_field> out;
-  Options::fields(o, [&](std::string_view key, const auto& v, const auto&... range) {
+  for_each_option(o, [&](std::string_view key, const auto& v, const option_spec& spec) {
     using T = std::remove_cvref_t<decltype(v)>;
-    if constexpr (sizeof...(range) == 1)
-      out.push_back({std::string(key), (range, ...), std::is_integral_v<T>,
+    if constexpr (!std::is_enum_v<T> && !std::is_same_v<T, bool>)
+      out.push_back({std::string(key), spec.range, std::is_integral_v<T>,
                      static_cast<double>(std::numeric_limits<T>::lowest()),
                      static_cast<double>(std::numeric_limits<T>::max())});
   });
@@ -45,9 +46,9 @@ std::vector<number_field> numbers_of(const Options& o) {
 // `o` with the field `key` set to `x` in code, bypassing the readers.
 template <class Options>
 Options with_value(Options o, const std::string& key, double x) {
-  Options::fields(o, [&](std::string_view k, auto& field, const auto&... range) {
+  for_each_option(o, [&](std::string_view k, auto& field, const option_spec&) {
     using T = std::remove_cvref_t<decltype(field)>;
-    if constexpr (sizeof...(range) == 1)
+    if constexpr (!std::is_enum_v<T> && !std::is_same_v<T, bool>)
       if (k == key) field = static_cast<T>(x);
   });
   return o;
@@ -205,4 +206,45 @@ TEST_CASE("every creature option, at each end of its range, makes a closed mesh"
     validate(c.mesh);
     return 0;
   });
+}
+
+TEST_CASE("an option's one declaration: name, type, range, default, unit, help") {
+  // The default is the value of a default-constructed struct; the kind says the type.
+  const auto boundary = describe_options(boundary::paper::options{});
+  REQUIRE(boundary.size() == 7);
+  CHECK(boundary[3].key == "r_max");
+  CHECK(boundary[3].kind == "a number");
+  CHECK(boundary[3].range == "[1, 100]");
+  CHECK(boundary[3].default_value == "1.3");
+  CHECK(boundary[4].key == "steps");
+  CHECK(boundary[4].kind == "an integer");
+  CHECK(boundary[4].is_integral);
+  CHECK(boundary[6].key == "extend_below");
+  CHECK((boundary[6].is_bool && boundary[6].default_value == "1" && boundary[6].range.empty()));
+  CHECK(boundary[1].unit == "share of D_coremin");
+  // Enums list their values from to_string/from_string.
+  CHECK(enum_names<salient::grouping>() == std::vector<std::string>{"transitive", "representative"});
+  CHECK(enum_names<limb_cut>() == std::vector<std::string>{"saddle", "jump", "paper"});
+  const auto salient = describe_options(salient::paper::options{});
+  CHECK(salient.back().key == "linkage");
+  CHECK(salient.back().kind == "transitive|representative");
+  CHECK(salient.back().is_enum);
+  // Every option of a converted struct says what it does; keys are unique in a policy.
+  const auto said = [](const auto& opt) {
+    for (const auto& d : describe_options(opt)) {
+      CAPTURE(d.key);
+      CHECK(!d.help.empty());
+    }
+  };
+  said(protrusion::sampled::options{}), said(salient::paper::options{});
+  said(core::paper::options{}), said(boundary::paper::options{});
+  said(refine::katz_tal::options{}), said(sdf_segmenter::options{});
+  said(attributes::crsp::options{}), said(attributes::geodesic_profile::options{});
+  said(attributes::crsp_profile::options{}), said(repair_options{}), said(creature_options{});
+  said(global_fusion{});
+  // The form before (a bare value_range, or nothing) is still read, without unit or help.
+  const auto mt = describe_options(merge_tree_segmenter::options{});
+  CHECK(mt[1].key == "persistence");
+  CHECK(mt[1].range == "[0, 1]");
+  CHECK(mt[1].help.empty());
 }

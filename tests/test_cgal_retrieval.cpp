@@ -461,10 +461,10 @@ TEST_CASE("a database file round trips, and bad files are format errors naming t
   CHECK(format_error_of([&] { load_database<attributes::mpeg7>(c.folder / "labels.tsv"); })
             .find("bad magic") != std::string::npos);
   std::string other_version = bytes;
-  other_version[8] = 9;
+  other_version[8] = static_cast<char>(database_file_version + 1);  // a version of the future
   write_bytes(bad, other_version);
-  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); }).find("version 9") !=
-        std::string::npos);
+  CHECK(format_error_of([&] { load_database<attributes::mpeg7>(bad); })
+            .find("version " + std::to_string(database_file_version + 1)) != std::string::npos);
   // Mismatched attribute policy: other parameters, other name.
   CHECK(format_error_of([&] { load_database<mpeg7_other_parameters>(file); })
             .find("not mpeg7 (other)") != std::string::npos);

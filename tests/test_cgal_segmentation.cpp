@@ -289,7 +289,7 @@ TEST_CASE("the paper's segmenter is rebuilt from its recorded parameters") {
   a.refine.opt.band_high = 1.2;
   a.refine.opt.length_weighted = true;
   const std::string text = a.parameters();
-  CHECK(text.rfind("pf=sampled B=96 ", 0) == 0);
+  CHECK(text.rfind("pf=sampled base_vertices=96 ", 0) == 0);
   const segmenter<> b = segmenter<>::from_parameters(text);
   CHECK(b.parameters() == text);
   CHECK(b.boundary.opt.delta == a.boundary.opt.delta);
@@ -298,7 +298,7 @@ TEST_CASE("the paper's segmenter is rebuilt from its recorded parameters") {
   // Absent keys keep the paper's values; foreign keys, bad values and another pf are errors.
   CHECK(segmenter<>::from_parameters("").parameters() == segmenter<>{}.parameters());
   CHECK_THROWS_AS(segmenter<>::from_parameters(text + " clusters=5"), arges::invalid_argument);
-  CHECK_THROWS_AS(segmenter<>::from_parameters("grouping=nearest"), arges::invalid_argument);
+  CHECK_THROWS_AS(segmenter<>::from_parameters("linkage=nearest"), arges::invalid_argument);
   CHECK_THROWS_AS(segmenter<>::from_parameters("steps=1.5"), arges::invalid_argument);
   CHECK_THROWS_AS(segmenter<>::from_parameters("pf=exact"), arges::invalid_argument);
   CHECK(segmenter<protrusion::exact>::from_parameters("pf=exact").parameters().rfind(

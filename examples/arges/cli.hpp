@@ -199,6 +199,142 @@ class arguments {
   std::vector<std::string> args_, taken_;
 };
 
+/// The flag of the option `key` (parameters.hpp): "--" + key, '_' -> '-' ("min_height":
+/// "--min-height"); a bool's is also "--no-" + the same.
+inline std::string flag_of(std::string_view key) {
+  std::string f = "--" + std::string(key);
+  std::replace(f.begin(), f.end(), '_', '-');
+  return f;
+}
+
+/// "a", "a or b", "a, b or c".
+inline std::string either(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  return out;
+}
+
+/// An option typed on a command line: its flag as typed ("--no-refine"), the key it sets and
+/// its value as text (a bool's "1" or "0").
+struct typed_option {
+  std::string flag, key, text;
+  bool is_bool = false;
+};
+using typed_options = std::vector<typed_option>;
+
+/// The tokens of `typed` as a command line has them ("--delta 0.55 --no-refine").
+inline std::string command_line(const typed_options& typed) {
+  std::string out;
+  for (const auto& t : typed)
+    out += (out.empty() ? "" : " ") + t.flag + (t.is_bool ? "" : " " + t.text);
+  return out;
+}
+
+/// Takes from `args` the flags of the options `known` describes (each key once, in their
+/// order): `--flag VALUE` or `--flag=VALUE`, a bool's `--flag` or `--no-flag`.
+inline typed_options take_declared(arguments& args, const std::vector<option_description>& known) {
+  typed_options typed;
+  std::vector<std::string> seen;
+  for (const auto& d : known) {
+    if (std::find(seen.begin(), seen.end(), d.key) != seen.end()) continue;
+    seen.push_back(d.key);
+    const std::string flag = flag_of(d.key);
+    if (d.is_bool) {
+      const std::string no = "--no-" + flag.substr(2);
+      if (args.flag(flag)) typed.push_back({flag, d.key, "1", true});
+      if (args.flag(no)) typed.push_back({no, d.key, "0", true});
+    } else if (const auto v = args.option(flag)) {
+      typed.push_back({flag, d.key, *v});
+    }
+  }
+  return typed;
+}
+
+/// Sets `field` to the text typed for its option, or a `usage_error` naming the flag, the text
+/// and what the field takes (its range, an enum's names).
+template <class T>
+void set_typed(T& field, const typed_option& t, const option_spec& spec) {
+  if constexpr (std::is_enum_v<T>) {
+    if (!from_string(t.text, field))
+      throw usage_error(t.flag + " is " + either(enum_names<T>()) + ", not " + t.text);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    field = t.text == "1";
+  } else {
+    field = number<T>(t.flag, t.text, spec.range);
+  }
+}
+
+/// Sets on `opt` each of its declared options that `typed` holds; returns whether any was.
+template <class Options>
+bool apply_typed(Options& opt, const typed_options& typed) {
+  bool any = false;
+  for_each_option(opt, [&](std::string_view key, auto& field, const option_spec& spec) {
+    for (const auto& t : typed)
+      if (t.key == key) {
+        set_typed(field, t, spec);
+        any = true;
+      }
+  });
+  return any;
+}
+
+/// `text` broken into lines of at most `width` columns, the first after `first` (already
+/// `column` wide), the others indented by `indent` spaces.
+inline std::string wrapped(std::string_view text, std::string first, std::size_t indent,
+                           std::size_t width = 92) {
+  std::string out, line = std::move(first);
+  std::istringstream in{std::string(text)};
+  bool fresh = true;  // nothing of the text on the line yet
+  for (std::string word; in >> word;) {
+    if (!fresh && line.size() + 1 + word.size() > width) {
+      out += line + '\n';
+      line = std::string(indent, ' ');
+      fresh = true;
+    }
+    line += (fresh ? "" : " ") + word;
+    fresh = false;
+  }
+  return out + line + '\n';
+}
+
+/// The --help lines of the options `options` describes (parameters.hpp `describe_options`):
+/// each flag with its help, unit, range and default, as the declaration says them;
+/// `prefix` (a method's name) before each help.
+inline std::string options_help(const std::vector<option_description>& options,
+                                std::string_view prefix = "") {
+  constexpr std::size_t column = 26;
+  std::string out;
+  for (const auto& d : options) {
+    const std::string flag = flag_of(d.key);
+    std::string left = "  " + flag;
+    if (d.is_bool)
+      left += ", --no-" + flag.substr(2);
+    else
+      left += d.is_enum ? " " + d.kind : d.is_integral ? " N" : " X";
+    std::string says = std::string(prefix) + (prefix.empty() ? "" : ": ") + d.help;
+    std::string detail;
+    if (!d.unit.empty()) detail += d.unit + "; ";
+    if (!d.range.empty()) {  // never broken across lines: '\x1f' a space after wrapping
+      std::string r = d.range;
+      std::replace(r.begin(), r.end(), ' ', '\x1f');
+      detail += r + "; ";
+    }
+    detail += "default " + (d.is_bool ? (d.default_value == "1" ? flag : "--no-" + flag.substr(2))
+                                      : d.default_value);
+    says += (d.help.empty() ? "(" : " (") + detail + ")";
+    if (left.size() + 1 > column) {
+      out += left + '\n';
+      left.clear();
+    }
+    left.resize(column, ' ');
+    std::string lines = wrapped(says, left, column);
+    std::replace(lines.begin(), lines.end(), '\x1f', ' ');
+    out += lines;
+  }
+  return out;
+}
+
 /// For --help or -h: prints `text` and returns true. In one write, so that a reader that stops
 /// early (grep -q) cannot cut a second one (SIGPIPE).
 inline bool printed_help(arguments& args, const std::string& text) {

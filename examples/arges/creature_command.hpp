@@ -17,34 +17,27 @@ namespace arges::cli {
 
 inline constexpr const char* creature_usage =
     "arges creature OUT [--limbs K] [--bend RADIANS] [--vertices N] [--jitter X] [--seed S] "
-    "[--labels OUT.seg]";
+    "[creature options] [--labels OUT.seg]";
 
 inline constexpr const char* creature_help = R"(
 
-Writes a generated creature, a closed manifold body with K limbs (0..8, default 4) bent at a
-knee by RADIANS (-2..2, default 0), of about N vertices (100..500000, default 4000), each
-limb's length and direction changed at random by up to X (0..0.9, default 0) from the seed S,
-to OUT (.off, .obj, .ply or .stl by its extension); --labels also writes its ground-truth part
-of each face (0 = body, 1..K = limbs) in the .seg format. The
-same options give the same mesh, bit for bit.
+Writes a generated creature, a closed manifold body with limbs bent at a knee, each limb's
+length and direction changed at random from the seed, to OUT (.off, .obj, .ply or .stl by its
+extension); --labels also writes its ground-truth part of each face (0 = body, 1..K = limbs)
+in the .seg format. The same options give the same mesh, bit for bit.
+Creature options (cgal/creature.hpp):
 )";
 
 inline int run_creature(int argc, char** argv) {
   return run_command("creature", creature_usage, [&] {
     arguments args(argc, argv);
-    if (printed_help(args, wrapped_usage(creature_usage) + creature_help + exit_status_help()))
+    if (printed_help(args, wrapped_usage(creature_usage) + creature_help +
+                               options_help(describe_options(creature_options{})) +
+                               exit_status_help()))
       return exit_ok;
-    creature_options o;
     // Each value within the range creature_options declares for its field.
-    const auto set = [&](const char* name, auto& field) {
-      using T = std::remove_reference_t<decltype(field)>;
-      if (const auto v = args.option(name)) field = number<T>(name, *v, range_of(o, field).value());
-    };
-    set("--limbs", o.limbs);
-    set("--bend", o.bend);
-    set("--vertices", o.vertices);
-    set("--jitter", o.jitter);
-    set("--seed", o.seed);
+    creature_options o;
+    apply_typed(o, take_declared(args, describe_options(o)));
     const auto labels = args.option("--labels");
     const auto pos = args.positional();
     if (pos.size() != 1) throw usage_error("creature takes one output file");

@@ -156,11 +156,10 @@ inline int run_match(int argc, char** argv) {
   return cli::run_command("match", match_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
     if (cli::printed_help(args, cli::wrapped_usage(match_usage, "usage: ") + match_help +
-                                    cli::segmenter_options_help + '\n' +
-                                    cli::repair_options_help + '\n' + cli::exit_status_help()))
+                                    cli::segmentation_options_help() + '\n' +
+                                    cli::repair_options_help() + '\n' + cli::exit_status_help()))
       return cli::exit_ok;
-    const cli::offered_segmentations offered = cli::segmentations_from(args);
-    const std::vector<std::string> typed = args.taken();
+    const cli::typed_options typed = cli::take_segmentation_options(args);
     bool repair_typed = false;
     const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
     const auto method = args.option("--method"), attributes = args.option("--attributes"),
@@ -190,7 +189,7 @@ inline int run_match(int argc, char** argv) {
       return detail::with_policy_type(a_name, [&]<class P>(std::type_identity<P>) {
         const P policy = P::from_parameters(detail::with_options<P>(P{}.parameters(), attribute_options));
         return cli::with_segmentation_type(m, [&]<class S>(std::type_identity<S>) {
-          const S& segment = std::get<S>(offered);
+          const S segment = cli::with_typed(S{}, typed);
           database_header h;
           h.policy_name = P::name;
           h.segmentation_name = S::name;

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "arges/cgal/io.hpp"
+#include "arges/cgal/policies.hpp"
 #include "arges/cgal/repair.hpp"
 #include "arges/cgal/sdf_segmentation.hpp"
 #include "arges/draw/precision_recall_svg.hpp"
@@ -76,20 +77,11 @@ inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
                                                threads);
 }
 
-// The attributes `arges index` uses without --attributes: CRSP with the geodesic profile, the
-// best measured on the PSB (with the default merge-tree parts: NN 88.9, FT 59.8, ST 72.5, DCG
-// 84.5 on all 19 classes, against 79.7, 36.7, 48.6, 71.1 for the paper's MPEG-7; README).
-inline constexpr std::string_view default_attributes = attributes::crsp_profile::name;
-
-// The share of the global distance `arges index` fuses with the part distance without
-// --global-weight (retrieval/fusion.hpp), chosen by two-fold cross-validation on the PSB
-// (README, "Fusion with a global descriptor"): with the default parts and attributes, NN 93.2,
-// FT 66.3, DCG 88.6 on all 19 classes against 88.9, 59.8, 84.5 for the parts alone. The paper's
-// method (--method paper) and whole objects (--method whole) do not fuse unless told.
-inline constexpr double default_global_weight = 0.2;
-inline double default_weight_of(std::string_view method) {
-  return method == cli::default_method ? default_global_weight : 0.0;
-}
+// The defaults of --attributes, --global-weight (arges/cgal/policies.hpp; docs/results.md and
+// docs/experiments/fusion.md say why).
+using arges::default_attributes;
+using arges::default_global_weight;
+using arges::default_weight_of;
 
 // The range `global_fusion` declares for its weight: --global-weight's and --fuse-weight's.
 inline value_range fusion_weight_range() {
@@ -102,20 +94,16 @@ inline global_fusion fusion_of(const database_header& h) {
   return global_fusion::from_parameters(h.fusion_parameters);
 }
 
-// Calls f(std::type_identity<P>{}) for the attribute policy P named `name` (mpeg7, crsp,
-// profile, crsp+profile).
+// The library's `with_attributes_type` (arges/cgal/policies.hpp), an unknown name a usage
+// error.
 template <class F>
 decltype(auto) with_policy_type(std::string_view name, F&& f) {
-  if (name == attributes::mpeg7::name) return f(std::type_identity<attributes::mpeg7>{});
-  if (name == attributes::crsp::name) return f(std::type_identity<attributes::crsp>{});
-  if (name == attributes::geodesic_profile::name)
-    return f(std::type_identity<attributes::geodesic_profile>{});
-  if (name == attributes::crsp_profile::name)
-    return f(std::type_identity<attributes::crsp_profile>{});
-  if (name == attributes::crsp_profile_edges::name)
-    return f(std::type_identity<attributes::crsp_profile_edges>{});
-  throw usage_error("unknown attribute set \"" + std::string(name) +
-                    "\" (mpeg7, crsp, profile, crsp+profile or crsp+profile+edges)");
+  try {
+    arges::with_attributes_type(name, [](auto) {});
+  } catch (const unknown_policy& e) {
+    throw usage_error(e.what());
+  }
+  return arges::with_attributes_type(name, std::forward<F>(f));
 }
 
 // The `parameters()` of the attribute policy P whose parameters are `base` with the options
@@ -125,81 +113,27 @@ template <class P>
 std::string with_options(const std::string& base, const std::optional<std::string>& typed) {
   if (!typed) return base;
   try {
-    auto pairs = parameter_pairs(base);
-    for (auto& option : parameter_pairs(*typed)) {
-      // No structured binding here: Clang 14 cannot capture one in a lambda.
-      const auto same = [&](const auto& p) { return p.first == option.first; };
-      if (const auto it = std::find_if(pairs.begin(), pairs.end(), same); it != pairs.end())
-        it->second = option.second;
-      else
-        pairs.push_back(std::move(option));
-    }
-    std::string text;
-    for (const auto& [key, value] : pairs) text += (text.empty() ? "" : " ") + key + "=" + value;
-    return P::from_parameters(text).parameters();
+    return parameters_with<P>(base, *typed);
   } catch (const invalid_argument& e) {
     throw usage_error("--attribute-options \"" + *typed + "\": " + e.what());
   }
 }
 
-// Throws `format_error` naming `file` when the policies its header `h` names are not the tool's
-// (a file of another program or version): an error in the input, not in the usage.
-inline void check_policy_names(const std::filesystem::path& file, const database_header& h) {
-  try {
-    with_policy_type(h.policy_name, [](auto) { return 0; });
-    cli::with_segmentation_type(h.segmentation_name, [](auto) { return 0; });
-  } catch (const usage_error& e) {
-    throw format_error(file.string() + ": " + e.what());
-  }
-}
-
 // Calls f with the attribute and segmentation policies the database file `file`, of header
-// `h`, was built with (its fusion: `fusion_of(h)`).
+// `h`, was built with (arges/cgal/policies.hpp; its fusion: `fusion_of(h)`).
 template <class F>
 int with_policies(const std::filesystem::path& file, const database_header& h, F&& f) {
-  check_policy_names(file, h);
-  // A recorded value out of its range (or unreadable) is an error in the input, naming it.
-  const auto recorded = [&](const char* what, const auto& build) {
-    try {
-      return build();
-    } catch (const invalid_argument& e) {
-      throw format_error(file.string() + ": the recorded " + what + ": " + e.what());
-    }
-  };
-  return with_policy_type(h.policy_name, [&]<class P>(std::type_identity<P>) {
-    P policy = recorded("attribute parameters", [&] { return P::from_parameters(h.policy_parameters); });
-    return cli::with_segmentation_type(h.segmentation_name, [&]<class S>(std::type_identity<S>) {
-      S segmentation = recorded("segmentation parameters",
-                                [&] { return S::from_parameters(h.segmentation_parameters); });
-      return f(std::move(policy), std::move(segmentation));
-    });
-  });
+  return with_recorded_policies(file, h, std::forward<F>(f));
 }
 
-// A method's name as the paper's Table 1 writes it: "EMD-CRSP" (the paper's parts),
-// "EMD-CRSP/SDF" (CGAL's parts), "CRSP global" (the whole object).
-// "+G" follows a method fused with the global distance (`weight`, default the header's).
-inline std::string method_name(const database_header& h, std::optional<double> weight = {}) {
-  std::string a = h.policy_name;
-  for (char& c : a) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (h.segmentation_name == whole_object::name) return a + " global";
-  const std::string fused = weight.value_or(fusion_of(h).weight) > 0 ? "+G" : "";
-  if (h.segmentation_name == merge_tree_segmenter::name) return "EMD-" + a + "/MT" + fused;
-  if (h.segmentation_name == sdf_segmenter::name)
-    return "EMD-" + a + "/SDF" +
-           (sdf_segmenter::from_parameters(h.segmentation_parameters).opt.min_area_fraction > 0
-                ? " merged"
-                : "") +
-           fused;
-  return "EMD-" + a + fused;
-}
+using arges::method_name;  // arges/cgal/policies.hpp
 
 // Calls f with the amplifier of eq. 4 named `name` (emd/arg_ground_distance.hpp).
 template <class F>
 int with_amplifier(const std::string& name, F&& f) {
-  if (name == "power") return f(amplify::power{});
-  if (name == "coefficient") return f(amplify::coefficient{});
-  throw usage_error("--amplifier is coefficient or power, not \"" + name + "\"");
+  if (name != "power" && name != "coefficient")
+    throw usage_error("--amplifier is coefficient or power, not \"" + name + "\"");
+  return arges::with_amplifier(name, std::forward<F>(f));
 }
 
 // The node weights named `text` (emd/weighted_arg_distance.hpp), or a usage error of `option`.
@@ -254,14 +188,6 @@ struct interrupt_guard {
 
 inline double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-// The `parameters()` of the policy named `name` among `offered`.
-inline std::string parameters_named(std::string_view name,
-                                    const cli::offered_segmentations& offered) {
-  return cli::with_segmentation_type(name, [&]<class S>(std::type_identity<S>) {
-    return std::get<S>(offered).parameters();
-  });
 }
 
 // A parameter value as a user types it: a number in the shortest text that reads back to the
@@ -453,15 +379,14 @@ inline int run_index(int argc, char** argv) {
       "mesh is tried again once its file changes. A progress bar is drawn on stderr when it is\n"
       "a terminal, a one-line summary is printed otherwise.\n";
   if (detail::wants_help(argc, argv,
-                         std::string(help) + cli::segmenter_options_help + '\n' +
-                             cli::repair_options_help + '\n',
+                         std::string(help) + cli::segmentation_options_help() + '\n' +
+                             cli::repair_options_help() + '\n',
                          ",\n3 done, but some meshes skipped (listed on stderr), 130 stopped by "
                          "Ctrl-C (the work done saved)"))
     return cli::exit_ok;
   return cli::run_command("index", index_usage, [&] {
     cli::arguments args(argc - 1, argv + 1);
-    const cli::offered_segmentations offered = cli::segmentations_from(args);
-    const std::vector<std::string> typed = args.taken();  // the segmentation options
+    const cli::typed_options typed = cli::take_segmentation_options(args);
     bool repair_typed = false;
     const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
     std::optional<std::string> labels, output, attributes, attribute_options, method;
@@ -510,7 +435,7 @@ inline int run_index(int argc, char** argv) {
           return exists ? defaults : detail::with_options<P>(defaults, attribute_options);
         });
     h.segmentation_name = method.value_or(std::string(cli::default_method));
-    h.segmentation_parameters = detail::parameters_named(h.segmentation_name, offered);
+    if (!exists) h.segmentation_parameters = cli::parameters_named(h.segmentation_name, typed);
     if (h.segmentation_name == whole_object::name && global_weight.value_or(0) > 0)
       throw detail::usage_error("--global-weight is for a method with parts, not whole");
     h.fusion_parameters =
@@ -518,7 +443,7 @@ inline int run_index(int argc, char** argv) {
             .parameters();
     if (exists) {
       h = read_database_header(db_file);
-      detail::check_policy_names(db_file, h);
+      check_recorded_names(db_file, h);
       if (attributes && *attributes != h.policy_name)
         throw format_error(db_file.string() + ": built with the attributes " + h.policy_name +
                            ", not " + *attributes);
@@ -546,15 +471,12 @@ inline int run_index(int argc, char** argv) {
         throw format_error(db_file.string() + ": built with the segmentation " +
                            h.segmentation_name + ", which has no option " + f->first +
                            " (an option of " + f->second + ")");
-      const cli::offered_segmentations recorded =
-          cli::recorded_segmentations(h.segmentation_name, h.segmentation_parameters);
-      cli::arguments again(typed);
       const std::string run =
-          detail::parameters_named(h.segmentation_name, cli::segmentations_from(again, recorded));
-      const std::string built = detail::parameters_named(h.segmentation_name, recorded);
+          cli::parameters_named(h.segmentation_name, typed, h.segmentation_parameters);
+      const std::string built = cli::parameters_named(h.segmentation_name, {}, h.segmentation_parameters);
       if (const std::string d = detail::differences(built, run); !d.empty())
         throw format_error(db_file.string() + ": built with the segmentation options " + d +
-                           " (the command line: " + detail::joined(typed) +
+                           " (the command line: " + cli::command_line(typed) +
                            "); resuming needs none of them");
     } else {
       cli::refuse_foreign_options({h.segmentation_name}, method.has_value(), typed);  // exit 2

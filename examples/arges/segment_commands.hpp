@@ -82,13 +82,12 @@ Segmentation options (below) of another method than --method's are refused (exit
 inline int run_segment(int argc, char** argv) {
   return run_command("segment", segment_usage, [&] {
     arguments args(argc, argv);
-    if (printed_help(args, wrapped_usage(segment_usage) + segment_help + segmenter_options_help +
-                               '\n' + repair_options_help + '\n' + exit_status_help()))
+    if (printed_help(args, wrapped_usage(segment_usage) + segment_help + segmentation_options_help() +
+                               '\n' + repair_options_help() + '\n' + exit_status_help()))
       return exit_ok;
-    const offered_segmentations offered = segmentations_from(args);
-    const std::vector<std::string> typed = args.taken();  // the segmentation options
+    const typed_options typed = take_segmentation_options(args);
     const auto method = args.option("--method");
-    const auto pipeline = segmentation_named(method.value_or(std::string(default_method)), offered);
+    const auto pipeline = segmentation_named(method.value_or(std::string(default_method)), typed);
     refuse_foreign_options({method.value_or(std::string(default_method))}, method.has_value(), typed);
     const bool json = args.flag("--json");
     const bool strict = args.flag("--strict");
@@ -206,18 +205,17 @@ inline int run_seg_eval(int argc, char** argv) {
   return run_command("seg-eval", seg_eval_usage, [&] {
     arguments args(argc, argv);
     const char* status_3 = ",\n3 done, but some meshes skipped (listed on stderr)";
-    if (printed_help(args, wrapped_usage(seg_eval_usage) + seg_eval_help + segmenter_options_help +
-                               '\n' + repair_options_help + '\n' + exit_status_help(status_3)))
+    if (printed_help(args, wrapped_usage(seg_eval_usage) + seg_eval_help + segmentation_options_help() +
+                               '\n' + repair_options_help() + '\n' + exit_status_help(status_3)))
       return exit_ok;
-    const offered_segmentations offered = segmentations_from(args);
-    const std::vector<std::string> typed = args.taken();  // the segmentation options
+    const typed_options typed = take_segmentation_options(args);
     const auto method = args.option("--method");
     const std::vector<std::string> methods = comma_list("--method", method.value_or(std::string(default_method)));
     const auto labels_dir = args.option("--labels");
     // With --labels no method runs: --method and the segmentation options would be ignored.
     if (labels_dir && (method || !typed.empty()))
       throw usage_error("--labels scores the .seg files of " + *labels_dir +
-                        ": no segmentation runs, so " + (method ? "--method" : typed[0]) +
+                        ": no segmentation runs, so " + (method ? "--method" : typed[0].flag) +
                         " has no effect");
     refuse_foreign_options(methods, method.has_value(), typed);
     const bool json = args.flag("--json");
@@ -278,7 +276,7 @@ inline int run_seg_eval(int argc, char** argv) {
     };
     std::vector<method_scores> results;
     const auto evaluate = [&](const std::string& name) {
-      const auto pipeline = segmentation_named(name, offered);
+      const auto pipeline = segmentation_named(name, typed);
       method_scores r;
       r.name = labels_dir ? "labels" : name;
       std::vector<std::optional<segmentation_scores>> scores(items.size());

@@ -1,20 +1,33 @@
-// arges/parameters.hpp: a policy's options as the text a database file records
-// ("delta=0.4 d1=0.1 ..."), and the options read back.
+// arges/parameters.hpp: an options struct's one declaration of its options, and what is made
+// from it: the text a database file records ("delta=0.4 d1=0.1 ..."), the options read back,
+// the range checks, and the description a command line's flags and --help, Python's keyword
+// arguments and docstrings are made of (docs/tool.md, docs/python.md).
 //
-// An options struct lists its fields once, in a static member
+// An options struct declares its fields once, in a static member
 //   template <class Self, class Visit> static void fields(Self& o, Visit&& visit)
-// that calls visit("key", o.field, value_range{min, max}) for each number (bools and enums:
-// visit("key", o.field)). `write_parameters` and `read_parameters` both go through that list,
-// so writing and reading cannot disagree, and a policy rebuilt from its recorded text records
-// the same text (databases compare it when they load). The range is the one place an option's
-// bounds are written: every reader of a value (a recorded text, the tool's command line,
-// `check_options` of a struct built in code) holds the value to it.
+// that calls, for each field,
+//   visit("persistence", o.persistence,
+//         option_spec{.range = {0, 1}, .unit = "share of pf's range", .help = "a limb's least
+//         persistence"});
+// The key is the C++ field's name, always (the flag is "--" + key with '_' -> '-', the Python
+// keyword the key itself); the type is the field's; the default is the field's value in a
+// default-constructed struct (its default member initializer); `option_spec` says the range
+// (numbers; bools and enums ignore it), the unit and a one-line help. Enums list their values
+// from their `to_string`/`from_string` overloads (found by ADL, `enum_names`).
+// Transition: a declaration of the form before, visit("key", o.field, value_range{min, max})
+// or visit("key", o.field) for a bool or enum, is still accepted (no unit, no help) until
+// every struct is converted (segmentation/merge_tree*); then `declared_spec(value_range)` goes.
+//
+// `write_parameters` and `read_parameters` both go through the declaration, so writing and
+// reading cannot disagree, and a policy rebuilt from its recorded text records the same text
+// (databases compare it when they load). The range is the one place an option's bounds are
+// written: every reader of a value (a recorded text, the tool's command line, Python's keyword
+// arguments, `check_options` of a struct built in code) holds the value to it.
 // Values: numbers in the shortest text that reads back as the same double (`shortest_text`:
-// "0.005", not "0.0050000000000000001"), bools as 0/1, enums by the names of their
-// `to_string`/`from_string` overloads (found by ADL). Files written before (doubles at 17
-// significant digits) still load: `load_database` compares a recorded text with a policy's
-// after rebuilding the policy from it (`same_parameters`), not byte for byte.
-// The format is parsed in one place, `parameter_pairs`.
+// "0.005", not "0.0050000000000000001"), bools as 0/1, enums by their names. Files written
+// before (doubles at 17 significant digits) still load: `load_database` compares a recorded
+// text with a policy's after rebuilding the policy from it (`same_parameters`), not byte for
+// byte. The format is parsed in one place, `parameter_pairs`.
 // Definitions: parameters.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
@@ -53,6 +66,115 @@ struct value_range {
 /// "[1, 1000]", "0 or [0.001, 1]": the range as messages state it.
 std::string to_string(const value_range& r);
 
+/// What an option's declaration says beside its name, type and default (see the header
+/// comment): the values it accepts (a number's; bools and enums ignore it), the unit its value
+/// is in ("radians", "share of the surface area"; empty for a count or a choice) and one line
+/// of help (what the option does, lower case, no final stop).
+struct option_spec {
+  value_range range{};
+  std::string_view unit{};
+  std::string_view help{};
+};
+
+/// The `option_spec` of a declaration's last arguments: the spec, or for the transition (the
+/// header comment) a bare `value_range` (no unit, no help) or nothing (a bool or an enum).
+inline option_spec declared_spec() { return {}; }
+inline option_spec declared_spec(const option_spec& s) { return s; }
+inline option_spec declared_spec(const value_range& r) { return {.range = r}; }
+
+/// Calls f(key, field, spec) for each option `opt` declares, in its order, `spec` its
+/// `option_spec` (`declared_spec`). `Options` may be const. A number option must declare its
+/// range (a compile error otherwise); a bool or an enum may say nothing.
+template <class Options, class F>
+void for_each_option(Options& opt, F&& f) {
+  std::remove_const_t<Options>::fields(
+      opt, [&](std::string_view key, auto& field, const auto&... declared) {
+        using T = std::remove_cvref_t<decltype(field)>;
+        static_assert(sizeof...(declared) <= 1, "visit(key, field, spec)");
+        static_assert(std::is_enum_v<T> || std::is_same_v<T, bool> || sizeof...(declared) == 1,
+                      "a number option declares its range in fields()");
+        f(key, field, declared_spec(declared...));
+      });
+}
+
+/// The names of the values of the enum E, in the order of their numbers: E(0), E(1), ... as
+/// long as `to_string` names each and `from_string` reads the name back to it.
+template <class E>
+std::vector<std::string> enum_names() {
+  std::vector<std::string> names;
+  using U = std::underlying_type_t<E>;
+  for (U i = 0; i < 64; ++i) {
+    const E e = static_cast<E>(i);
+    const std::string name = to_string(e);
+    E back{};
+    if (name.empty() || !from_string(name, back) || back != e) break;
+    names.push_back(name);
+  }
+  return names;
+}
+
+/// What a field of type T takes, for help texts and messages: "an integer", "a number",
+/// "0 or 1" (a bool), "transitive|representative" (an enum).
+template <class T>
+std::string value_kind() {
+  if constexpr (std::is_same_v<T, bool>)
+    return "0 or 1";
+  else if constexpr (std::is_enum_v<T>) {
+    std::string out;
+    for (const auto& n : enum_names<T>()) out += (out.empty() ? "" : "|") + n;
+    return out;
+  } else if constexpr (std::is_integral_v<T>)
+    return "an integer";
+  else
+    return "a number";
+}
+
+/// A value as a recorded text writes it: a number in its `shortest_text` (integers as they
+/// are), a bool 0 or 1, an enum by its name.
+template <class T>
+std::string value_text(const T& value) {
+  if constexpr (std::is_enum_v<T>)
+    return to_string(value);
+  else if constexpr (std::is_same_v<T, bool>)
+    return value ? "1" : "0";
+  else if constexpr (std::is_floating_point_v<T>)
+    return shortest_text(static_cast<double>(value));
+  else
+    return std::to_string(value);
+}
+
+/// One option as `describe_options` tells it: everything its declaration says, as text.
+struct option_description {
+  std::string key;            // the C++ field's name
+  std::string kind;           // `value_kind`: "an integer", "a number", "0 or 1", "a|b"
+  std::string range;          // `to_string(value_range)` for a number, empty otherwise
+  std::string default_value;  // `value_text` of the default
+  std::string unit, help;
+  bool is_bool = false, is_enum = false, is_integral = false;
+};
+
+/// The options `opt` declares, its values as the defaults (pass a default-constructed struct,
+/// or the one of a policy whose defaults differ: the merge tree's refine stage).
+template <class Options>
+std::vector<option_description> describe_options(const Options& opt) {
+  std::vector<option_description> out;
+  for_each_option(opt, [&](std::string_view key, const auto& value, const option_spec& spec) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    option_description d;
+    d.key = std::string(key);
+    d.kind = value_kind<T>();
+    d.is_bool = std::is_same_v<T, bool>;
+    d.is_enum = std::is_enum_v<T>;
+    d.is_integral = std::is_integral_v<T> && !d.is_bool;
+    if constexpr (!std::is_enum_v<T> && !std::is_same_v<T, bool>) d.range = to_string(spec.range);
+    d.default_value = value_text(value);
+    d.unit = std::string(spec.unit);
+    d.help = std::string(spec.help);
+    out.push_back(std::move(d));
+  });
+  return out;
+}
+
 /// Throws `invalid_argument` "`who`: key=value is out of range [min, max]" when `value` is
 /// not in `range`.
 template <class T>
@@ -73,8 +195,10 @@ void check_range(std::string_view who, std::string_view key, const T& value,
 /// policy built in code with options set by hand runs before it works.
 template <class Options>
 void check_options(const Options& opt, std::string_view who) {
-  Options::fields(opt, [&](std::string_view key, const auto& value, const auto&... range) {
-    if constexpr (sizeof...(range) == 1) check_range(who, key, value, range...);
+  for_each_option(opt, [&](std::string_view key, const auto& value, const option_spec& spec) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    if constexpr (!std::is_enum_v<T> && !std::is_same_v<T, bool>)
+      check_range(who, key, value, spec.range);
   });
 }
 
@@ -84,9 +208,9 @@ void check_options(const Options& opt, std::string_view who) {
 template <class Options, class T>
 std::optional<value_range> range_of(const Options& opt, const T& field) {
   std::optional<value_range> found;
-  Options::fields(opt, [&](std::string_view, const auto& value, const auto&... range) {
-    if constexpr (sizeof...(range) == 1 && std::is_same_v<std::remove_cvref_t<decltype(value)>, T>)
-      if (&value == &field) found = (range, ...);
+  for_each_option(opt, [&](std::string_view, const auto& value, const option_spec& spec) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(value)>, T>)
+      if (&value == &field) found = spec.range;
   });
   return found;
 }
@@ -94,15 +218,8 @@ std::optional<value_range> range_of(const Options& opt, const T& field) {
 /// Appends " key=value" for each field of `opt` to `out`, doubles in their `shortest_text`.
 template <class Options>
 void write_parameters(std::ostream& out, const Options& opt) {
-  Options::fields(opt, [&](std::string_view key, const auto& value, const auto&...) {
-    using T = std::remove_cvref_t<decltype(value)>;
-    out << ' ' << key << '=';
-    if constexpr (std::is_enum_v<T>)
-      out << to_string(value);
-    else if constexpr (std::is_floating_point_v<T>)
-      out << shortest_text(static_cast<double>(value));
-    else
-      out << value;
+  for_each_option(opt, [&](std::string_view key, const auto& value, const option_spec&) {
+    out << ' ' << key << '=' << value_text(value);
   });
 }
 
@@ -145,6 +262,22 @@ bool parse_value(std::string_view text, T& x) {
   }
 }
 
+/// Sets `field` to `text` read as its type (`parse_value`; an enum by its name); false, and
+/// `field` unchanged, when the text does not read. The range is not checked.
+template <class T>
+bool set_from_text(T& field, std::string_view text) {
+  if constexpr (std::is_enum_v<T>) {
+    T x{};
+    if (!from_string(text, x)) return false;
+    field = x;
+  } else {
+    T x{};
+    if (!parse_value(text, x)) return false;
+    field = x;
+  }
+  return true;
+}
+
 /// "key=value" tokens separated by spaces (`parameter_pairs`), read into options by key.
 class parameter_text {
  public:
@@ -168,20 +301,15 @@ class parameter_text {
   /// its declared range (`value_range`). A number field must declare its range.
   template <class Options>
   void read(Options& opt) {
-    Options::fields(opt, [&](std::string_view key, auto& field, const auto&... range) {
+    for_each_option(opt, [&](std::string_view key, auto& field, const option_spec& spec) {
       using T = std::remove_cvref_t<decltype(field)>;
-      static_assert(std::is_enum_v<T> || std::is_same_v<T, bool> || sizeof...(range) == 1,
-                    "a number option declares its value_range in fields()");
       const auto v = take(key);
       if (!v) return;
-      if constexpr (std::is_enum_v<T>) {
-        if (!from_string(*v, field)) bad(key, *v);
-      } else {
-        T x{};
-        if (!parse_value(*v, x)) bad(key, *v);
-        if constexpr (sizeof...(range) == 1) check_range("parameters \"" + text_ + "\"", key, x, range...);
-        field = x;
-      }
+      T x = field;
+      if (!set_from_text(x, *v)) bad(key, *v);
+      if constexpr (!std::is_enum_v<T> && !std::is_same_v<T, bool>)
+        check_range("parameters \"" + text_ + "\"", key, x, spec.range);
+      field = x;
     });
   }
 

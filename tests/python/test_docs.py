@@ -1,8 +1,10 @@
 # tests/python/test_docs.py: every public function, class, method and property has a docstring
 # (more than the signature line pybind11 writes by itself), and the type stubs beside the module
 # name each of them.
+import ast
 import inspect
 import pathlib
+import re
 
 import arges
 
@@ -27,7 +29,7 @@ def test_everything_has_a_docstring():
                 if not attr.startswith("_") and not explained(attr, member):
                     missing.append(f"{name}.{attr}")
     assert not missing
-    assert "method" in arges.segment.__doc__ and "min_part_area" in arges.segment.__doc__
+    assert "method" in arges.segment.__doc__ and "min_area_fraction" in arges.segment.__doc__
 
 
 def test_the_stubs_are_beside_the_module_and_name_everything():
@@ -36,3 +38,25 @@ def test_the_stubs_are_beside_the_module_and_name_everything():
     for name in PUBLIC:
         assert f"def {name}(" in text or f"class {name}" in text or f"{name}:" in text, name
     compile(text, str(stubs), "exec")  # valid Python
+
+
+def declared_options(doc):
+    """The option names a docstring lists from the declarations: lines "  key (kind...": ..."."""
+    return re.findall(r"^  (\w+) \(", doc, re.M)
+
+
+def test_the_stubs_name_the_declared_repair_options():
+    stubs = pathlib.Path(arges.__file__).with_name("arges.pyi")
+    tree = ast.parse(stubs.read_text())
+    read_mesh = next(f for f in tree.body if isinstance(f, ast.FunctionDef) and f.name == "read_mesh")
+    assert [a.arg for a in read_mesh.args.kwonlyargs] == declared_options(arges.read_mesh.__doc__)
+
+
+def test_the_docstrings_list_every_method_s_options_with_their_types():
+    doc = arges.segment.__doc__
+    for name in ["base_vertices", "linkage", "r_max", "persistence", "smoothing_lambda",
+                 "min_area_fraction"]:
+        assert name in declared_options(doc), name
+    assert re.search(r"^  linkage \(transitive\|representative; default transitive\): ", doc, re.M)
+    assert re.search(r"^  base_vertices \(an integer; \[1, 1024\]; default 64\): ", doc, re.M)
+    assert "kept" in declared_options(arges.arg.__doc__)

@@ -38,10 +38,10 @@ def test_read_mesh_errors(creatures, tmp_path):
     with pytest.raises(arges.MeshError, match="junk.off") as e:
         arges.read_mesh(tmp_path / "junk.off")
     assert e.value.defect == "unreadable"
-    with pytest.raises(ValueError, match="unknown option --max-holes"):
+    with pytest.raises(ValueError, match="unknown option max_holes"):
         arges.read_mesh(creatures / "c2_1.off", max_holes=3)
     with pytest.raises(ValueError, match="no repair option"):
-        arges.read_mesh(creatures / "c2_1.off", repair=False, max_hole_area=0.2)
+        arges.read_mesh(creatures / "c2_1.off", repair=False, max_patch_area=0.2)
 
 
 def test_a_hole_is_filled_within_the_repair_options(creatures, tmp_path):

@@ -46,9 +46,11 @@ def test_attribute_policies_and_options(two):
         arges.distance(m, c)
     with pytest.raises(ValueError, match="unknown attribute set"):
         arges.arg(V, F, labels, attributes="colour")
-    with pytest.raises(ValueError, match="attribute-options"):
+    with pytest.raises(ValueError, match="unknown option colour"):
         arges.arg(V, F, labels, attributes="crsp", colour=1)
-    with pytest.raises(ValueError, match="--amplifier is coefficient or power"):
+    with pytest.raises(TypeError, match="spheres wants an integer, not str"):
+        arges.arg(V, F, labels, attributes="crsp", spheres="8")
+    with pytest.raises(ValueError, match="amplifier is coefficient or power"):
         arges.distance(m, m, amplifier="square")
 
 
@@ -176,14 +178,14 @@ def test_options_and_policies_of_a_new_database(tool, creatures, tmp_path):
     tool's on the same labels file and options."""
     paths = [creatures / f"c{k}_1.off" for k in KINDS]
     db = arges.Database(attributes="mpeg7", method="paper", group_factor=0.4,
-                        max_hole_area=0.2)
+                        max_patch_area=0.2)
     db.index([str(p) for p in paths], [f"limbs{k}" for k in KINDS],
              names=[p.name for p in paths], threads=1)
     db.save(tmp_path / "py.arges")
     (tmp_path / "labels.tsv").write_text(
         "path\tclass\n" + "".join(f"{creatures}/{p.name}\tlimbs{k}\n" for p, k in zip(paths, KINDS)))
     tool("index", tmp_path / "labels.tsv", "-o", tmp_path / "tool.arges", "--attributes", "mpeg7",
-         "--method", "paper", "--group-factor", "0.4", "--max-hole-area", "0.2")
+         "--method", "paper", "--group-factor", "0.4", "--max-patch-area", "0.2")
     theirs = arges.Database.open(tmp_path / "tool.arges")
     assert theirs.attribute_parameters == db.attribute_parameters
     assert theirs.method_parameters == db.method_parameters
@@ -196,7 +198,7 @@ def test_options_and_policies_of_a_new_database(tool, creatures, tmp_path):
     assert arges.Database(method="paper", global_weight=0.3).fusion["weight"] == 0.3
     with pytest.raises(ValueError, match="not whole"):
         arges.Database(method="whole", global_weight=0.2)
-    with pytest.raises(ValueError, match="no option --group-factor"):
+    with pytest.raises(ValueError, match="no option group_factor"):
         arges.Database(group_factor=0.4)  # merge_tree's
     with pytest.raises(ValueError, match="unknown attribute set"):
         arges.Database(attributes="colour")

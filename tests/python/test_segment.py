@@ -1,5 +1,6 @@
-# tests/python/test_segment.py: segment() against `arges segment --json --seg`, its options and
-# methods as the tool names them, and the segmentation scores against `arges seg-eval`.
+# tests/python/test_segment.py: segment() against `arges segment --json --seg`, its options (the
+# C++ fields' names, the tool's flags made of them) and methods, and the segmentation scores
+# against `arges seg-eval`.
 import numpy as np
 import pytest
 
@@ -41,8 +42,8 @@ def test_segment_equals_the_tool(tool, creatures, tmp_path, name):
      ["--persistence", "0.2", "--no-refine", "--cut", "saddle"]),
     ("merge_tree", {"wall": 0.1, "wall_share": 0.5, "wall_min_area": 0.01},
      ["--wall", "0.1", "--wall-share", "0.5", "--wall-min-area", "0.01"]),
-    ("merge_tree", {"refine_smoothing": 0, "handles": 0},
-     ["--refine-smoothing", "0", "--handles", "0"]),
+    ("merge_tree", {"smoothing": 0, "handles": 0},
+     ["--smoothing", "0", "--handles", "0"]),
     ("merge_tree", {"blade": 1.2, "blade_aspect": 0.6, "blade_reach": 0.8},
      ["--blade", "1.2", "--blade-aspect", "0.6", "--blade-reach", "0.8"]),
     ("merge_tree", {"crease": 2.0, "crease_length": 0.2, "crease_band": 0.05,
@@ -64,14 +65,28 @@ def test_segmentation_options_are_checked(creatures):
     V, F, _ = arges.read_mesh(creatures / "c2_2.off")
     with pytest.raises(ValueError, match="paper, merge_tree, sdf or whole"):
         arges.segment(V, F, method="nope")
-    with pytest.raises(ValueError, match="no option --group-factor.*--method paper"):
+    with pytest.raises(ValueError, match="no option group_factor.*method paper"):
         arges.segment(V, F, group_factor=0.3)  # the default method is merge_tree
-    with pytest.raises(ValueError, match="unknown option --colour"):
+    with pytest.raises(ValueError, match="unknown option colour"):
         arges.segment(V, F, colour=3)
-    with pytest.raises(ValueError, match="--steps wants an integer"):
+    # Values of the field's type: an integer is an int, a number an int or a float, a bool a
+    # bool, an enum a str naming one of its values; out of the declared range a ValueError.
+    with pytest.raises(TypeError, match="steps wants an integer, not float 2.5"):
         arges.segment(V, F, method="paper", steps=2.5)
-    with pytest.raises(ValueError, match="--cut is saddle, jump or paper"):
+    with pytest.raises(TypeError, match="base_vertices wants an integer, not str '64'"):
+        arges.segment(V, F, method="paper", base_vertices="64")
+    with pytest.raises(TypeError, match="base_vertices wants an integer, not float 64.5"):
+        arges.segment(V, F, method="paper", base_vertices=64.5)
+    with pytest.raises(TypeError, match="keep_without_jump wants a bool, not int 1"):
+        arges.segment(V, F, method="paper", keep_without_jump=1)
+    with pytest.raises(TypeError, match="delta wants a number, not bool True"):
+        arges.segment(V, F, method="paper", delta=True)
+    with pytest.raises(ValueError, match=r"base_vertices=0 is out of range \[1, 1024\]"):
+        arges.segment(V, F, method="paper", base_vertices=0)
+    with pytest.raises(ValueError, match="cut is saddle, jump or paper, not middle"):
         arges.segment(V, F, cut="middle")
+    with pytest.raises(TypeError, match="linkage wants a str"):
+        arges.segment(V, F, method="paper", linkage=1)
 
 
 def test_scores_of_a_segmentation(creatures):

@@ -66,15 +66,30 @@ struct creature_options {
   /// could give a limb no length, and sizes far from the body's a mesher that never ends.
   template <class Self, class Visit>
   static void fields(Self& o, Visit&& visit) {
-    visit("limbs", o.limbs, value_range{0, 8});
-    visit("body_radius", o.body_radius, value_range{0.1, 10});
-    visit("limb_length", o.limb_length, value_range{0.1, 5});
-    visit("limb_radius", o.limb_radius, value_range{0.05, 1});
-    visit("bend", o.bend, value_range{-2, 2});
-    visit("blend", o.blend, value_range{0, 0.5});
-    visit("jitter", o.jitter, value_range{0, 0.9});
-    visit("vertices", o.vertices, value_range{100, 500000});
-    visit("seed", o.seed, value_range{0, 4294967295.0});
+    visit("limbs", o.limbs, option_spec{.range = {0, 8}, .help = "the number of limbs"});
+    visit("body_radius", o.body_radius,
+          option_spec{.range = {0.1, 10}, .unit = "length", .help = "the body's scale"});
+    visit("limb_length", o.limb_length,
+          option_spec{.range = {0.1, 5},
+                      .unit = "length",
+                      .help = "a limb's length from the body's surface to its tip"});
+    visit("limb_radius", o.limb_radius,
+          option_spec{.range = {0.05, 1}, .unit = "length", .help = "a limb's radius"});
+    visit("bend", o.bend,
+          option_spec{
+              .range = {-2, 2}, .unit = "radians", .help = "the knee's angle (0: straight limbs)"});
+    visit("blend", o.blend,
+          option_spec{.range = {0, 0.5},
+                      .unit = "length",
+                      .help = "the smooth-union radius at the junctions"});
+    visit("jitter", o.jitter,
+          option_spec{.range = {0, 0.9},
+                      .unit = "share",
+                      .help = "the random change of each limb's length and direction"});
+    visit("vertices", o.vertices,
+          option_spec{.range = {100, 500000}, .help = "the number of vertices wanted, about"});
+    visit("seed", o.seed,
+          option_spec{.range = {0, 4294967295.0}, .help = "the seed of the jitter"});
   }
 };
 

@@ -101,11 +101,28 @@ struct repair_options {
   /// The fields by name with their ranges (parameters.hpp), in the order they are recorded.
   template <class Self, class Visit>
   static void fields(Self& o, Visit&& visit) {
-    visit("max_hole_perimeter", o.max_hole_perimeter, value_range{0, 1e6});
-    visit("max_patch_area", o.max_patch_area, value_range{0, 1e6});
-    visit("keep_largest_component", o.keep_largest_component);
-    visit("min_kept_fraction", o.min_kept_fraction, value_range{0, 1});
-    visit("max_loss", o.max_loss, value_range{0, 1});
+    visit("max_hole_perimeter", o.max_hole_perimeter,
+          option_spec{.range = {0, 1e6},
+                      .unit = "sqrt(surface area)",
+                      .help = "fill a hole whose boundary is at most this long; a longer opening "
+                              "refuses the mesh"});
+    visit("max_patch_area", o.max_patch_area,
+          option_spec{
+              .range = {0, 1e6},
+              .unit = "share of the surface area",
+              .help = "the patches that fill holes add at most this much; more refuses the mesh"});
+    visit("keep_largest_component", o.keep_largest_component,
+          option_spec{.help = "keep the component of the largest area and drop the others"});
+    visit(
+        "min_kept_fraction", o.min_kept_fraction,
+        option_spec{.range = {0, 1},
+                    .unit = "share of the surface area",
+                    .help = "the kept component holds at least this much, or the mesh is refused"});
+    visit("max_loss", o.max_loss,
+          option_spec{
+              .range = {0, 1},
+              .unit = "share of the mesh's faces and area",
+              .help = "a repair removes or reshapes at most this much; more refuses the mesh"});
   }
 
   /// "max_hole_perimeter=1,max_patch_area=0.1,...": what a database records, its fields

@@ -70,11 +70,24 @@ struct sdf_segmenter {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("clusters", o.clusters, value_range{1, 64});
-      visit("lambda", o.smoothing_lambda, value_range{0, 1});
-      visit("cone_angle", o.cone_angle, value_range{0.01, CGAL_PI});
-      visit("rays", o.rays, value_range{1, 256});
-      visit("min_area_fraction", o.min_area_fraction, value_range{0, 1});
+      visit("clusters", o.clusters,
+            option_spec{.range = {1, 64},
+                        .help = "CGAL's number of clusters of the shape diameter function"});
+      visit("smoothing_lambda", o.smoothing_lambda,
+            option_spec{
+                .range = {0, 1},
+                .help = "CGAL's smoothing of the segmentation (segmentation_from_sdf_values)"});
+      visit("cone_angle", o.cone_angle,
+            option_spec{.range = {0.01, CGAL_PI},
+                        .unit = "radians",
+                        .help = "the opening angle of each ray cone (sdf_values)"});
+      visit("rays", o.rays,
+            option_spec{.range = {1, 256}, .help = "rays cast per face (sdf_values)"});
+      visit("min_area_fraction", o.min_area_fraction,
+            option_spec{
+                .range = {0, 1},
+                .unit = "share of the surface area",
+                .help = "merge segments under this into a neighbour, smallest first (0: none)"});
     }
   };
   options opt{};

@@ -183,11 +183,20 @@ struct crsp {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("spheres", o.spheres, value_range{1, 64});
-      visit("bandwidth", o.bandwidth, value_range{1, 32});
-      visit("grid", o.grid, value_range{1, 64});
-      visit("outer_radius", o.outer_radius, value_range{0.01, 100});
-      visit("coefficients", o.kept);
+      visit("spheres", o.spheres, option_spec{.range = {1, 64}, .help = "concentric spheres"});
+      visit("bandwidth", o.bandwidth,
+            option_spec{.range = {1, 32},
+                        .help = "spherical harmonic degrees kept, 0 .. bandwidth - 1"});
+      visit("grid", o.grid,
+            option_spec{.range = {1, 64},
+                        .help = "Gauss-Legendre rings (2 grid meridians; at least bandwidth)"});
+      visit("outer_radius", o.outer_radius,
+            option_spec{.range = {0.01, 100},
+                        .unit = "mean distances of the surface",
+                        .help = "the outermost sphere"});
+      visit("kept", o.kept,
+            option_spec{.help =
+                            "per_degree: the energy of each degree; per_order: of each order too"});
     }
   };
   options opt{};

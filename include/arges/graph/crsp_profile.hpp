@@ -43,7 +43,8 @@ struct crsp_profile {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("profile_weight", o.profile_weight, value_range{0, 1e6});
+      visit("profile_weight", o.profile_weight,
+            option_spec{.range = {0, 1e6}, .help = "the profile's weight against CRSP's"});
     }
   };
   crsp shape{};

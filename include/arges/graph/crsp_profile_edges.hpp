@@ -37,7 +37,9 @@ struct crsp_profile_edges {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("edge_weight", o.edge_weight, value_range{0, 1e6});
+      visit("edge_weight", o.edge_weight,
+            option_spec{.range = {0, 1e6},
+                        .help = "the binary attributes' weight against the unary ones"});
     }
   };
   crsp_profile parts{};

@@ -111,9 +111,13 @@ struct geodesic_profile {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("bands", o.bands, value_range{1, 256});
-      visit("area_weight", o.area_weight, value_range{0, 1e6});
-      visit("length_weight", o.length_weight, value_range{0, 1e6});
+      visit(
+          "bands", o.bands,
+          option_spec{.range = {1, 256}, .help = "K, the profile's bands along the part's length"});
+      visit("area_weight", o.area_weight,
+            option_spec{.range = {0, 1e6}, .help = "w_area, the weight of the part's area"});
+      visit("length_weight", o.length_weight,
+            option_spec{.range = {0, 1e6}, .help = "w_length, the weight of the part's length"});
     }
   };
   options opt{};

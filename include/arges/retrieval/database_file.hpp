@@ -46,6 +46,7 @@
 #include "arges/atomic_file.hpp"
 #include "arges/error.hpp"
 #include "arges/graph/arg.hpp"
+#include "arges/parameters.hpp"
 #include "arges/retrieval/database.hpp"
 
 namespace arges {
@@ -61,7 +62,10 @@ namespace arges {
 /// (empty), so that node weights other than uniform refuse it (database::set_node_weights:
 /// re-index it). Version 7 had no mesh fingerprints; it is still read, its fingerprints
 /// unknown (a changed file of a name present is then not noticed: re-index to record them).
-inline constexpr std::uint32_t database_file_version = 8;
+/// Version 8 recorded some options under other keys than their fields' names (B, grouping,
+/// lambda, coefficients); it is still read, its keys renamed as it loads
+/// (`detail::upgrade_parameter_keys`), its objects and distances unchanged.
+inline constexpr std::uint32_t database_file_version = 9;
 inline constexpr std::uint32_t oldest_database_file_version = 4;
 
 /// The policies a database file was built with.
@@ -156,6 +160,37 @@ inline std::string read_whole_file(const std::filesystem::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// The options that files before version 9 recorded under another key than their field's name
+// (parameters.hpp: since version 9 every key is its field's name), renamed in `h`: the one
+// place where old keys are known. Values and their order stay as recorded.
+inline void upgrade_parameter_keys(database_header& h) {
+  if (h.version >= 9) return;
+  struct renamed {
+    std::string_view policy, from, to;
+  };
+  static constexpr renamed segmentation[] = {
+      {"paper", "B", "base_vertices"},
+      {"paper", "grouping", "linkage"},
+      {"sdf", "lambda", "smoothing_lambda"},
+  };
+  static constexpr renamed attributes[] = {
+      {"crsp", "coefficients", "kept"},
+      {"crsp+profile", "coefficients", "kept"},
+      {"crsp+profile+edges", "coefficients", "kept"},
+  };
+  const auto rename = [](std::string& text, std::string_view policy, const auto& table) {
+    std::string out;
+    for (auto& [key, value] : parameter_pairs(text)) {
+      for (const renamed& r : table)
+        if (r.policy == policy && r.from == key) key = std::string(r.to);
+      out += (out.empty() ? "" : " ") + key + "=" + value;
+    }
+    text = out;
+  };
+  rename(h.segmentation_parameters, h.segmentation_name, segmentation);
+  rename(h.policy_parameters, h.policy_name, attributes);
+}
+
 // The header and the checked payload reader of a whole file's bytes.
 inline database_header read_database_header(byte_reader& r, std::string_view bytes) {
   if (bytes.size() < sizeof database_magic ||
@@ -183,6 +218,11 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   h.repair_parameters = r.get_string("the repair parameters");
   if (h.version >= 5) h.labels_file = r.get_string("the labels file");
   if (h.version >= 6) h.fusion_parameters = r.get_string("the fusion");
+  try {
+    upgrade_parameter_keys(h);
+  } catch (const invalid_argument& e) {
+    r.fail(std::string("the recorded parameters: ") + e.what());
+  }
   return h;
 }
 

@@ -42,9 +42,16 @@ struct global_fusion {
   template <class Self, class Visit>
   static void fields(Self& o, Visit&& visit) {
     const value_range positive{std::numeric_limits<double>::min()};
-    visit("weight", o.weight, value_range{0, 1e6});
-    visit("part_scale", o.part_scale, positive);
-    visit("whole_scale", o.whole_scale, positive);
+    visit("weight", o.weight,
+          option_spec{
+              .range = {0, 1e6},
+              .help = "the global distance's weight against the part distance (0: no fusion)"});
+    visit(
+        "part_scale", o.part_scale,
+        option_spec{.range = positive, .help = "the mean part distance between different objects"});
+    visit("whole_scale", o.whole_scale,
+          option_spec{.range = positive,
+                      .help = "the mean global distance between different objects"});
   }
 
   bool fuses() const { return weight > 0; }

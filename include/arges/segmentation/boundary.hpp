@@ -95,13 +95,28 @@ struct paper {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("delta", o.delta, value_range{0, 1});
-      visit("d1", o.d1, value_range{0, 1});
-      visit("d2", o.d2, value_range{0, 10});
-      visit("r_max", o.r_max, value_range{1, 100});
-      visit("steps", o.steps, value_range{1, 100});
-      visit("keep_without_jump", o.keep_without_jump);
-      visit("extend_below", o.extend_below);
+      visit(
+          "delta", o.delta,
+          option_spec{.range = {0, 1}, .help = "the weight of length against protrusion (eq. 2)"});
+      visit("d1", o.d1,
+            option_spec{.range = {0, 1},
+                        .unit = "share of D_coremin",
+                        .help = "the sweep starts at (1 - d1) D_coremin"});
+      visit("d2", o.d2,
+            option_spec{.range = {0, 10},
+                        .unit = "share of D_coremin",
+                        .help = "and ends at (1 + d2) D_coremin"});
+      visit("r_max", o.r_max,
+            option_spec{.range = {1, 100}, .help = "the perimeter ratio that marks the boundary"});
+      visit("steps", o.steps,
+            option_spec{.range = {1, 100},
+                        .help = "the sweep's steps over [1 - d1, 1 + d2] D_coremin"});
+      visit("keep_without_jump", o.keep_without_jump,
+            option_spec{
+                .help = "a sweep without a jump cuts at D_coremin instead of dropping the part"});
+      visit("extend_below", o.extend_below,
+            option_spec{.help = "a jump at the sweep's first step: look below the interval (0: the "
+                                "paper's literal procedure)"});
     }
   };
   options opt{};

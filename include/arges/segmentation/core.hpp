@@ -53,7 +53,10 @@ struct paper {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("path_fraction", o.path_fraction, value_range{0, 1});
+      visit("path_fraction", o.path_fraction,
+            option_spec{.range = {0, 1},
+                        .unit = "share of P's vertices",
+                        .help = "the least the core contains (3.1.2)"});
     }
   };
   options opt{};

@@ -58,7 +58,9 @@ struct sampled {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("B", o.base_vertices, value_range{1, 1024});
+      visit("base_vertices", o.base_vertices,
+            option_spec{.range = {1, 1024},
+                        .help = "the protrusion function samples (Hilaga et al.)"});
     }
   };
   options opt{};

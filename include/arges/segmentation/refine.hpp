@@ -61,11 +61,22 @@ struct katz_tal {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("band_low", o.band_low, value_range{0, 10});
-      visit("band_high", o.band_high, value_range{0, 10});
-      visit("convex_eta", o.convex_eta, value_range{0, 1});
-      visit("length_weighted", o.length_weighted);
-      visit("smoothing", o.smoothing, value_range{0, 100});
+      visit("band_low", o.band_low,
+            option_spec{.range = {0, 10},
+                        .unit = "AvgGeodDist",
+                        .help = "the minimum cut band starts here (3.1.4)"});
+      visit("band_high", o.band_high,
+            option_spec{.range = {0, 10}, .unit = "AvgGeodDist", .help = "and ends here (3.1.4)"});
+      visit("convex_eta", o.convex_eta,
+            option_spec{.range = {0, 1},
+                        .help = "the capacity's factor on convex edges (Katz and Tal 2003)"});
+      visit("length_weighted", o.length_weighted,
+            option_spec{.help = "the min-cut capacities weighted by edge length"});
+      visit("smoothing", o.smoothing,
+            option_spec{.range = {0, 100},
+                        .unit = "smoothing steps",
+                        .help = "the cut's concavities are those of the surface smoothed so (0: "
+                                "the mesh's own)"});
     }
   };
   options opt{};

@@ -72,10 +72,22 @@ struct paper {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("radius_area_factor", o.radius_area_factor, value_range{0, 1});
-      visit("min_relative_pf", o.min_relative_pf, value_range{0, 1});
-      visit("group_factor", o.group_factor, value_range{0, 10});
-      visit("grouping", o.linkage);
+      visit("radius_area_factor", o.radius_area_factor,
+            option_spec{
+                .range = {0, 1},
+                .unit = "share of the surface area",
+                .help = "r = sqrt(this * area), the neighbourhood of a salient point (3.1.1)"});
+      visit("min_relative_pf", o.min_relative_pf,
+            option_spec{.range = {0, 1},
+                        .unit = "share of pf's range",
+                        .help = "salient points need (pf - min) / (max - min) at least this"});
+      visit("group_factor", o.group_factor,
+            option_spec{.range = {0, 10},
+                        .unit = "share of the mean distance",
+                        .help = "group salient points closer than this (3.1.1)"});
+      visit("linkage", o.linkage,
+            option_spec{.help = "transitive: chains of close salient points are one group; "
+                                "representative: a point joins the nearest representative"});
     }
   };
   options opt{};

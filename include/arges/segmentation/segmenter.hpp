@@ -192,7 +192,7 @@ struct segmenter {
   /// "paper" in database files, whatever the stages: `parameters()` tells them apart.
   static constexpr std::string_view name = "paper";
 
-  /// The stages' options ("pf=sampled B=64 ... convex_eta=0.1 length_weighted=0").
+  /// The stages' options ("pf=sampled base_vertices=64 ... convex_eta=0.1 length_weighted=0").
   std::string parameters() const {
     std::ostringstream o;
     if constexpr (requires { Protrusion::name; })
