@@ -128,9 +128,10 @@ T number(std::string_view option, const std::string& text, T min) {
   return number<T>(option, text, value_range{static_cast<double>(min)});
 }
 
-/// The arguments of one command, taken either by name (`flag("--json")`, `option("-o")` or
-/// `--svg=OUT`, then `positional()`) or in order (`take()`, `value(option)`). What was taken by
-/// name is kept (`taken()`), as `--name value` tokens, to be read again.
+/// The arguments of one command (argv after the command's name), the one reader of every
+/// command: taken by name (`flag("--json")`, `option("-o")` or `--svg=OUT`, `last`, `all`),
+/// then `positional()`, which refuses an unknown option. What was taken by name is kept
+/// (`taken()`), as `--name value` tokens.
 class arguments {
  public:
   arguments(int argc, char** argv) : args_(argv, argv + argc) {}
@@ -165,6 +166,26 @@ class arguments {
       }
     }
     return std::nullopt;
+  }
+
+  /// Every value of `name` (`--name value` or `--name=value`, each taken), in their order: an
+  /// option that may be repeated (eval's --node-weights).
+  std::vector<std::string> all(std::string_view name) {
+    std::vector<std::string> out;
+    while (auto v = option(name)) out.push_back(std::move(*v));
+    return out;
+  }
+  /// The last value of `name`, every one taken: an option given twice takes the later value.
+  std::optional<std::string> last(std::string_view name) {
+    auto values = all(name);
+    if (values.empty()) return std::nullopt;
+    return std::move(values.back());
+  }
+  /// Whether the flag `name` is given, every occurrence taken.
+  bool flags(std::string_view name) {
+    bool any = false;
+    while (flag(name)) any = true;
+    return any;
   }
 
   /// What is left once flags and options are taken; an unknown `--x` is an error.

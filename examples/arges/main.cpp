@@ -1,15 +1,36 @@
-// arges: the command-line tool. A thin shell over the library: each command parses its
-// arguments, calls the library and prints; no algorithm lives here.
+// arges: the command-line tool (docs/tool.md). A thin shell over the library: each command,
+// one file each (*_command.hpp, namespace arges::cli), reads its arguments with the one reader
+// cli::arguments (cli.hpp; the policies' options from their declarations,
+// segmentation_choice.hpp, repair_choice.hpp), calls the library and prints; no algorithm
+// lives here. Each `run_<command>(argc, argv)` gets the arguments after the command's name.
 #include <cstring>
 #include <iostream>
+#include <string_view>
 
 #include "creature_command.hpp"
+#include "eval_command.hpp"
 #include "holes_command.hpp"
+#include "index_command.hpp"
 #include "match_command.hpp"
-#include "retrieval_commands.hpp"
-#include "segment_commands.hpp"
+#include "merge_command.hpp"
+#include "query_command.hpp"
+#include "seg_eval_command.hpp"
+#include "segment_command.hpp"
 
 namespace {
+
+struct command {
+  std::string_view name;
+  int (*run)(int argc, char** argv);
+};
+
+constexpr command commands[] = {
+    {"segment", arges::cli::run_segment}, {"seg-eval", arges::cli::run_seg_eval},
+    {"index", arges::cli::run_index},     {"merge", arges::cli::run_merge},
+    {"query", arges::cli::run_query},     {"match", arges::cli::run_match},
+    {"eval", arges::cli::run_eval},       {"creature", arges::cli::run_creature},
+    {"holes", arges::cli::run_holes},
+};
 
 constexpr const char* help = R"(arges: retrieval of 3D articulated objects by their parts
 (Agathos, Pratikakis, Papadakis, Perantonis, Azariadis, Sapidis 2009)
@@ -52,16 +73,10 @@ int main(int argc, char** argv) {
     return argc < 2 ? cli::exit_usage : cli::exit_ok;
   }
   // Each command reports its own errors and returns its exit status (cli::run_command).
-  const std::string command = argv[1];
-  if (command == "segment") return cli::run_segment(argc - 2, argv + 2);
-  if (command == "seg-eval") return cli::run_seg_eval(argc - 2, argv + 2);
-  if (command == "creature") return cli::run_creature(argc - 2, argv + 2);
-  if (command == "holes") return cli::run_holes(argc - 2, argv + 2);
-  if (command == "index") return tool::run_index(argc - 1, argv + 1);
-  if (command == "merge") return tool::run_merge(argc - 1, argv + 1);
-  if (command == "query") return tool::run_query(argc - 1, argv + 1);
-  if (command == "eval") return tool::run_eval(argc - 1, argv + 1);
-  if (command == "match") return tool::run_match(argc - 1, argv + 1);
+  const std::string_view name = argv[1];
+  for (const command& c : commands)
+    if (c.name == name) return c.run(argc - 2, argv + 2);
+  const std::string command(name);
   std::cerr << "arges: unknown command '" << command << "' (see arges --help)\n";
   return cli::exit_usage;
 }

@@ -16,10 +16,10 @@
 #include "cli.hpp"
 #include "pictures.hpp"
 #include "repair_choice.hpp"
-#include "retrieval_commands.hpp"
+#include "retrieval_common.hpp"
 #include "segmentation_choice.hpp"
 
-namespace arges::tool {
+namespace arges::cli {
 
 inline constexpr const char* match_usage =
     "arges match A B [--svg OUT.svg] [--json] [--db DB [--labels LABELS]] "
@@ -154,7 +154,7 @@ auto side_from_mesh(const std::string& path, const Segmentation& segment, const 
 /// `arges match`: the part correspondence of two objects.
 inline int run_match(int argc, char** argv) {
   return cli::run_command("match", match_usage, [&] {
-    cli::arguments args(argc - 1, argv + 1);
+    cli::arguments args(argc, argv);
     if (cli::printed_help(args, cli::wrapped_usage(match_usage, "usage: ") + match_help +
                                     cli::segmentation_options_help() + '\n' +
                                     cli::repair_options_help() + '\n' + cli::exit_status_help()))
@@ -229,4 +229,4 @@ inline int run_match(int argc, char** argv) {
   });
 }
 
-}  // namespace arges::tool
+}  // namespace arges::cli

@@ -35,11 +35,11 @@
 #include <string>
 #include <vector>
 
-namespace arges::tool {
+namespace arges::cli {
 
 /// The cells along the longest side of the box in which a page's pictures cluster their
 /// vertices: at 240 pixels a cell is 6 pixels, so a limb keeps its outline while a PSB mesh
-/// of 30k faces comes to about 2k drawn faces (README, "Why two objects match").
+/// of 30k faces comes to about 2k drawn faces (docs/matching.md).
 inline constexpr int page_cells = 40;
 inline constexpr int page_picture_size = 240;
 /// The same for `match --svg`'s larger views (360 pixels: a cell is under 4 pixels).
@@ -315,4 +315,4 @@ inline void write_scores_table(std::ostream& out, const retrieval_evaluation& ev
   out << "</table>\n";
 }
 
-}  // namespace arges::tool
+}  // namespace arges::cli
