@@ -269,8 +269,8 @@ class py_database {
       return s.parameters();
     });
     h.repair_parameters = strict ? "strict" : repair.parameters();
-    const double weight = global_weight.is_none() ? default_weight_of(method)
-                                                  : global_weight.cast<double>();
+    const double weight =
+        global_weight.is_none() ? default_weight_of(method) : global_weight.cast<double>();
     if (method == whole_object::name && weight > 0)
       throw invalid_argument("global_weight is for a method with parts, not whole");
     h.fusion_parameters = global_fusion::checked({weight}).parameters();
@@ -512,8 +512,8 @@ std::string segmentation_options_doc() {
   std::string out;
   std::apply(
       [&](const auto&... s) {
-        ((out += options_doc(s).empty() ? std::string()
-                                        : std::string(s.name) + ":\n" + options_doc(s)),
+        ((out +=
+          options_doc(s).empty() ? std::string() : std::string(s.name) + ":\n" + options_doc(s)),
          ...);
       },
       offered_segmentations{});
@@ -525,8 +525,8 @@ std::string attribute_options_doc() {
   std::string out;
   std::apply(
       [&](const auto&... p) {
-        ((out += options_doc(p).empty() ? std::string()
-                                        : std::string(p.name) + ":\n" + options_doc(p)),
+        ((out +=
+          options_doc(p).empty() ? std::string() : std::string(p.name) + ":\n" + options_doc(p)),
          ...);
       },
       offered_attributes{});
@@ -544,10 +544,10 @@ PYBIND11_MODULE(arges, m) {
       "Retrieval of 3D articulated objects by their parts (Agathos et al. 2009): segment a closed\n"
       "triangle mesh into a core and protrusions, describe it by an attributed relational graph\n"
       "(ARG), compare ARGs by the Earth Mover's Distance, index and query collections. Meshes are\n"
-      "numpy arrays V (n x 3 float64) and F (m x 3 int32 or int64); policies are named as the arges\n"
-      "tool names them, options by their C++ fields' names (the tool's --min-area-fraction 0.01 is\n"
-      "min_area_fraction=0.01), and database\n"
-      "files are those of `arges index`.";
+      "numpy arrays V (n x 3 float64) and F (m x 3 int32 or int64); policies are named as the\n"
+      "arges tool names them, options by their C++ fields' names (the tool's\n"
+      "--min-area-fraction 0.01 is min_area_fraction=0.01), and database files are those of\n"
+      "`arges index`.";
   m.attr("__version__") = "0.1.0";
 
   mesh_error_type = PyErr_NewExceptionWithDoc(
@@ -571,7 +571,8 @@ Raises FileNotFoundError for a missing file, MeshError for a mesh that cannot be
 validated or repaired (its message names the file and the defect), TypeError or ValueError
 for a repair option of the wrong type or out of its range.
 repair_options (the fields of arges::repair_options, cgal/repair.hpp):
-)" + struct_doc(arges::repair_options{})).c_str());
+)" + struct_doc(arges::repair_options{}))
+            .c_str());
 
   py::class_<segmentation_result>(m, "Segmentation",
                                   "A segmentation: per-face labels (0 = the core) and the parts.")
@@ -608,7 +609,8 @@ a TypeError otherwise, a ValueError out of its range. An option of another metho
 ValueError, as in the tool. The GIL is released; Ctrl-C raises KeyboardInterrupt when the
 segmentation returns. Raises MeshError when V, F is not a valid closed manifold (read_mesh
 repairs files), ValueError on a bad array or option.
-)" + segmentation_options_doc()).c_str());
+)" + segmentation_options_doc())
+            .c_str());
 
   py::class_<any_arg, std::shared_ptr<any_arg>>(
       m, "ARG",
@@ -648,8 +650,7 @@ repairs files), ValueError on a bad array or option.
                " nodes>";
       });
 
-  m.def("arg", &make_arg, "V"_a, "F"_a, "labels"_a, py::kw_only(),
-        "attributes"_a = "crsp+profile",
+  m.def("arg", &make_arg, "V"_a, "F"_a, "labels"_a, py::kw_only(), "attributes"_a = "crsp+profile",
         (R"(arg(V, F, labels, *, attributes="crsp+profile", **attribute_options) -> ARG
 
 The ARG of the segmentation `labels` (one int per face, 0 the core) of the mesh V, F.
@@ -659,7 +660,8 @@ attribute_options: the policy's options by the names of their C++ fields, as
 `arges index --attribute-options` takes them (spheres=16, bandwidth=8 for crsp;
 profile_weight=0.5 for crsp+profile, ...), set on the defaults, typed as segment()'s. The GIL
 is released.
-)" + attribute_options_doc()).c_str());
+)" + attribute_options_doc())
+            .c_str());
 
   m.def("distance", &distance, "g"_a, "h"_a, "correspondence"_a = false,
         "amplifier"_a = "power", "node_weights"_a = "uniform",
@@ -746,11 +748,10 @@ one size, a negative weight or a mean that is not positive.)");
   py::class_<py_database>(m, "Database",
                           "A retrieval database: objects with a class and an ARG, indexed and "
                           "queried as by `arges index` and `arges query`; its files are theirs.")
-      .def(py::init<const std::string&, const std::string&, const py::object&,
-                    const py::object&, bool, const py::kwargs&>(),
+      .def(py::init<const std::string&, const std::string&, const py::object&, const py::object&,
+                    bool, const py::kwargs&>(),
            py::kw_only(), "attributes"_a = "crsp+profile", "method"_a = "merge_tree",
-           "attribute_options"_a = py::none(), "global_weight"_a = py::none(),
-           "strict"_a = false,
+           "attribute_options"_a = py::none(), "global_weight"_a = py::none(), "strict"_a = false,
            R"(Database(*, attributes="crsp+profile", method="merge_tree", attribute_options=None,
          global_weight=None, strict=False, **options)
 
@@ -767,8 +768,8 @@ options: the segmentation options of `method` (segment()) and the repair options
            "save(path): writes the database file (the format `arges` reads), through a "
            "temporary file renamed into place.")
       .def("index", &py_database::index, "paths"_a, "labels"_a = py::none(), py::kw_only(),
-           "names"_a = py::none(), "threads"_a = 0, "progress"_a = py::none(),
-           "save_every"_a = 32, "save_to"_a = py::none(),
+           "names"_a = py::none(), "threads"_a = 0, "progress"_a = py::none(), "save_every"_a = 32,
+           "save_to"_a = py::none(),
            R"(index(paths, labels=None, *, names=None, threads=0, progress=None, save_every=32,
       save_to=None) -> dict
 
@@ -786,9 +787,10 @@ KeyboardInterrupt is raised, and the database keeps every mesh finished before i
 save_to): indexing again continues with the others.
 Returns {"requested", "already_present", "indexed", "skipped": [(name, class, reason)],
 "skipped_before", "changed"}.)")
-      .def("query", &py_database::query, "V"_a, "F"_a, "k"_a = 10, py::kw_only(),
-           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
-           R"(query(V, F, k=10, *, amplifier="power", node_weights="uniform", threads=0) -> [(name, class, distance), ...]
+      .def(
+          "query", &py_database::query, "V"_a, "F"_a, "k"_a = 10, py::kw_only(),
+          "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+          R"(query(V, F, k=10, *, amplifier="power", node_weights="uniform", threads=0) -> [(name, class, distance), ...]
 
 The k objects nearest to the mesh V, F, best first (ties by index), as `arges query DB MESH
 -k K --node-weights W`: the mesh repaired with the database's repair options, segmented and
@@ -801,31 +803,35 @@ described with its policies. The GIL is released; Ctrl-C cancels the query (Keyb
       .def("arg_of", &py_database::describe, "V"_a, "F"_a,
            "arg_of(V, F) -> ARG: the mesh's ARG as the database builds its objects' (repaired, "
            "segmented and described with its policies).")
-      .def("distance_matrix", &py_database::distance_matrix, py::kw_only(),
-           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+      .def("distance_matrix", &py_database::distance_matrix, py::kw_only(), "amplifier"_a = "power",
+           "node_weights"_a = "uniform", "threads"_a = 0,
            "distance_matrix(*, amplifier=\"power\", node_weights=\"uniform\", threads=0) -> "
            "numpy float64 (n, n): the EMD "
            "of every pair of objects, symmetric with a zero diagonal. The GIL is released; "
            "Ctrl-C cancels it (KeyboardInterrupt).")
-      .def("evaluate", &py_database::evaluate, py::kw_only(), "classes"_a = py::none(),
-           "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
-           R"(evaluate(*, classes=None, amplifier="power", node_weights="uniform", threads=0) -> dict
+      .def(
+          "evaluate", &py_database::evaluate, py::kw_only(), "classes"_a = py::none(),
+          "amplifier"_a = "power", "node_weights"_a = "uniform", "threads"_a = 0,
+          R"(evaluate(*, classes=None, amplifier="power", node_weights="uniform", threads=0) -> dict
 
 Every object a query against the others, as `arges eval DB --json`: NN, FT, ST, E (first 32)
 and DCG in percent for "all" and per class ("classes"), with "method" (EMD-CRSP+PROFILE/MT,
 ...), "queries", "excluded" and "pr_curve"; classes: the sub-collection of these classes only.
 The GIL is released; Ctrl-C cancels it.)")
-      .def("graph", [](const py_database& d, std::size_t i) { return arg_handle(d.db().graph(i)); },
-           "i"_a, "graph(i) -> ARG: the ARG of object i (in the order of names).")
+      .def(
+          "graph", [](const py_database& d, std::size_t i) { return arg_handle(d.db().graph(i)); },
+          "i"_a, "graph(i) -> ARG: the ARG of object i (in the order of names).")
       .def("merge", &py_database::merged, "others"_a,
            "merge(others) -> Database: this database joined with `others` (a list), as `arges "
            "merge`: the same policies and parameters, objects in labels order, an object in two "
            "with different classes or ARGs a ValueError.")
       .def("__len__", [](const py_database& d) { return d.db().size(); })
-      .def_property_readonly("names", [](const py_database& d) { return d.db().names(); },
-                             "The objects' names (their keys), in order")
-      .def_property_readonly("classes", [](const py_database& d) { return d.db().labels(); },
-                             "The objects' classes, in the order of names")
+      .def_property_readonly(
+          "names", [](const py_database& d) { return d.db().names(); },
+          "The objects' names (their keys), in order")
+      .def_property_readonly(
+          "classes", [](const py_database& d) { return d.db().labels(); },
+          "The objects' classes, in the order of names")
       .def_property_readonly(
           "skipped",
           [](const py_database& d) {
@@ -856,7 +862,8 @@ The GIL is released; Ctrl-C cancels it.)")
       .def_property_readonly(
           "fusion",
           [](const py_database& d) {
-            const arges::global_fusion f = arges::global_fusion::from_parameters(d.db().header().fusion_parameters);
+            const arges::global_fusion f =
+                arges::global_fusion::from_parameters(d.db().header().fusion_parameters);
             return py::dict("weight"_a = f.weight, "part_scale"_a = f.part_scale,
                             "whole_scale"_a = f.whole_scale);
           },

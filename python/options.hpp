@@ -110,9 +110,8 @@ keyword_options set_policy_options(Policy& p, const keyword_options& options,
   keyword_options left;
   for (const auto& [key, value] : options) {
     bool found = false;
-    for_each_options_struct(p, [&](auto& opt) {
-      found = set_python_option(opt, key, value, who) || found;
-    });
+    for_each_options_struct(
+        p, [&](auto& opt) { found = set_python_option(opt, key, value, who) || found; });
     if (!found) left.emplace_back(key, value);
   }
   return left;
@@ -128,15 +127,14 @@ inline keyword_options option_pairs(const py::dict& options) {
 /// Refuses the first of `left` (keywords no policy of the call declared): "who: the
 /// segmentation S has no option k (an option of M)" when another segmentation declares it,
 /// else "who: unknown option k".
-inline void refuse_left(const keyword_options& left,
-                        std::string_view who, std::string_view method = {}) {
+inline void refuse_left(const keyword_options& left, std::string_view who,
+                        std::string_view method = {}) {
   if (left.empty()) return;
   const std::string& key = left.front().first;
   std::string other;
   std::apply(
       [&](const auto&... s) {
-        ((other.empty() && has_option(s, key) ? (void)(other = std::string(s.name)) : void()),
-         ...);
+        ((other.empty() && has_option(s, key) ? (void)(other = std::string(s.name)) : void()), ...);
       },
       offered_segmentations{});
   if (!method.empty() && !other.empty())
@@ -155,9 +153,10 @@ std::string struct_doc(const Options& opt) {
       out += "  " + d.key + " (" + (d.is_bool ? std::string("bool") : d.kind);
       if (!d.unit.empty()) out += ", " + d.unit;
       if (!d.range.empty()) out += "; " + d.range;
-      out += "; default " + (d.is_bool ? std::string(d.default_value == "1" ? "True" : "False")
-                                       : d.default_value) +
-             ")" + (d.help.empty() ? "" : ": " + d.help) + "\n";
+      out +=
+          "; default " +
+          (d.is_bool ? std::string(d.default_value == "1" ? "True" : "False") : d.default_value) +
+          ")" + (d.help.empty() ? "" : ": " + d.help) + "\n";
     }
   }
   return out;

@@ -17,15 +17,14 @@
 #include <vector>
 
 #include "arges/cgal/io.hpp"
+#include "arges/cgal/policies.hpp"
 #include "arges/cgal/repair.hpp"
 #include "arges/emd/correspondence.hpp"
 #include "arges/retrieval/database.hpp"
 #include "arges/retrieval/database_file.hpp"
-#include "arges/cgal/policies.hpp"
 #include "options.hpp"
 
 namespace arges::python {
-
 
 /// An ARG and the attribute policy that built it (the ground distance comes from the policy).
 class any_arg {

@@ -43,6 +43,14 @@ foreach(source ${test_sources})
     FAIL_REGULAR_EXPRESSION "(test cases|assertions): +0 [|]")
 endforeach()
 
+# Every option's key is its C++ field's name (parameters.hpp: the one declaration of an option).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_FOUND)
+  add_test(NAME options.keys_are_field_names
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_option_keys.py
+                   ${PROJECT_SOURCE_DIR}/include)
+endif()
+
 if(ARGES_PACKAGE_TESTS)
   add_subdirectory(package)
 endif()

@@ -1,5 +1,5 @@
-// examples/arges/eval_command.hpp: `arges eval`, the Princeton Shape Benchmark measures of databases side by
-// side (docs/tool.md, docs/results.md).
+// examples/arges/eval_command.hpp: `arges eval`, the Princeton Shape Benchmark measures of
+// databases side by side (docs/tool.md, docs/results.md).
 #pragma once
 
 #include "retrieval_common.hpp"

@@ -1,6 +1,6 @@
-// examples/arges/index_command.hpp: `arges index`, a database file built or extended from the meshes of a labels
-// file (docs/tool.md). Exit status 3: done, but some meshes were skipped (listed on stderr);
-// 130: stopped by Ctrl-C, the work done saved.
+// examples/arges/index_command.hpp: `arges index`, a database file built or extended from the
+// meshes of a labels file (docs/tool.md). Exit status 3: done, but some meshes were skipped (listed
+// on stderr); 130: stopped by Ctrl-C, the work done saved.
 #pragma once
 
 #include "retrieval_common.hpp"

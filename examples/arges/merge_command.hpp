@@ -1,4 +1,5 @@
-// examples/arges/merge_command.hpp: `arges merge`, database files (shards) joined into one (docs/tool.md).
+// examples/arges/merge_command.hpp: `arges merge`, database files (shards) joined into one
+// (docs/tool.md).
 #pragma once
 
 #include "retrieval_common.hpp"

@@ -1,4 +1,5 @@
-// examples/arges/query_command.hpp: `arges query`, the objects of a database nearest to a mesh (docs/tool.md).
+// examples/arges/query_command.hpp: `arges query`, the objects of a database nearest to a mesh
+// (docs/tool.md).
 #pragma once
 
 #include "retrieval_common.hpp"

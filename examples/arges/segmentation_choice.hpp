@@ -76,29 +76,33 @@ inline std::vector<std::string> methods_declaring(std::string_view key) {
 /// the chosen method does not take, when the method's options are set (`with_typed`).
 inline typed_options take_segmentation_options(arguments& args) {
   std::vector<option_description> known;
-  std::apply([&](const auto&... s) {
-    (([&] {
-       const auto d = declarations_of(s);
-       known.insert(known.end(), d.begin(), d.end());
-     }()),
-     ...);
-  }, offered_segmentations{});
+  std::apply(
+      [&](const auto&... s) {
+        (([&] {
+           const auto d = declarations_of(s);
+           known.insert(known.end(), d.begin(), d.end());
+         }()),
+         ...);
+      },
+      offered_segmentations{});
   typed_options typed = take_declared(args, known);
   for (const auto& t : typed) {
     std::optional<usage_error> refused;
     bool taken = false;
-    std::apply([&](const auto&... s) {
-      (([&] {
-         if (taken || !has_option(s, t.key)) return;
-         try {
-           (void)with_typed(s, {t});
-           taken = true;
-         } catch (const usage_error& e) {
-           if (!refused) refused = e;
-         }
-       }()),
-       ...);
-    }, offered_segmentations{});
+    std::apply(
+        [&](const auto&... s) {
+          (([&] {
+             if (taken || !has_option(s, t.key)) return;
+             try {
+               (void)with_typed(s, {t});
+               taken = true;
+             } catch (const usage_error& e) {
+               if (!refused) refused = e;
+             }
+           }()),
+           ...);
+        },
+        offered_segmentations{});
     if (!taken && refused) throw *refused;
   }
   return typed;
@@ -128,7 +132,8 @@ inline std::optional<std::pair<std::string, std::string>> foreign_option(
   for (const auto& t : typed) {
     const auto declaring = methods_declaring(t.key);
     bool ours = false;
-    for (const auto& m : methods) ours = ours || std::find(declaring.begin(), declaring.end(), m) != declaring.end();
+    for (const auto& m : methods)
+      ours = ours || std::find(declaring.begin(), declaring.end(), m) != declaring.end();
     if (!ours) return std::pair{t.flag, declaring.front()};
   }
   return std::nullopt;
@@ -159,14 +164,17 @@ inline std::string segmentation_options_help() {
       "                         persistent maximum of pf, segmentation/merge_tree.hpp), the\n"
       "                         paper's segmentation (section 3.1), CGAL's shape diameter\n"
       "                         function segmentation, or one part, the whole object; seg-eval\n"
-      "                         takes a list (--method paper,sdf) and scores each in the same run\n";
-  std::apply([&](const auto&... s) {
-    (([&] {
-       const auto d = declarations_of(s);
-       if (!d.empty()) out += options_help(d, s.name);
-     }()),
-     ...);
-  }, offered_segmentations{});
+      "                         takes a list (--method paper,sdf) and scores each in the same "
+      "run\n";
+  std::apply(
+      [&](const auto&... s) {
+        (([&] {
+           const auto d = declarations_of(s);
+           if (!d.empty()) out += options_help(d, s.name);
+         }()),
+         ...);
+      },
+      offered_segmentations{});
   return out;
 }
 

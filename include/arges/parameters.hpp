@@ -6,9 +6,9 @@
 // An options struct declares its fields once, in a static member
 //   template <class Self, class Visit> static void fields(Self& o, Visit&& visit)
 // that calls, for each field,
-//   visit("persistence", o.persistence,
-//         option_spec{.range = {0, 1}, .unit = "share of pf's range", .help = "a limb's least
-//         persistence"});
+//   visit("persistence", o.persistence, option_spec{.range = {0, 1},
+//                                                    .unit = "share of pf's range",
+//                                                    .help = "a limb's least persistence"});
 // The key is the C++ field's name, always (the flag is "--" + key with '_' -> '-', the Python
 // keyword the key itself); the type is the field's; the default is the field's value in a
 // default-constructed struct (its default member initializer); `option_spec` says the range

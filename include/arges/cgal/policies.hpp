@@ -86,9 +86,7 @@ std::vector<std::string> names_of() {
 inline std::vector<std::string> segmentation_names() {
   return detail::names_of<offered_segmentations>();
 }
-inline std::vector<std::string> attribute_names() {
-  return detail::names_of<offered_attributes>();
-}
+inline std::vector<std::string> attribute_names() { return detail::names_of<offered_attributes>(); }
 
 /// Calls f(std::type_identity<S>{}) for the offered segmentation S named `name`; throws
 /// `unknown_policy` for another name.
@@ -192,11 +190,12 @@ decltype(auto) with_recorded_policies(const std::filesystem::path& file, const d
   return with_attributes_type(h.policy_name, [&]<class P>(std::type_identity<P>) -> decltype(auto) {
     P policy =
         recorded("attribute parameters", [&] { return P::from_parameters(h.policy_parameters); });
-    return with_segmentation_type(h.segmentation_name, [&]<class S>(std::type_identity<S>) -> decltype(auto) {
-      S segmentation = recorded("segmentation parameters",
-                                [&] { return S::from_parameters(h.segmentation_parameters); });
-      return f(std::move(policy), std::move(segmentation));
-    });
+    return with_segmentation_type(
+        h.segmentation_name, [&]<class S>(std::type_identity<S>) -> decltype(auto) {
+          S segmentation = recorded("segmentation parameters",
+                                    [&] { return S::from_parameters(h.segmentation_parameters); });
+          return f(std::move(policy), std::move(segmentation));
+        });
   });
 }
 
@@ -207,7 +206,8 @@ inline std::string method_name(const database_header& h, std::optional<double> w
   std::string a = h.policy_name;
   for (char& c : a) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (h.segmentation_name == whole_object::name) return a + " global";
-  const std::string fused = weight.value_or(global_fusion::from_parameters(h.fusion_parameters).weight) > 0 ? "+G" : "";
+  const std::string fused =
+      weight.value_or(global_fusion::from_parameters(h.fusion_parameters).weight) > 0 ? "+G" : "";
   if (h.segmentation_name == merge_tree_segmenter::name) return "EMD-" + a + "/MT" + fused;
   if (h.segmentation_name == sdf_segmenter::name)
     return "EMD-" + a + "/SDF" +

@@ -1,0 +1,29 @@
+#!/usr/bin/env python3
+"""tests/check_option_keys.py INCLUDE_DIR: every option's key is its C++ field's name.
+
+An options struct declares each option once, visit("key", o.field, option_spec{...}) in its
+fields() (include/arges/parameters.hpp); the key is the field's name, so that the database
+record, the tool's flag (--key with '-' for '_') and the Python keyword are that name. This
+scans every header for visit("key", o.a.b ...) and fails on a key that is not the last name of
+the field. The merge tree's declarations (segmentation/merge_tree*) still use the form before
+the conversion and are left to it (see parameters.hpp's header comment)."""
+import pathlib
+import re
+import sys
+
+root = pathlib.Path(sys.argv[1])
+visit = re.compile(r'visit\(\s*"([^"]+)"\s*,\s*o\.([\w.]+)')
+bad, seen = [], 0
+for path in sorted(root.rglob("*.hpp")):
+    rel = path.relative_to(root).as_posix()
+    if "segmentation/merge_tree" in rel or rel == "arges/parameters.hpp":  # the latter: its doc
+        continue
+    for key, field in visit.findall(path.read_text()):
+        seen += 1
+        if key != field.split(".")[-1]:
+            bad.append(f"{rel}: key \"{key}\" for the field {field}")
+if not seen:
+    sys.exit("no option declarations found under " + str(root))
+if bad:
+    sys.exit("keys that are not their fields' names:\n  " + "\n  ".join(bad))
+print(f"{seen} option declarations, each key its field's name")
