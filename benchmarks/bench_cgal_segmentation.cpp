@@ -95,9 +95,11 @@ void bm_segment_merge_tree(benchmark::State& state) {
 }
 
 // The merge tree with other options than the default's, beside it (BENCHMARK_CAPTURE below).
-void bm_segment_merge_tree_as(benchmark::State& state, merge_tree_segmenter::options opt) {
+template <class Change>
+void bm_segment_merge_tree_as(benchmark::State& state, Change change) {
   const topology& t = mesh(static_cast<int>(state.range(0)));
-  const merge_tree_segmenter seg{opt};
+  merge_tree_segmenter seg;
+  change(seg.opt);
   for (auto _ : state) benchmark::DoNotOptimize(seg(t));
   label(state, t);
 }
@@ -114,22 +116,22 @@ BENCHMARK(bm_segment_merge_tree)->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmar
 // The previous cut: 16 levels from the saddle to the tip, the narrowest one above the jump
 // (the default: levels at the body's size, the bisected base).
 BENCHMARK_CAPTURE(bm_segment_merge_tree_as, narrowest,
-                  merge_tree_segmenter::options{.step = 0, .narrowest = true})
+                  [](auto& o) { o.step = 0, o.narrowest = true; })
     ->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 // Without the blade rule (the previous default); on the fish (7k vertices) the rule cuts the
 // tail at its fluke's neck, elsewhere it only checks.
-BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_blades, merge_tree_segmenter::options{.blade = 0})
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_blades, [](auto& o) { o.blade = 0; })
     ->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 // Without the crease rule (the previous default); on the fish (7k vertices) it keeps the
 // head in the body.
-BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_crease, merge_tree_segmenter::options{.crease = 0})
+BENCHMARK_CAPTURE(bm_segment_merge_tree_as, no_crease, [](auto& o) { o.crease = 0; })
     ->Arg(2)->Arg(7)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 // Without the thin-wall rule and the handles (an earlier default).
 BENCHMARK_CAPTURE(bm_segment_merge_tree_as, previous,
-                  merge_tree_segmenter::options{.wall = 0, .handles = 0})
+                  [](auto& o) { o.wall = 0, o.handles = 0; })
     ->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);
 // The minimum cut on the mesh's own angles (the default before the smoothed ones,
 // mesh/smoothed_dihedrals.hpp).
 BENCHMARK_CAPTURE(bm_segment_merge_tree_as, mesh_angles,
-                  merge_tree_segmenter::options{.katz_tal = {.smoothing = 0}})
+                  [](auto& o) { o.katz_tal.smoothing = 0; })
     ->Arg(2)->Arg(8)->Arg(28)->Unit(benchmark::kMillisecond);

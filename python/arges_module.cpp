@@ -137,7 +137,7 @@ segmentation_result segment(const py::handle& v, const py::handle& f, const std:
   out.labels = to_numpy(s.labels);
   out.protrusions = s.protrusion_count();
   for (const auto& p : s.parts) {
-    py::dict d("label"_a = p.label, "kind"_a = part_kind(p),
+    py::dict d("label"_a = p.label, "kind"_a = to_string(p.kind),
                "faces"_a = p.faces, "area_fraction"_a = p.area_fraction);
     if (p.label > 0) {
       d["representative"] = p.representative;

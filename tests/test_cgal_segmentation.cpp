@@ -507,8 +507,8 @@ TEST_CASE("merge tree: a neck cuts the lenses of glasses apart, not a quadruped 
   CHECK(cut.protrusion_count() == before.protrusion_count());
   REQUIRE(cut.parts.size() == before.parts.size() + 1);
   const segment_part& lens = cut.parts.back();
-  CHECK(lens.body);
-  CHECK(std::string(part_kind(lens)) == "body");
+  CHECK(lens.kind == part_kind::body);
+  CHECK(std::string(to_string(lens.kind)) == "body");
   const double core = cut.parts[0].area_fraction;
   CAPTURE(core);
   CAPTURE(lens.area_fraction);
@@ -609,7 +609,8 @@ TEST_CASE("merge tree: a handle is a part, a ring and a sphere have none") {
   REQUIRE(s.parts.size() == 2);
   CHECK(s.handle_count() == 1);
   CHECK(s.protrusion_count() == 0);
-  CHECK(std::string(part_kind(s.parts[1])) == "handle");
+  CHECK(s.parts[1].kind == part_kind::handle);
+  CHECK(std::string(to_string(s.parts[1].kind)) == "handle");
   CHECK(s.parts[1].area_fraction > 0.03);
   CHECK(s.parts[1].area_fraction < 0.08);
   // Without the handles the cup is one part; in the ARG the handle is part of the core.

@@ -132,7 +132,7 @@ inline int run_segment(int argc, char** argv) {
       for (std::size_t i = 0; i < s.parts.size(); ++i) {
         const auto& p = s.parts[i];
         std::cout << (i ? ", " : "") << "{\"label\": " << p.label
-                  << ", \"kind\": \"" << part_kind(p) << '"'
+                  << ", \"kind\": \"" << to_string(p.kind) << '"'
                   << ", \"faces\": " << p.faces << ", \"area_fraction\": " << p.area_fraction;
         if (p.label > 0)
           std::cout << ", \"representative\": " << p.representative << ", \"source\": " << p.source;
@@ -155,7 +155,7 @@ inline int run_segment(int argc, char** argv) {
                 s.handle_count() == 1 ? ", a handle" : s.handle_count() > 1 ? ", handles" : "");
     std::printf("  part  kind        faces   area  representative\n");
     for (const auto& p : s.parts)
-      std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, part_kind(p),
+      std::printf("  %4d  %-10s %6zu  %5.1f%%  %s\n", p.label, to_string(p.kind),
                   p.faces, 100 * p.area_fraction,
                   p.label == 0 ? "" : std::to_string(p.representative).c_str());
     std::printf("  time:  read %.1f ms", read_ms);

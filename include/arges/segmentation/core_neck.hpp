@@ -2,7 +2,7 @@
 // a pair of glasses at their bridge, a bust's head on its shoulders) cut in two at the neck.
 //
 //   const auto cut = arges::core_neck(t, pf, in_part, min_persistence, {.ratio = 2.0});
-//   if (cut) ... cut->faces, the smaller body, a part of its own (merge_tree.hpp's `neck`)
+//   if (cut) ... cut->faces, the smaller body, a part of its own (merge_tree/neck.hpp)
 //
 // The core is what the limbs' parts leave. The merge tree of pf over the core's vertices
 // (merge_tree.hpp's superlevel branches; the other vertices come last) has a branch per end

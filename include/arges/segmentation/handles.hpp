@@ -3,7 +3,7 @@
 // them without cutting the surface in two.
 //
 //   const auto found = arges::core_handles(t, pf, in_part, {});
-//   for (const auto& h : found) ... h.faces, a part of its own (merge_tree.hpp's `handles`)
+//   for (const auto& h : found) ... h.faces, a part of its own (merge_tree/handles.hpp)
 //
 // A handle is a loop of the surface, not a branch: it has no maximum of pf of its own (or a low
 // one), so the merge tree never sees it as a limb. What it has is its meridian: a short closed

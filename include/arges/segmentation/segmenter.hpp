@@ -38,6 +38,23 @@
 
 namespace arges {
 
+/// What a part is: the core (label 0), a protrusion (a limb), or one of the parts the merge
+/// tree finds on the core (merge_tree/neck.hpp's second body, merge_tree/handles.hpp's
+/// handles), their own parts in the labels but part of the core in an object's ARG.
+enum class part_kind { core, protrusion, body, handle };
+
+/// "core", "protrusion", "body" or "handle": what the tool and the bindings print as a part's
+/// kind.
+inline const char* to_string(part_kind k) {
+  switch (k) {
+    case part_kind::core: return "core";
+    case part_kind::protrusion: return "protrusion";
+    case part_kind::body: return "body";
+    case part_kind::handle: return "handle";
+  }
+  return "protrusion";
+}
+
 /// One part of a segmentation.
 struct segment_part {
   int label = 0;                 // 0 = core
@@ -45,19 +62,8 @@ struct segment_part {
   double area_fraction = 0;
   index_t representative = -1;   // protrusions: the representative salient point
   index_t source = -1;           // protrusions: the refined source
-  // A second body the core was cut into at a neck (merge_tree.hpp's `neck`), not a protrusion:
-  // its own part in the labels, but part of the core in an object's ARG (database.hpp).
-  bool body = false;
-  // A handle of the core (merge_tree.hpp's `handles`: a cup's), not a protrusion either: its
-  // own part in the labels, part of the core in an object's ARG.
-  bool handle = false;
+  part_kind kind = part_kind::core;  // set by assign_labels; body and handle by the merge tree
 };
-
-/// "core", "protrusion", "body" or "handle": what the tool and the bindings print as a part's
-/// kind.
-inline const char* part_kind(const segment_part& p) {
-  return p.label == 0 ? "core" : p.body ? "body" : p.handle ? "handle" : "protrusion";
-}
 
 /// The output of a segmenter: per-face labels, the parts, and every stage's output for
 /// inspection and drawing. `boundaries[i]` and `refined[i]` belong to group i of `salient`;
@@ -71,37 +77,35 @@ struct segmentation {
   std::vector<partition_boundary> boundaries;
   std::vector<refined_part> refined;
   std::vector<int> group_label;
-  // The faces of each limb the labels put in the core by merge_tree.hpp's `crease` rule (a
-  // fish's head): a protrusion of an object's ARG all the same (arg_labels).
+  // The faces of each limb the labels put in the core by the merge tree's crease rule
+  // (merge_tree/crease.hpp: a fish's head): a protrusion of an object's ARG all the same (arg_labels).
   std::vector<std::vector<index_t>> body_limbs;
   std::vector<std::pair<std::string, double>> timings_ms;  // stage, milliseconds
 
+  /// The parts of kind `k`.
+  std::size_t count(part_kind k) const {
+    return static_cast<std::size_t>(
+        std::ranges::count_if(parts, [k](const segment_part& p) { return p.kind == k; }));
+  }
   /// The protrusions: the parts besides the core, the bodies cut at a neck and the handles.
-  std::size_t protrusion_count() const {
-    return parts.empty() ? 0 : parts.size() - 1 - body_count() - handle_count();
-  }
-  /// The bodies cut at a neck (merge_tree.hpp's `neck`).
-  std::size_t body_count() const {
-    return static_cast<std::size_t>(std::ranges::count_if(parts, &segment_part::body));
-  }
-  /// The handles of the core (merge_tree.hpp's `handles`).
-  std::size_t handle_count() const {
-    return static_cast<std::size_t>(std::ranges::count_if(parts, &segment_part::handle));
-  }
+  std::size_t protrusion_count() const { return count(part_kind::protrusion); }
+  /// The bodies cut at a neck (merge_tree/neck.hpp).
+  std::size_t body_count() const { return count(part_kind::body); }
+  /// The handles of the core (merge_tree/handles.hpp).
+  std::size_t handle_count() const { return count(part_kind::handle); }
 };
 
 /// The labels an object's ARG is built from: `s.labels` with every body (a second body cut at
 /// a neck) and every handle joined to the core, the protrusions numbered 1..k in their order,
 /// then the body limbs k+1, k+2, ... (their faces, of the core or a handle since). The paper's
 /// ARG is a star of one core and its protrusions; a body is not a protrusion of the other, and
-/// as one it cost retrieval on the PSB (README, "A core with a neck"), as did a handle (README,
-/// "A vessel's walls and handles"); a body limb (a fish's head) in the core cost retrieval too
-/// (README, "A head in its body").
+/// as one it cost retrieval on the PSB, as did a handle; a body limb (a fish's head) in the core
+/// cost retrieval too (docs/merge-tree.md).
 inline std::vector<int> arg_labels(const segmentation& s) {
   std::vector<int> to(s.parts.size(), 0);
   int next = 1;
   for (std::size_t l = 1; l < s.parts.size(); ++l)
-    if (!s.parts[l].body && !s.parts[l].handle) to[l] = next++;
+    if (s.parts[l].kind == part_kind::protrusion) to[l] = next++;
   if (next == static_cast<int>(s.parts.size()) && s.body_limbs.empty()) return s.labels;
   std::vector<int> labels(s.labels.size());
   for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = to[s.labels[f]];
@@ -286,7 +290,10 @@ struct segmenter {
       if (owner[f] >= 0) s.labels[f] = s.group_label[owner[f]];
 
     s.parts.assign(static_cast<std::size_t>(next), {});
-    for (int l = 0; l < next; ++l) s.parts[l].label = l;
+    for (int l = 0; l < next; ++l) {
+      s.parts[l].label = l;
+      s.parts[l].kind = l == 0 ? part_kind::core : part_kind::protrusion;
+    }
     for (std::size_t f = 0; f < nf; ++f) {
       auto& p = s.parts[s.labels[f]];
       ++p.faces;
