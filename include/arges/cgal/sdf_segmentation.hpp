@@ -143,7 +143,10 @@ struct sdf_segmenter {
 
     s.labels.resize(nf);
     s.parts.assign(static_cast<std::size_t>(used), {});
-    for (int l = 0; l < used; ++l) s.parts[static_cast<std::size_t>(l)].label = l;
+    for (int l = 0; l < used; ++l) {
+      s.parts[static_cast<std::size_t>(l)].label = l;
+      s.parts[static_cast<std::size_t>(l)].kind = l == 0 ? part_kind::core : part_kind::protrusion;
+    }
     for (std::size_t f = 0; f < nf; ++f) {
       const int l = label[id[f]];
       s.labels[f] = l;

@@ -62,7 +62,9 @@ struct segment_part {
   double area_fraction = 0;
   index_t representative = -1;   // protrusions: the representative salient point
   index_t source = -1;           // protrusions: the refined source
-  part_kind kind = part_kind::core;  // set by assign_labels; body and handle by the merge tree
+  // Set by assign_labels (core, protrusion); body and handle by the merge tree. A part past
+  // the first that is no body or handle counts as a protrusion (protrusion_count, arg_labels).
+  part_kind kind = part_kind::core;
 };
 
 /// The output of a segmenter: per-face labels, the parts, and every stage's output for
@@ -88,7 +90,9 @@ struct segmentation {
         std::ranges::count_if(parts, [k](const segment_part& p) { return p.kind == k; }));
   }
   /// The protrusions: the parts besides the core, the bodies cut at a neck and the handles.
-  std::size_t protrusion_count() const { return count(part_kind::protrusion); }
+  std::size_t protrusion_count() const {
+    return parts.empty() ? 0 : parts.size() - 1 - body_count() - handle_count();
+  }
   /// The bodies cut at a neck (merge_tree/neck.hpp).
   std::size_t body_count() const { return count(part_kind::body); }
   /// The handles of the core (merge_tree/handles.hpp).
@@ -105,7 +109,7 @@ inline std::vector<int> arg_labels(const segmentation& s) {
   std::vector<int> to(s.parts.size(), 0);
   int next = 1;
   for (std::size_t l = 1; l < s.parts.size(); ++l)
-    if (s.parts[l].kind == part_kind::protrusion) to[l] = next++;
+    if (s.parts[l].kind != part_kind::body && s.parts[l].kind != part_kind::handle) to[l] = next++;
   if (next == static_cast<int>(s.parts.size()) && s.body_limbs.empty()) return s.labels;
   std::vector<int> labels(s.labels.size());
   for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = to[s.labels[f]];
