@@ -5,8 +5,7 @@ An options struct declares each option once, visit("key", o.field, option_spec{.
 fields() (include/arges/parameters.hpp); the key is the field's name, so that the database
 record, the tool's flag (--key with '-' for '_') and the Python keyword are that name. This
 scans every header for visit("key", o.a.b ...) and fails on a key that is not the last name of
-the field. The merge tree's declarations (segmentation/merge_tree*) still use the form before
-the conversion and are left to it (see parameters.hpp's header comment)."""
+the field."""
 import pathlib
 import re
 import sys
@@ -16,7 +15,7 @@ visit = re.compile(r'visit\(\s*"([^"]+)"\s*,\s*o\.([\w.]+)')
 bad, seen = [], 0
 for path in sorted(root.rglob("*.hpp")):
     rel = path.relative_to(root).as_posix()
-    if "segmentation/merge_tree" in rel or rel == "arges/parameters.hpp":  # the latter: its doc
+    if rel == "arges/parameters.hpp":  # its doc's example
         continue
     for key, field in visit.findall(path.read_text()):
         seen += 1

@@ -26,11 +26,12 @@ for db in mt paper sdf; do
   diff "$data/$db.query.txt" again.txt || fail "query $db after merge: other answers"
 done
 grep -aq "base_vertices=64 " paper.arges || fail "paper.arges: no base_vertices"
+grep -aq "base_vertices=64 " mt.arges || fail "mt.arges: no base_vertices"
 grep -aq "linkage=transitive" paper.arges || fail "paper.arges: no linkage"
 grep -aq "kept=per_degree" paper.arges || fail "paper.arges: no kept"
 grep -aq "smoothing_lambda=0.26" sdf.arges || fail "sdf.arges: no smoothing_lambda"
 for old in " B=" "grouping=" "coefficients=" " lambda="; do
-  ! grep -aq -- "$old" paper.arges sdf.arges || fail "an old key $old is left"
+  ! grep -aq -- "$old" paper.arges sdf.arges mt.arges || fail "an old key $old is left"
 done
 # Resuming an index of a version 8 file with a typed option that it recorded under an old key:
 # the new key's flag, compared with the recorded value.

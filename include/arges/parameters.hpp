@@ -14,9 +14,6 @@
 // default-constructed struct (its default member initializer); `option_spec` says the range
 // (numbers; bools and enums ignore it), the unit and a one-line help. Enums list their values
 // from their `to_string`/`from_string` overloads (found by ADL, `enum_names`).
-// Transition: a declaration of the form before, visit("key", o.field, value_range{min, max})
-// or visit("key", o.field) for a bool or enum, is still accepted (no unit, no help) until
-// every struct is converted (segmentation/merge_tree*); then `declared_spec(value_range)` goes.
 //
 // `write_parameters` and `read_parameters` both go through the declaration, so writing and
 // reading cannot disagree, and a policy rebuilt from its recorded text records the same text
@@ -76,24 +73,17 @@ struct option_spec {
   std::string_view help{};
 };
 
-/// The `option_spec` of a declaration's last arguments: the spec, or for the transition (the
-/// header comment) a bare `value_range` (no unit, no help) or nothing (a bool or an enum).
-inline option_spec declared_spec() { return {}; }
-inline option_spec declared_spec(const option_spec& s) { return s; }
-inline option_spec declared_spec(const value_range& r) { return {.range = r}; }
-
 /// Calls f(key, field, spec) for each option `opt` declares, in its order, `spec` its
-/// `option_spec` (`declared_spec`). `Options` may be const. A number option must declare its
-/// range (a compile error otherwise); a bool or an enum may say nothing.
+/// `option_spec`. `Options` may be const. Every option declares one (a compile error
+/// otherwise): its help, its unit, and for a number its range.
 template <class Options, class F>
 void for_each_option(Options& opt, F&& f) {
   std::remove_const_t<Options>::fields(
       opt, [&](std::string_view key, auto& field, const auto&... declared) {
-        using T = std::remove_cvref_t<decltype(field)>;
-        static_assert(sizeof...(declared) <= 1, "visit(key, field, spec)");
-        static_assert(std::is_enum_v<T> || std::is_same_v<T, bool> || sizeof...(declared) == 1,
-                      "a number option declares its range in fields()");
-        f(key, field, declared_spec(declared...));
+        static_assert(sizeof...(declared) == 1 &&
+                          (std::is_same_v<std::remove_cvref_t<decltype(declared)>, option_spec> && ...),
+                      "declare each option as visit(key, field, option_spec{...})");
+        f(key, field, declared...);
       });
 }
 

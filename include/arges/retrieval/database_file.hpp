@@ -170,6 +170,7 @@ inline void upgrade_parameter_keys(database_header& h) {
   };
   static constexpr renamed segmentation[] = {
       {"paper", "B", "base_vertices"},
+      {"merge_tree", "B", "base_vertices"},
       {"paper", "grouping", "linkage"},
       {"sdf", "lambda", "smoothing_lambda"},
   };

@@ -33,12 +33,34 @@ struct crease {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("crease", o.crease, value_range{0, 3.2});
-      visit("crease_length", o.crease_length, value_range{0, 10});
-      visit("crease_band", o.crease_band, value_range{0, 1});
-      visit("crease_smoothing", o.crease_smoothing, value_range{0, 100});
-      visit("crease_reach", o.crease_reach, value_range{0, 1});
-      visit("crease_levels", o.crease_levels, value_range{0, 64});
+      visit("crease", o.crease,
+            option_spec{
+                .range = {0, 3.2},
+                .unit = "radians",
+                .help =
+                    "a limb whose cut turns less concave than this on average is body (0: never)"});
+      visit("crease_length", o.crease_length,
+            option_spec{.range = {0, 10},
+                        .unit = "share of sqrt(area)",
+                        .help = "the crease rule looks at cuts at least this long"});
+      visit("crease_band", o.crease_band,
+            option_spec{.range = {0, 1},
+                        .unit = "share of sqrt(area)",
+                        .help = "the turn is measured within this distance of the cut"});
+      visit("crease_smoothing", o.crease_smoothing,
+            option_spec{.range = {0, 100},
+                        .unit = "smoothing steps",
+                        .help = "the turn is measured on the surface after this many steps"});
+      visit("crease_reach", o.crease_reach,
+            option_spec{
+                .range = {0, 1},
+                .unit = "share of the sweep",
+                .help =
+                    "level sets over this lower share of the sweep that turn more keep the limb"});
+      visit("crease_levels", o.crease_levels,
+            option_spec{.range = {0, 64},
+                        .unit = "levels",
+                        .help = "that many level sets, evenly spaced (0: the cut only)"});
     }
     bool on() const { return crease > 0; }
   };

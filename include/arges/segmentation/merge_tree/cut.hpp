@@ -52,17 +52,51 @@ struct cut {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("cut", o.cut);
-      visit("step", o.step, value_range{0.001, 1, true});
-      visit("steps", o.steps, value_range{1, 1000});
-      visit("window", o.window, value_range{1, 64});
-      visit("search_fraction", o.search_fraction, value_range{0, 1});
-      visit("min_ratio", o.min_ratio, value_range{1, 100});
-      visit("base_tolerance", o.base_tolerance, value_range{1, 100});
-      visit("narrowest", o.narrowest);
-      visit("blade", o.blade, value_range{0, 100});
-      visit("blade_aspect", o.blade_aspect, value_range{0, 1});
-      visit("blade_reach", o.blade_reach, value_range{0, 1});
+      visit("cut", o.cut,
+            option_spec{.help = "where a limb is cut: its saddle, its base above the jump, or the "
+                                "paper's stages"});
+      visit("step", o.step,
+            option_spec{
+                .range = {0.001, 1, true},
+                .unit = "share of the least pf",
+                .help = "the sweep's levels apart (0: `steps` levels from the saddle to the tip)"});
+      visit("steps", o.steps,
+            option_spec{.range = {1, 1000},
+                        .unit = "levels",
+                        .help = "with step 0, the sweep's levels from the saddle to the tip"});
+      visit("window", o.window,
+            option_spec{.range = {1, 64},
+                        .unit = "levels",
+                        .help = "the jump compares a level with the one this many below"});
+      visit("search_fraction", o.search_fraction,
+            option_spec{.range = {0, 1},
+                        .unit = "share of the sweep",
+                        .help = "the jump is looked for over this lower share of the sweep"});
+      visit("min_ratio", o.min_ratio,
+            option_spec{.range = {1, 100},
+                        .unit = "ratio of perimeters",
+                        .help = "the least perimeter ratio that counts as a jump"});
+      visit("base_tolerance", o.base_tolerance,
+            option_spec{.range = {1, 100},
+                        .unit = "ratio of sections",
+                        .help = "the cut: the lowest section at most this times the limb's"});
+      visit("narrowest", o.narrowest,
+            option_spec{.help = "the cut: the narrowest level above the jump instead of the base"});
+      visit("blade", o.blade,
+            option_spec{.range = {0, 100},
+                        .unit = "ratio of lengths",
+                        .help = "a limb ending in a blade this many times its neck's length is cut "
+                                "at the neck (0: never)"});
+      visit(
+          "blade_aspect", o.blade_aspect,
+          option_spec{
+              .range = {0, 1},
+              .unit = "ratio of widths",
+              .help = "a blade is flat: its widest section's width over its length is below this"});
+      visit("blade_reach", o.blade_reach,
+            option_spec{.range = {0, 1},
+                        .unit = "share of the sweep",
+                        .help = "the blade's neck lies within this lower share of the sweep"});
     }
   };
   options opt{};

@@ -23,9 +23,18 @@ struct handles {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("handles", o.handles, value_range{0, 1024});
-      visit("handle_ratio", o.handle_ratio, value_range{0, 1});
-      visit("handle_min_area", o.handle_min_area, value_range{0, 1});
+      visit("handles", o.handles,
+            option_spec{.range = {0, 1024},
+                        .unit = "levels",
+                        .help = "pf levels searched for the core's handles (0: none)"});
+      visit("handle_ratio", o.handle_ratio,
+            option_spec{.range = {0, 1},
+                        .unit = "share of the level's longest loop",
+                        .help = "a handle's meridian is at most this long"});
+      visit("handle_min_area", o.handle_min_area,
+            option_spec{.range = {0, 1},
+                        .unit = "share of the surface area",
+                        .help = "a handle's least area"});
     }
     bool on() const { return handles > 0; }
   };

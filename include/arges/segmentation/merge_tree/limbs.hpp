@@ -30,13 +30,35 @@ struct limbs {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("persistence", o.persistence, value_range{0, 1});
-      visit("min_height", o.min_height, value_range{0, 10});
-      visit("absorb", o.absorb, value_range{0, 10});
-      visit("stem", o.stem, value_range{0, 10});
-      visit("fallback", o.fallback, value_range{0, 1});
-      visit("fallback_min_height", o.fallback_min_height, value_range{0, 10});
-      visit("nested", o.nested);
+      visit("persistence", o.persistence,
+            option_spec{.range = {0, 1},
+                        .unit = "share of pf's range",
+                        .help = "a limb's least persistence"});
+      visit("min_height", o.min_height,
+            option_spec{.range = {0, 10},
+                        .unit = "share of the least pf",
+                        .help = "a limb's least persistence against the body's size"});
+      visit("absorb", o.absorb,
+            option_spec{.range = {0, 10},
+                        .unit = "share of the elder's height",
+                        .help = "a limb lower than this above its elder's next meeting joins the "
+                                "elder (0: never)"});
+      visit("stem", o.stem,
+            option_spec{.range = {0, 10},
+                        .unit = "share of the least pf",
+                        .help = "the limbs above a stem this long join its limb (0: never)"});
+      visit("fallback", o.fallback,
+            option_spec{
+                .range = {0, 1},
+                .unit = "share of pf's range",
+                .help = "with no limb by the body's size, the limbs' least persistence (0: none)"});
+      visit("fallback_min_height", o.fallback_min_height,
+            option_spec{
+                .range = {0, 10},
+                .unit = "share of the least pf",
+                .help = "with no limb by the body's size, their least persistence against it"});
+      visit("nested", o.nested,
+            option_spec{.help = "an absorbed limb stays a part, inside its elder's"});
     }
   };
   options opt{};

@@ -23,10 +23,24 @@ struct neck {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("neck", o.neck, value_range{0, 100});
-      visit("neck_balance", o.neck_balance, value_range{0, 1});
-      visit("neck_narrowing", o.neck_narrowing, value_range{0, 100});
-      visit("neck_persistence", o.neck_persistence, value_range{0, 10});
+      visit("neck", o.neck,
+            option_spec{
+                .range = {0, 100},
+                .unit = "share of sqrt(the body's area)",
+                .help = "a core with a neck shorter than this is cut in two there (0: never)"});
+      visit("neck_balance", o.neck_balance,
+            option_spec{.range = {0, 1},
+                        .unit = "share of the core's area",
+                        .help = "the smaller body holds at least this"});
+      visit(
+          "neck_narrowing", o.neck_narrowing,
+          option_spec{.range = {0, 100},
+                      .unit = "ratio of sections",
+                      .help = "the neck is at most this times the body's widest section (0: any)"});
+      visit("neck_persistence", o.neck_persistence,
+            option_spec{.range = {0, 10},
+                        .unit = "share of the limbs' persistence",
+                        .help = "the core's ends' least persistence"});
     }
     bool on() const { return neck > 0; }
   };

@@ -22,7 +22,7 @@ struct refinement {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("refine", o.refine);
+      visit("refine", o.refine, option_spec{.help = "refine each cut by the Katz-Tal minimum cut"});
     }
   };
   options opt{};

@@ -20,7 +20,11 @@ struct pf {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("B", o.base_vertices, value_range{1, 1024});
+      visit(
+          "base_vertices", o.base_vertices,
+          option_spec{.range = {1, 1024},
+                      .unit = "vertices",
+                      .help = "base vertices of the sampled protrusion function (Hilaga et al.)"});
     }
   };
   options opt{};

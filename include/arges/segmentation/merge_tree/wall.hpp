@@ -22,9 +22,20 @@ struct wall {
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
-      visit("wall", o.wall, value_range{0, 1});
-      visit("wall_share", o.wall_share, value_range{0, 1});
-      visit("wall_min_area", o.wall_min_area, value_range{0, 1});
+      visit("wall", o.wall,
+            option_spec{.range = {0, 1},
+                        .unit = "share of sqrt(area)",
+                        .help = "a limb this close to surface facing it from outside is a wall's "
+                                "side (0: never)"});
+      visit("wall_share", o.wall_share,
+            option_spec{
+                .range = {0, 1},
+                .unit = "share of the limb's area",
+                .help = "a wall's side lies that close over at least this share of its area"});
+      visit("wall_min_area", o.wall_min_area,
+            option_spec{.range = {0, 1},
+                        .unit = "share of the surface area",
+                        .help = "a wall's side holds at least this"});
     }
     bool on() const { return wall > 0; }
   };
