@@ -8,7 +8,8 @@ citation that leads nowhere:
   - a path named in a comment of a source or script, or in a Markdown page's text
     (`segmentation/segment.hpp`, docs/results.md, tests/test_emd.cpp): a file of the project,
     found from the root, include/arges/, include/arges/cgal/, include/, the citing file's folder
-    or docs/; a bare name (`segmenter.hpp`), a file of that name anywhere in the project.
+    or docs/, or else a file of the project whose path ends with it (`merge_tree/cut.hpp`); a
+    bare name (`segmenter.hpp`), a file of that name anywhere in the project.
 Paths outside the project (the benchmark's data, a system's headers) are not checked.
 
     cited_paths_test.py [ROOT]
@@ -20,7 +21,7 @@ import sys
 ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent.parent).resolve()
 SOURCES = ["include", "examples", "python", "tests", "benchmarks", "fuzz", "scripts", "cmake", ".ci"]
 SUFFIXES = {".hpp", ".ipp", ".cpp", ".inl", ".py", ".pyi", ".sh", ".cmake", ".txt", ""}
-CITED = re.compile(r"(?<![\w./-])((?:\.\./)*[\w.-]+(?:/[\w.-]+)*\.(?:hpp|ipp|cpp|inl|md|pyi|py|sh|cmake))(?![\w])(#[\w-]+)?")
+CITED = re.compile(r"(?<![\w./*<>-])((?:\.\./)*[\w.-]+(?:/[\w.-]+)*\.(?:hpp|ipp|cpp|inl|md|pyi|py|sh|cmake))(?![\w])(#[\w-]+)?")
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 # Files outside the sources that they name on purpose: LEMON's package file, the benchmark's
 # own tools, the package file CMake generates.
@@ -69,6 +70,18 @@ def project_names():
     return NAMES
 
 
+PATHS = None
+
+
+def project_paths():
+    global PATHS
+    if PATHS is None:
+        PATHS = [p.relative_to(ROOT).as_posix() for top in ROOT.iterdir()
+                 if top.is_dir() and top.name != ".git" and not top.name.startswith("build")
+                 for p in top.rglob("*")]
+    return PATHS
+
+
 def resolve(cited, citing):
     if cited in EXTERNAL:
         return None
@@ -80,7 +93,9 @@ def resolve(cited, citing):
     for base in [citing.parent] + SEARCH:
         if (base / cited).exists():
             return base / cited
-    return False
+    # A path within a folder the text names (merge_tree/cut.hpp in segmentation/): a file of
+    # the project whose path ends with it.
+    return next((ROOT / p for p in project_paths() if p.endswith("/" + cited)), False)
 
 
 def comment_text(path):

@@ -241,10 +241,10 @@ TEST_CASE("an option's one declaration: name, type, range, default, unit, help")
   said(refine::katz_tal::options{}), said(sdf_segmenter::options{});
   said(attributes::crsp::options{}), said(attributes::geodesic_profile::options{});
   said(attributes::crsp_profile::options{}), said(repair_options{}), said(creature_options{});
-  said(global_fusion{});
-  // The form before (a bare value_range, or nothing) is still read, without unit or help.
+  said(global_fusion{}), said(merge_tree_segmenter::options{});
   const auto mt = describe_options(merge_tree_segmenter::options{});
+  CHECK(mt[0].key == "base_vertices");
   CHECK(mt[1].key == "persistence");
   CHECK(mt[1].range == "[0, 1]");
-  CHECK(mt[1].help.empty());
+  CHECK(mt[1].unit == "share of pf's range");
 }

@@ -894,8 +894,10 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(b.opt.katz_tal.band_high == 1.2);
   CHECK(merge_tree_segmenter::from_parameters("").parameters() ==
         merge_tree_segmenter{}.parameters());
-  // A database recorded before `fallback` and `step` existed keeps the cut it was built with.
-  const merge_tree_segmenter old = merge_tree_segmenter::from_parameters("B=64 persistence=0.15");
+  // A database recorded before `fallback` and `step` existed keeps the cut it was built with
+  // (its keys renamed as the file loads: database_file.hpp, upgrade_parameter_keys).
+  const merge_tree_segmenter old =
+      merge_tree_segmenter::from_parameters("base_vertices=64 persistence=0.15");
   CHECK(old.opt.fallback == 0);
   CHECK(old.opt.step == 0);
   CHECK(old.opt.narrowest);
@@ -904,7 +906,7 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(!b.opt.narrowest);
   // One recorded with a neck before its narrowing keeps that neck.
   const merge_tree_segmenter necked =
-      merge_tree_segmenter::from_parameters("B=64 step=0.03 neck=2 neck_balance=0.25");
+      merge_tree_segmenter::from_parameters("base_vertices=64 step=0.03 neck=2 neck_balance=0.25");
   CHECK(necked.opt.neck == 2);
   CHECK(necked.opt.neck_narrowing == 0);
   CHECK(necked.opt.neck_persistence == 1);

@@ -127,7 +127,7 @@ int with_policies(const std::filesystem::path& file, const database_header& h, F
 
 using arges::method_name;  // arges/cgal/policies.hpp
 
-// Calls f with the amplifier of eq. 4 named `name` (emd/arg_ground_distance.hpp).
+// Calls f with the amplifier of eq. 4 named `name` (matching/arg_ground_distance.hpp).
 template <class F>
 int with_amplifier(const std::string& name, F&& f) {
   if (name != "power" && name != "coefficient")
@@ -135,7 +135,7 @@ int with_amplifier(const std::string& name, F&& f) {
   return arges::with_amplifier(name, std::forward<F>(f));
 }
 
-// The node weights named `text` (emd/weighted_arg_distance.hpp), or a usage error of `option`.
+// The node weights named `text` (matching/weighted_arg_distance.hpp), or a usage error of `option`.
 inline node_weights node_weights_named(const std::string& option, const std::string& text) {
   try {
     return node_weights::from_name(text);

@@ -134,7 +134,7 @@ decltype(auto) with_attributes(std::string_view name, std::string_view parameter
   });
 }
 
-/// Calls f with the amplifier of eq. 4 named `name` (emd/arg_ground_distance.hpp); throws
+/// Calls f with the amplifier of eq. 4 named `name` (matching/arg_ground_distance.hpp); throws
 /// `unknown_policy` for another name.
 template <class F>
 decltype(auto) with_amplifier(std::string_view name, F&& f) {
