@@ -1,8 +1,8 @@
 // fuzz/database_loader.cpp: libFuzzer target of the database loader as the tool calls it: the
-// header (`read_database_header`), the policies it names (`with_policies`), then
-// `load_database` with them. An input whose first byte is odd gets the checksum of the rest
-// appended, so that the fuzzer reaches the objects behind the checksum. Any input either
-// loads or throws an arges::error or a usage error.
+// header (`read_database_header`), the policies it names (`with_recorded_policies`,
+// arges/cgal/policies.hpp), then `load_database` with them. An input whose first byte is odd
+// gets the checksum of the rest appended, so that the fuzzer reaches the objects behind the
+// checksum. Any input either loads or throws an arges::error.
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -10,7 +10,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "arges/retrieval_commands.hpp"
+#include "arges/cgal/policies.hpp"
+#include "arges/retrieval/database_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -27,12 +28,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::filesystem::path file = "/proc/self/fd/" + std::to_string(fd);
   try {
     const arges::database_header h = arges::read_database_header(file);
-    arges::tool::detail::with_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
+    arges::with_recorded_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
       const auto db = arges::load_database<P, S>(file, std::move(policy), std::move(segmentation));
       return static_cast<int>(db.size() > 0);
     });
   } catch (const arges::error&) {
-  } catch (const arges::cli::usage_error&) {
   }
   return 0;
 }
