@@ -42,10 +42,16 @@ void parse_command_line(std::string_view text) {
     b = e + 1;
   }
   arges::cli::arguments args(tokens);
-  const auto offered = arges::cli::segmentations_from(args);
+  const arges::cli::typed_options typed = arges::cli::take_segmentation_options(args);
   (void)args.positional();
-  std::apply([](const auto&... s) { (round_trip(s), ...); }, offered);
-  (void)arges::cli::foreign_option({std::string(arges::merge_tree_segmenter::name)}, args.taken());
+  std::apply(
+      [&](const auto&... s) {
+        ((arges::cli::foreign_option({std::string(s.name)}, typed)
+              ? void()
+              : round_trip(arges::cli::with_typed(s, typed))),
+         ...);
+      },
+      arges::offered_segmentations{});
 }
 
 }  // namespace
