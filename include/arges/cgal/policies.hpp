@@ -56,16 +56,15 @@ using offered_attributes =
                attributes::crsp_profile, attributes::crsp_profile_edges>;
 
 /// The segmentation without a choice (segmentation/segment.hpp's `default_segmentation`): the
-/// merge tree, which measured better than the paper's segmentation on the PSB's segmentation
-/// scores and on retrieval (docs/results.md); "paper" is the paper's procedure.
+/// merge tree, one part per limb (why: docs/merge-tree.md); "paper" is the paper's procedure.
 inline constexpr std::string_view default_segmentation_name = default_segmentation::name;
 
-/// The attributes without a choice: CRSP with the geodesic profile, the best measured on the
-/// PSB (docs/results.md).
+/// The attributes without a choice: CRSP with the geodesic profile, which adds what does not
+/// change with pose to CRSP's shape (docs/experiments/attributes.md).
 inline constexpr std::string_view default_attributes = attributes::crsp_profile::name;
 
 /// The share of the global distance fused with the part distance without a choice
-/// (retrieval/fusion.hpp), chosen by cross-validation on the PSB (docs/experiments/fusion.md);
+/// (retrieval/fusion.hpp; its choice: docs/experiments/fusion.md);
 /// only with the default segmentation: the paper's method and whole objects do not fuse unless
 /// told.
 inline constexpr double default_global_weight = 0.2;

@@ -15,8 +15,8 @@
 //   amplify::coefficient  A(x) = 3x / (1 + x),     B(x) = 5x / (0.1 + x)
 //   amplify::power        A(x) = (x / (1 + x))^3,  B(x) = (x / (0.1 + x))^5
 // `power` is the default: in the extraction the 5 of the delete row sits between the numerator
-// and its subscripts, as an exponent would, and on the PSB it wins by far with CRSP attributes
-// and loses slightly with MPEG-7 (docs/results.md, "Eq. 4's two readings").
+// and its subscripts, as an exponent would (both readings measured: docs/results.md, "Eq. 4's
+// two readings").
 //
 // With this ground distance the cores match each other and nothing else, and with uniform
 // weights and equal (padded) sizes the EMD is an assignment problem: the `assignment` solver is

@@ -8,9 +8,8 @@
 // one distance that grows with either difference. Delete nodes are the zero vector of both, no
 // binary attributes. Needs CGAL (CRSP's ray casting). Not from the paper.
 //
-// profile_weight gives the two the same say on the PSB's parts (their mean L1 distances'
-// ratio), a choice two-fold cross-validation kept (docs/experiments/attributes.md, "Part
-// attributes that do not change with pose").
+// profile_weight scales the profile so that both distances have the same say in the sum
+// (its choice: docs/experiments/attributes.md, "Part attributes that do not change with pose").
 #pragma once
 
 #include "arges/cgal/component.hpp"
