@@ -8,14 +8,16 @@ pybind11_add_module(arges_python MODULE NO_EXTRAS arges_module.cpp)
 set_target_properties(arges_python PROPERTIES OUTPUT_NAME arges
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(arges_python PRIVATE arges::cgal_compiled)
-# The tool's policy choices by name (examples/arges/, read only) are the module's too.
-target_include_directories(arges_python PRIVATE ${PROJECT_SOURCE_DIR}/examples/arges)
 arges_warnings(arges_python)
 
 # The stubs beside the module, so that editors and type checkers find them in build/python.
-add_custom_command(TARGET arges_python POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different
-                           ${CMAKE_CURRENT_SOURCE_DIR}/arges.pyi ${PROJECT_BINARY_DIR}/python/arges.pyi)
+# Copied whenever they change, the module rebuilt or not.
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/python/arges.pyi
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/arges.pyi
+                           ${PROJECT_BINARY_DIR}/python/arges.pyi
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/arges.pyi)
+add_custom_target(arges_python_stubs DEPENDS ${PROJECT_BINARY_DIR}/python/arges.pyi)
+add_dependencies(arges_python arges_python_stubs)
 
 # Where `cmake --install` puts the module, under the prefix: lib/python3.X/dist-packages for
 # Debian's Python (with the default prefix /usr/local, a folder on its sys.path),

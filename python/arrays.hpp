@@ -23,6 +23,7 @@
 
 #include "arges/error.hpp"
 #include "arges/mesh/eigen_mesh.hpp"
+#include "arges/mesh/topology.hpp"
 
 namespace arges::python {
 
@@ -133,6 +134,19 @@ inline eigen_mesh mesh_from(const py::handle& v_object, const py::handle& f_obje
   for (Eigen::Index i = 0; i < faces; ++i)
     for (Eigen::Index k = 0; k < 3; ++k) m.F(i, k) = idx[static_cast<std::size_t>(3 * i + k)];
   return m;
+}
+
+/// The validated topology of V and F (`mesh_from`), built with the GIL released.
+inline topology topology_of(const py::handle& v, const py::handle& f) {
+  const eigen_mesh m = mesh_from(v, f);
+  py::gil_scoped_release release;
+  return make_topology(m);
+}
+
+/// True for a str or an os.PathLike: a file's path where a mesh may be given.
+inline bool is_path(const py::handle& o) {
+  return py::isinstance<py::str>(o) ||
+         py::isinstance(o, py::module_::import("os").attr("PathLike"));
 }
 
 /// Per-face labels: integers, one per face.

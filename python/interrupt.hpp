@@ -10,12 +10,14 @@
 #pragma once
 
 #include <pybind11/pybind11.h>
+#include <tbb/global_control.h>
 #include <tbb/task_group.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -105,6 +107,13 @@ std::invoke_result_t<F&> run_cancellable(F&& call) {
         stopped = true;
         if (running) running->cancel();
       });
+}
+
+/// The ambient thread limit of one call: all cores for 0.
+inline std::unique_ptr<tbb::global_control> thread_limit(std::size_t threads) {
+  if (threads == 0) return nullptr;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               threads);
 }
 
 }  // namespace arges::python

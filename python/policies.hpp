@@ -8,9 +8,11 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -45,6 +47,8 @@ class any_arg {
       const any_arg& other, bool pairs, const std::string& amplifier,
       const node_weights& weights) const = 0;
   virtual bool equals(const any_arg& other) const = 0;
+  /// The graph as a database file stores it (graph/arg.hpp `write`): what pickles it.
+  virtual std::string bytes() const = 0;
 
  protected:
   void check_same(const any_arg& other) const {
@@ -90,6 +94,11 @@ class arg_of final : public any_arg {
     });
     return out;
   }
+  std::string bytes() const override {
+    std::ostringstream out;
+    write(out, g_);
+    return std::move(out).str();
+  }
   bool equals(const any_arg& other) const override {
     return attributes() == other.attributes() && parameters() == other.parameters() &&
            g_ == static_cast<const arg_of&>(other).g_;
@@ -111,6 +120,45 @@ template <attribute_policy P>
 std::unique_ptr<any_arg> build_any_arg(const topology& t, std::span<const int> labels,
                                        const P& policy) {
   return std::make_unique<arg_of<P>>(policy, build_arg(t, labels, policy));
+}
+
+/// The ARG of `bytes()` of an ARG of the policy `attributes` with `parameters` (checked as a
+/// database file's are); `format_error` for bytes that are not one graph of that policy.
+inline std::shared_ptr<any_arg> read_any_arg(const std::string& attributes,
+                                             const std::string& parameters,
+                                             const std::string& bytes) {
+  return with_attributes_type(attributes, [&]<class P>(std::type_identity<P>) {
+    typename arg_of<P>::graph_type g;
+    std::istringstream in(bytes);
+    read(in, g);
+    if (!in || in.peek() != std::char_traits<char>::eof())
+      throw format_error("a pickled ARG of " + attributes + ": " + std::to_string(bytes.size()) +
+                         " bytes that are not one graph");
+    return std::shared_ptr<any_arg>(
+        std::make_shared<arg_of<P>>(P::from_parameters(parameters), std::move(g)));
+  });
+}
+
+/// The segmentation named `method` with the keyword arguments `options` set on the options it
+/// declares (options.hpp); a keyword it does not declare is refused, naming the method that
+/// does, if any.
+inline std::function<segmentation(const topology&)> pipeline_from(const std::string& method,
+                                                                  const keyword_options& options,
+                                                                  const char* who) {
+  return with_segmentation_type(method, [&]<class S>(std::type_identity<S>) {
+    S s;
+    refuse_left(set_policy_options(s, options, who), who, method);
+    return std::function<segmentation(const topology&)>(s);
+  });
+}
+
+/// The attribute policy P with the keyword arguments `options` set on it, checked as
+/// `from_parameters` checks a recorded one (crsp: grid >= bandwidth).
+template <class P>
+P attributes_from(const keyword_options& options, const char* who) {
+  P p;
+  refuse_left(set_policy_options(p, options, who), who);
+  return P::from_parameters(p.parameters());
 }
 
 /// A mesh file as the tool's index reads it: validated with `strict`, else repaired with
@@ -150,6 +198,36 @@ class any_database {
                                           const node_weights& weights) = 0;
   /// `merge` of this database with `others` (the same policies and parameters).
   virtual std::unique_ptr<any_database> merged(std::span<const any_database* const> others) const = 0;
+
+  /// A mesh given as arrays made valid as `query` makes its mesh valid (repaired with the
+  /// recorded repair options, or validated when "strict"), and a mesh file read as `index`
+  /// reads its meshes.
+  virtual topology prepare(const eigen_mesh& m) const = 0;
+  virtual topology read(const std::filesystem::path& file) const = 0;
+  /// Adds the object `name` of class `label` and ARG `g` (of `describe`) with `ordinal` (its
+  /// place); `invalid_argument` when the name is present or `g` is not of the database's
+  /// attributes. The fusion's scales are measured again at the next `settle`.
+  virtual void add(const std::string& name, const std::string& label, const any_arg& g,
+                   std::uint64_t ordinal) = 0;
+  /// Records a mesh that could not be added, with the reason.
+  virtual void add_skipped(const std::string& name, const std::string& label,
+                           const std::string& reason, std::uint64_t ordinal) = 0;
+  /// The ordinal after every object's and skipped mesh's: an object added with it comes last.
+  virtual std::uint64_t next_ordinal() const = 0;
+  /// The position of the object `name`, if present; its name and class.
+  virtual std::optional<std::size_t> find(const std::string& name) const = 0;
+  virtual std::pair<std::string, std::string> name_and_label(std::size_t i) const = 0;
+  /// Removes the object or skipped mesh `name`; false when absent.
+  virtual bool remove(const std::string& name) = 0;
+  /// After `add` or `remove`, measures the fusion's scales over the objects as `index` does
+  /// after indexing (`database::calibrate_fusion`); nothing otherwise.
+  virtual void settle() = 0;
+  /// `distance_matrix(amplifier, weights)(i, j)` to the bit (`database::distance`), and the
+  /// database's distance of two ARGs of `describe` (fused as the matrix is).
+  virtual double distance(std::size_t i, std::size_t j, const std::string& amplifier,
+                          const node_weights& weights) = 0;
+  virtual double distance(const any_arg& g, const any_arg& h, const std::string& amplifier,
+                          const node_weights& weights) = 0;
 };
 
 template <attribute_policy P, segmentation_policy S>
@@ -206,11 +284,7 @@ class database_of final : public any_database {
   }
   std::vector<match> query(const any_arg& g, std::size_t k, const std::string& amplifier,
                            const node_weights& weights) override {
-    if (g.attributes() != P::name || g.parameters() != db_.policy().parameters())
-      throw invalid_argument("a query ARG of the attributes " + g.attributes() + " (" +
-                             g.parameters() + ") against a database of " + std::string(P::name) +
-                             " (" + db_.policy().parameters() + ")");
-    const auto& arg = static_cast<const arg_of<P>&>(g).graph();  // same name: same type
+    const auto& arg = graph_of(g, "query");
     db_.set_weights(weights);
     std::vector<match> out;
     arges::with_amplifier(amplifier, [&]<class A>(A) {
@@ -246,8 +320,87 @@ class database_of final : public any_database {
     return std::make_unique<database_of>(merge<P, S>(parts));
   }
 
+  topology prepare(const eigen_mesh& m) const override {
+    const std::string& repair = db_.repair_parameters();
+    if (repair == "strict") return make_topology(m);
+    return std::move(
+        arges::repair(m, repair.empty() ? repair_options{} : repair_options::from_parameters(repair))
+            .topo);
+  }
+  topology read(const std::filesystem::path& file) const override {
+    const std::string& repair = db_.repair_parameters();
+    const bool strict = repair == "strict";
+    return read_for_index(file, strict,
+                          strict || repair.empty() ? repair_options{}
+                                                   : repair_options::from_parameters(repair));
+  }
+  void add(const std::string& name, const std::string& label, const any_arg& g,
+           std::uint64_t ordinal) override {
+    db_.add({name, label, ordinal, graph_of(g, "add")});
+    stale_ = true;
+  }
+  void add_skipped(const std::string& name, const std::string& label, const std::string& reason,
+                   std::uint64_t ordinal) override {
+    db_.add_skipped({name, label, ordinal, reason});
+  }
+  std::uint64_t next_ordinal() const override {
+    std::uint64_t next = 0;
+    for (const auto& e : db_.entries()) next = std::max(next, e.ordinal + 1);
+    for (const auto& s : db_.skipped()) next = std::max(next, s.ordinal + 1);
+    return next;
+  }
+  std::optional<std::size_t> find(const std::string& name) const override {
+    const auto e = db_.entries();
+    for (std::size_t i = 0; i < e.size(); ++i)
+      if (e[i].name == name) return i;
+    return std::nullopt;
+  }
+  std::pair<std::string, std::string> name_and_label(std::size_t i) const override {
+    return {db_[i].name, db_[i].label};
+  }
+  bool remove(const std::string& name) override {
+    const bool removed = db_.remove(name);
+    stale_ = stale_ || removed;
+    return removed;
+  }
+  void settle() override {
+    if (stale_ && db_.fusion().fuses() && db_.size() > 0) db_.calibrate_fusion();
+    stale_ = false;
+  }
+  double distance(std::size_t i, std::size_t j, const std::string& amplifier,
+                  const node_weights& weights) override {
+    db_.set_weights(weights);
+    return arges::with_amplifier(amplifier, [&]<class A>(A) {
+      return db_.distance(i, j, policy_ground_distance<A>(db_.policy()));
+    });
+  }
+  double distance(const any_arg& g, const any_arg& h, const std::string& amplifier,
+                  const node_weights& weights) override {
+    const auto& a = graph_of(g, "distance");
+    const auto& b = graph_of(h, "distance");
+    if (db_.fusion().fuses() && (a.whole.empty() || b.whole.empty()))
+      throw invalid_argument(
+          "distance: the database fuses a global distance, and an ARG without whole "
+          "attributes has none: make it with the database's arg_of(), not arges.arg()");
+    db_.set_weights(weights);
+    weighted_arg_workspace<> ws;
+    return arges::with_amplifier(amplifier, [&]<class A>(A) {
+      return db_.distance(a, b, policy_ground_distance<A>(db_.policy()), ws);
+    });
+  }
+
  private:
+  // The graph of `g`, which must be of the database's policy and parameters.
+  const typename database<P, S>::arg_type& graph_of(const any_arg& g, const char* who) const {
+    if (g.attributes() != P::name || g.parameters() != db_.policy().parameters())
+      throw invalid_argument(std::string(who) + ": an ARG of the attributes " + g.attributes() +
+                             " (" + g.parameters() + ") and a database of " +
+                             std::string(P::name) + " (" + db_.policy().parameters() + ")");
+    return static_cast<const arg_of<P>&>(g).graph();  // same name: same type
+  }
+
   database<P, S> db_;
+  bool stale_ = false;  // objects added or removed since the fusion's scales were measured
 };
 
 /// A new, empty database of the policies and repair of `h` (its names checked by the caller).

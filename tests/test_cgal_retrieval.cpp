@@ -1072,6 +1072,11 @@ TEST_CASE("a database that fuses: whole attributes, its own scales, the fused ra
   CHECK((f - p.binaryExpr(g, fused.fusion())).cwiseAbs().maxCoeff() == 0);
   CHECK((f - fuse_distances(p, g, 0.5)).cwiseAbs().maxCoeff() < 1e-12);
   CHECK((f - p).cwiseAbs().maxCoeff() > 0.01);
+  // One pair's distance is the matrix's entry, to the bit, in either order.
+  for (std::size_t i = 0; i < fused.size(); ++i)
+    for (std::size_t j = 0; j < fused.size(); ++j)
+      CHECK(fused.distance(i, j, d) == f(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)));
+  CHECK_THROWS_AS((void)fused.distance(0, fused.size(), d), invalid_argument);
   // A query of a mesh, described as the database builds its objects, ranks by those distances.
   const topology t = read_topology(c.items[0].path);
   const auto q = fused.describe(t);

@@ -226,7 +226,7 @@ def test_skipped_meshes_merge_and_file_errors(creatures, tmp_path):
         arges.Database.open(tmp_path / "none.arges")
     with pytest.raises(OSError, match="broken.off"):
         arges.Database.open(tmp_path / "broken.off")
-    with pytest.raises(ValueError, match="2 paths and 1 labels"):
+    with pytest.raises(ValueError, match="2 paths, 1 classes"):
         db.index(["x", "y"], ["a"])
 
 
@@ -277,7 +277,7 @@ def test_progress_threads_and_resume(creatures, py_db, tmp_path, monkeypatch):
     assert stopped.names == py_db[0].names
 
     busy = arges.Database()
-    with pytest.raises(ValueError, match="being indexed"):  # from another thread, or progress
+    with pytest.raises(ValueError, match="being filled"):  # from another thread, or progress
         busy.index(labels, progress=lambda d, t: len(busy))
 
 

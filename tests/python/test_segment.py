@@ -16,10 +16,10 @@ def tool_segmentation(tool, mesh, tmp_path, *options):
 def same_parts(python, tool_json):
     assert len(python.parts) == len(tool_json["parts"])
     for p, t in zip(python.parts, tool_json["parts"]):
-        assert p["label"] == t["label"] and p["kind"] == t["kind"] and p["faces"] == t["faces"]
-        assert p["area_fraction"] == pytest.approx(t["area_fraction"], rel=1e-5)
-        if p["kind"] == "protrusion":
-            assert p["representative"] == t["representative"] and p["source"] == t["source"]
+        assert p.label == t["label"] and p.kind == t["kind"] and p.face_count == t["faces"]
+        assert p.area_fraction == pytest.approx(t["area_fraction"], rel=1e-5)
+        if p.kind == "protrusion":
+            assert p.representative == t["representative"] and p.source == t["source"]
 
 
 @pytest.mark.parametrize("name", ["c2_1.off", "c3_2.off", "c5_3.off"])
@@ -31,7 +31,7 @@ def test_segment_equals_the_tool(tool, creatures, tmp_path, name):
     assert np.array_equal(s.labels, labels)
     same_parts(s, out)
     assert s.part_count == len(out["parts"]) and s.protrusion_count == s.part_count - 1
-    assert s.salient_points == out["salient_points"] and s.groups == out["groups"]
+    assert len(s.salient) == out["salient_points"] and s.groups == out["groups"]
     assert set(s.timings_ms) == set(out["timings_ms"]) - {"read"}
 
 

@@ -522,6 +522,20 @@ class database {
     return distance_matrix(policy_ground_distance(policy_));
   }
 
+  /// `distance_matrix(d)(i, j)` to the bit, without the matrix: the pair solved as the matrix
+  /// solves it (the object of the lower index first), 0 when i == j. Throws `invalid_argument`
+  /// for an index out of range.
+  template <class D>
+    requires arg_node_distance<D, typename Policy::unary_type, typename Policy::binary_type>
+  double distance(std::size_t i, std::size_t j, const D& d) const {
+    if (i >= size() || j >= size())
+      throw invalid_argument("database::distance: object " + std::to_string(std::max(i, j)) +
+                             " of a database of " + std::to_string(size()));
+    if (i == j) return 0;
+    weighted_arg_workspace<> ws;
+    return distance(entries_[std::min(i, j)].graph, entries_[std::max(i, j)].graph, d, ws);
+  }
+
   /// The n x n matrix of the global distances of `distance`'s fusion: the core costs under `d`
   /// of the objects' whole attributes, with a zero diagonal. Throws `invalid_argument` when an
   /// object has none. `fusion()` of `distance_matrix` with the weight 0 and this matrix is
