@@ -9,7 +9,8 @@ the segmentation; `arges query --json`: the graph of the query mesh and the quer
 of N runs; the Python side the wall time of the call (median of N), which also converts the
 arrays, builds the topology (the tool counts it in its reading), releases the GIL and starts
 the call's thread. Meshes: generated creatures of 4000 vertices (`arges creature`), the
-database 20 of them (four kinds)."""
+database 20 of them (four kinds); then a database of --objects objects (those 20 ARGs again
+and again) queried by the tool and from Python."""
 import argparse
 import json
 import pathlib
@@ -39,6 +40,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("tool", help="the arges tool (build/bin/arges)")
     parser.add_argument("--repeat", type=int, default=10)
+    parser.add_argument("--objects", type=int, default=100000,
+                        help="the size of the large database (default 100000)")
     a = parser.parse_args()
     with tempfile.TemporaryDirectory() as d:
         folder = pathlib.Path(d)
@@ -80,6 +83,26 @@ def main():
         print(f"query     C++ graph {cpp_graph:8.2f} ms + query {cpp_query:.3f} ms (tool, {len(db)}"
               f" objects) | Python arg_of {py_arg:.2f} ms, query_arg {py_query_arg:.3f} ms"
               f" (overhead {py_query_arg - cpp_query:.3f} ms), query(V, F) {py_query:.2f} ms")
+
+        # A large database: the 20 objects' ARGs added again and again under other names (each
+        # added from Python as an ARG, Database.add), saved, then the same query by the tool
+        # and from Python.
+        big = arges.Database()
+        graphs = [(o.name, o.class_, o.arg) for o in db]
+        start = time.perf_counter()
+        for r in range(a.objects // len(graphs)):
+            for name, cls, graph in graphs:
+                big.add(f"{name}#{r}", graph, cls=cls)
+        add_s = time.perf_counter() - start
+        big_file = folder / "big.arges"
+        big.save(big_file)
+        runs = [tool_json(a.tool, "query", big_file, mesh, "-k", 10, "--json")
+                for _ in range(a.repeat)]
+        cpp_big = statistics.median(r["time_ms"]["query"] for r in runs)
+        py_big = wall_ms(lambda: big.query_arg(g, 10), a.repeat)
+        print(f"query of {len(big)}: C++ query {cpp_big:.2f} ms (tool) | Python query_arg"
+              f" {py_big:.2f} ms (overhead {py_big - cpp_big:.2f} ms, {py_big / cpp_big:.2f}x);"
+              f" {len(big)} add() calls took {add_s:.1f} s")
 
 
 if __name__ == "__main__":

@@ -202,7 +202,7 @@ class py_database {
     }
     std::vector<std::uint64_t> ordinals(items.size());
     std::iota(ordinals.begin(), ordinals.end(), std::uint64_t{0});
-    ready();
+    idle();
     const busy guard(indexing_);
     const std::optional<std::filesystem::path> file =
         save_to.is_none() ? std::nullopt
@@ -234,8 +234,8 @@ class py_database {
     if (cls.is_none()) throw invalid_argument("add: cls, the object's class, is missing");
     const std::string label = classes_for(py::make_tuple(cls), 1, 1, "add", "meshes").front();
     refuse_present(name, "add");
-    const topology t = topology_for(v, f);
-    const arg_handle g = run_interruptible([&] { return arg_handle(db_->describe(t)); });
+    const arg_handle g = py::isinstance<any_arg>(v) && f.is_none() ? v.cast<arg_handle>()
+                                                                     : describe(v, f);
     db_->add(name, label, *g, db_->next_ordinal());
   }
 
@@ -255,7 +255,7 @@ class py_database {
       } catch (const invalid_argument& e) {
         throw invalid_argument("add_many: meshes[" + std::to_string(i) + "]: " + e.what());
       }
-    ready();
+    idle();
     const busy guard(indexing_);
     // Every mesh is described in parallel, then added in the order given, on the calling
     // thread's C++ worker: the same database at any thread count. A mesh that fails is skipped
@@ -314,7 +314,7 @@ class py_database {
   // The topology of a mesh given as a path (read as `index` reads its meshes) or as arrays or a
   // mesh object (repaired with the database's repair options as `arges query` repairs its mesh).
   topology topology_for(const py::handle& v, const py::handle& f) const {
-    const any_database& d = ready();
+    const any_database& d = idle();
     if (is_path(v) && f.is_none()) {
       const auto path = v.cast<std::filesystem::path>();
       py::gil_scoped_release release;
@@ -434,7 +434,7 @@ class py_database {
   }
 
   py::list objects(const py::slice& s) const {
-    const any_database& d = ready();
+    const any_database& d = idle();
     py::ssize_t start = 0, stop = 0, step = 0, n = 0;
     if (!s.compute(static_cast<py::ssize_t>(d.size()), &start, &stop, &step, &n))
       throw py::error_already_set();
@@ -444,11 +444,11 @@ class py_database {
   }
 
   bool contains(const py::handle& name) const {
-    return py::isinstance<py::str>(name) && ready().find(name.cast<std::string>()).has_value();
+    return py::isinstance<py::str>(name) && idle().find(name.cast<std::string>()).has_value();
   }
 
   void remove(const py::handle& key) {
-    ready();
+    idle();
     if (py::isinstance<py::str>(key)) {
       if (!db_->remove(key.cast<std::string>())) throw py::key_error(key.cast<std::string>());
       return;
@@ -456,13 +456,17 @@ class py_database {
     db_->remove(db_->name_and_label(position(key)).first);
   }
 
-  /// The database, its fusion's scales measured after objects were added or removed; refused
-  /// while `index` or `add_many` runs on another thread.
-  any_database& ready() const {
+  /// The database, refused while `index` or `add_many` runs on another thread.
+  any_database& idle() const {
     if (indexing_)
       throw invalid_argument("the database is being filled (by another thread): wait for "
                              "index() or add_many()");
-    db_->settle();
+    return *db_;
+  }
+  /// `idle()`, its fusion's scales measured after objects were added or removed: for what
+  /// measures distances or records the scales.
+  any_database& ready() const {
+    idle().settle();
     return *db_;
   }
 
@@ -521,14 +525,14 @@ class py_database {
   }
 
   void refuse_present(const std::string& name, const char* who) const {
-    if (ready().find(name))
+    if (idle().contains(name))
       throw invalid_argument(std::string(who) + ": \"" + name +
                              "\" is in the database already (del db[name] first)");
   }
 
   // The position of the object `key`: an int (negative from the end) or a name.
   std::size_t position(const py::handle& key) const {
-    const auto n = static_cast<long long>(ready().size());
+    const auto n = static_cast<long long>(idle().size());
     if (py::isinstance<py::str>(key)) {
       if (const auto i = db_->find(key.cast<std::string>())) return *i;
       throw py::key_error(key.cast<std::string>());
@@ -580,7 +584,7 @@ objects (retrieval/fusion.hpp). `whole`: e.g. the distance matrix of a Database(
 "whole") of the same objects in the same order. Raises ValueError for matrices not square of
 one size, a negative weight or a mean that is not positive.)");
 
-  const auto header = [](const py_database& d) { return d.ready().header(); };
+  const auto header = [](const py_database& d) { return d.idle().header(); };
   py::class_<py_database>(m, "Database",
                           "A retrieval database: objects with a name, a class and an ARG, "
                           "indexed and queried as by `arges index` and `arges query`; its files "
@@ -630,7 +634,8 @@ Returns {"requested", "already_present", "indexed", "skipped": [(name, class, re
            R"(add(name, V, F=None, cls) -> None
 
 Adds one object from memory: V, F arrays (any real and integer dtypes), V a mesh object
-with vertices and faces, or V a file's path (read as index() reads it); cls its class
+with vertices and faces, V a file's path (read as index() reads it), or V an ARG of the
+database's arg_of() (made elsewhere, e.g. on Dask workers: ARGs pickle); cls its class
 (required, by keyword after a mesh object or a path: db.add("cat", mesh, cls="cat")). The mesh
 is repaired with the database's repair options, segmented and described as index() does; it
 comes after the objects present. Raises ValueError when the name is present, MeshError when
@@ -685,13 +690,13 @@ and DCG in percent for "all" and per class ("classes"), with "method" (EMD-CRSP+
 The GIL is released; Ctrl-C cancels it.)")
       .def(
           "graph",
-          [](const py_database& d, std::size_t i) { return arg_handle(d.ready().graph(i)); },
+          [](const py_database& d, std::size_t i) { return arg_handle(d.idle().graph(i)); },
           "i"_a, "graph(i) -> ARG: the ARG of object i (db[i].arg).")
       .def("merge", &py_database::merged, "others"_a,
            "merge(others) -> Database: this database joined with `others` (a list), as `arges "
            "merge`: the same policies and parameters, objects in labels order, an object in two "
            "with different classes or ARGs a ValueError.")
-      .def("__len__", [](const py_database& d) { return d.ready().size(); })
+      .def("__len__", [](const py_database& d) { return d.idle().size(); })
       .def("__getitem__", &py_database::objects, "key"_a)
       .def("__getitem__", &py_database::object, "key"_a)
       .def("__contains__", &py_database::contains, "name"_a)
@@ -703,13 +708,13 @@ The GIL is released; Ctrl-C cancels it.)")
                                          builtins.attr("range")(builtins.attr("len")(self)));
            })
       .def_property_readonly(
-          "names", [](const py_database& d) { return d.ready().names(); },
+          "names", [](const py_database& d) { return d.idle().names(); },
           "The objects' names (their keys), in order")
       .def_property_readonly(
-          "classes", [](const py_database& d) { return d.ready().labels(); },
+          "classes", [](const py_database& d) { return d.idle().labels(); },
           "The objects' classes, in the order of names")
       .def_property_readonly(
-          "skipped", [](const py_database& d) { return skipped_list(d.ready().skipped()); },
+          "skipped", [](const py_database& d) { return skipped_list(d.idle().skipped()); },
           "The meshes that could not be indexed: [(name, class, reason)]")
       .def_property_readonly(
           "attributes", [=](const py_database& d) { return header(d).policy_name; },
@@ -731,7 +736,8 @@ The GIL is released; Ctrl-C cancels it.)")
       .def_property_readonly(
           "fusion",
           [=](const py_database& d) {
-            const global_fusion f = global_fusion::from_parameters(header(d).fusion_parameters);
+            const global_fusion f =
+                global_fusion::from_parameters(d.ready().header().fusion_parameters);
             return py::dict("weight"_a = f.weight, "part_scale"_a = f.part_scale,
                             "whole_scale"_a = f.whole_scale);
           },
@@ -743,7 +749,7 @@ The GIL is released; Ctrl-C cancels it.)")
           "How meshes are made valid (\"strict\": validated only), as the file records it")
       .def("__repr__", [=](const py_database& d) {
         const auto h = header(d);
-        return "<arges.Database: " + std::to_string(d.ready().size()) + " objects, " +
+        return "<arges.Database: " + std::to_string(d.idle().size()) + " objects, " +
                h.policy_name + ", " + h.segmentation_name + ">";
       });
 }

@@ -214,6 +214,8 @@ class any_database {
                            const std::string& reason, std::uint64_t ordinal) = 0;
   /// The ordinal after every object's and skipped mesh's: an object added with it comes last.
   virtual std::uint64_t next_ordinal() const = 0;
+  /// True when an object or a skipped mesh is called `name`.
+  virtual bool contains(const std::string& name) const = 0;
   /// The position of the object `name`, if present; its name and class.
   virtual std::optional<std::size_t> find(const std::string& name) const = 0;
   virtual std::pair<std::string, std::string> name_and_label(std::size_t i) const = 0;
@@ -343,12 +345,13 @@ class database_of final : public any_database {
                    std::uint64_t ordinal) override {
     db_.add_skipped({name, label, ordinal, reason});
   }
-  std::uint64_t next_ordinal() const override {
+  std::uint64_t next_ordinal() const override {  // both lists are in the order of ordinals
     std::uint64_t next = 0;
-    for (const auto& e : db_.entries()) next = std::max(next, e.ordinal + 1);
-    for (const auto& s : db_.skipped()) next = std::max(next, s.ordinal + 1);
+    if (!db_.entries().empty()) next = db_.entries().back().ordinal + 1;
+    if (!db_.skipped().empty()) next = std::max(next, db_.skipped().back().ordinal + 1);
     return next;
   }
+  bool contains(const std::string& name) const override { return db_.contains(name); }
   std::optional<std::size_t> find(const std::string& name) const override {
     const auto e = db_.entries();
     for (std::size_t i = 0; i < e.size(); ++i)

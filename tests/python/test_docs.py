@@ -60,3 +60,18 @@ def test_the_docstrings_list_every_method_s_options_with_their_types():
     assert re.search(r"^  linkage \(transitive\|representative; default transitive\): ", doc, re.M)
     assert re.search(r"^  base_vertices \(an integer; \[1, 1024\]; default 64\): ", doc, re.M)
     assert "kept" in declared_options(arges.arg.__doc__)
+
+
+def test_the_tutorial_runs(tmp_path, monkeypatch, capsys):
+    """docs/python.md's tutorial: its python blocks, in order, in one namespace, in an empty
+    folder."""
+    page = pathlib.Path(__file__).parents[2] / "docs" / "python.md"
+    tutorial = page.read_text().split("## Tutorial", 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"^```python\n(.*?)^```", tutorial, re.M | re.S)
+    assert len(blocks) >= 4
+    monkeypatch.chdir(tmp_path)
+    scope = {}
+    for k, block in enumerate(blocks):
+        exec(compile(block, f"docs/python.md, tutorial block {k + 1}", "exec"), scope)
+    assert (tmp_path / "creature.svg").read_text().startswith("<svg")
+    assert "Segmentation" in capsys.readouterr().out

@@ -205,3 +205,23 @@ def test_the_distance_of_a_pair_is_the_matrix_s(creatures, indexed):
         indexed.distance(arges.arg(V, F, arges.segment(V, F).labels), 0)
     with pytest.raises(IndexError):
         indexed.distance(0, n)
+
+
+def test_args_cross_processes_and_fill_a_database(creatures, indexed):
+    from concurrent.futures import ProcessPoolExecutor
+    import multiprocessing
+
+    # ARGs made in worker processes (as on Dask workers), pickled back and added.
+    paths = [str(p) for _, p, _ in arges.read_labels(creatures / "labels.tsv")]
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        graphs = list(pool.map(describe_with_defaults, paths))
+    db = arges.Database()
+    for (name, _, cls), g in zip(arges.read_labels(creatures / "labels.tsv"), graphs):
+        db.add(name, g, cls=cls)
+    assert np.array_equal(db.distance_matrix(), indexed.distance_matrix())
+    with pytest.raises(ValueError, match="attributes"):
+        db.add("mpeg7", arges.Database(attributes="mpeg7").arg_of(paths[0]), cls="x")
+
+
+def describe_with_defaults(path):
+    return arges.Database().arg_of(path)
