@@ -25,7 +25,7 @@ cmake_dependent_option(ARGES_PACKAGE_TESTS "Test the install and the use from an
 option(ARGES_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (Clang; docs/fuzzing.md)" OFF)
 option(ARGES_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(ARGES_TESTS "" CACHE STRING
-    "The test files to build, by area (\"emd;mesh\" builds test_emd and test_mesh); empty: all")
+    "The test files to build, by area (\"emd;mesh\" builds test_emd and test_mesh; core: every file not named test_cgal_*); empty: all")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(argesDependencies)

@@ -14,7 +14,9 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "^test_" "" area ${name})
-  if(ARGES_TESTS AND NOT area IN_LIST ARGES_TESTS)
+  # ARGES_TESTS names areas; "core" stands for every area tested without CGAL.
+  if(ARGES_TESTS AND NOT area IN_LIST ARGES_TESTS
+     AND NOT ("core" IN_LIST ARGES_TESTS AND NOT name MATCHES "^test_cgal"))
     continue()
   endif()
   if(name MATCHES "^test_cgal" AND NOT ARGES_WITH_CGAL)

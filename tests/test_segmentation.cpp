@@ -1,9 +1,10 @@
-// Tests of the evaluation measures: the segmentation scores of the Princeton Segmentation
-// Benchmark, the `.seg` format, and the retrieval measures of the Princeton Shape Benchmark.
-// Expected values are computed by hand in the comments.
+// Tests of the segmentation (include/arges/segmentation) that need the core only: the
+// protrusion function, the segmentation scores of the Princeton Segmentation Benchmark and the
+// `.seg` format. Expected values are computed by hand in the comments.
 #include <doctest/doctest.h>
 
-#include <arges/retrieval/measures.hpp>
+#include <arges/arges.hpp>
+#include <arges/segmentation/protrusion.hpp>
 #include <arges/segmentation/scores.hpp>
 #include <arges/segmentation/seg_file.hpp>
 #include <algorithm>
@@ -364,166 +365,63 @@ TEST_CASE(".seg files: round trip and errors") {
   std::filesystem::remove(path);
 }
 
-// --- Retrieval measures --------------------------------------------------------------------
-
 namespace {
 
-// Six objects: 0, 1, 2 of class A, 3, 4 of B, 5 alone in C. Row q: distances from query q.
-Eigen::MatrixXd six_distances() {
-  Eigen::MatrixXd d(6, 6);
-  d << 0.0, 0.5, 0.2, 0.2, 0.9, 0.7,  // ranking 2 3 1 5 4 (2 before 3: the tie goes by index)
-      0.3, 0.0, 0.3, 0.3, 0.1, 0.2,   // ranking 4 5 0 2 3 (three-way tie at 0.3)
-      0.1, 0.4, 0.0, 0.6, 0.8, 0.9,   // ranking 0 1 3 4 5
-      0.5, 0.4, 0.3, 0.0, 0.6, 0.1,   // ranking 5 2 1 0 4
-      0.2, 0.2, 0.2, 0.1, 0.0, 0.2,   // ranking 3 0 1 2 5
-      0.1, 0.2, 0.3, 0.4, 0.5, 0.0;   // class of one: excluded
-  return d;
+// An ellipsoid with semi-axes 3, 1, 0.6: pf is largest at the two tips of the long axis.
+eigen_mesh ellipsoid(int levels) {
+  eigen_mesh m = test::icosphere(levels);
+  m.V.col(0) *= 3;
+  m.V.col(2) *= 0.6;
+  return m;
 }
 
-const std::vector<std::string> six_labels{"A", "A", "A", "B", "B", "C"};
+double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double hi = 0, worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    hi = std::max(hi, std::abs(b[i]));
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  }
+  return worst / hi;
+}
 
 }  // namespace
 
-TEST_CASE("retrieval measures: small rankings by hand, with ties and a class of one") {
-  const auto ev = evaluate_retrieval(six_distances(), six_labels);
-  CHECK(ev.queries == 5);
-  CHECK(ev.excluded == 1);
-  CHECK(!ev.per_query[5]);
-  CHECK(ev.classes.count("C") == 0);
-  const double l3 = std::log2(3.0), l5 = std::log2(5.0);
-
-  // Query 0 (R = 2): relevance 1 0 1 0 0. E over all 5: P = 2/5, R' = 1, E = 2/(5/2 + 1) = 4/7.
-  // DCG = (1 + 1/log2 3) / (1 + 1/log2 2). Precision 1 at recall 1/2, 2/3 at recall 1.
-  const auto& q0 = ev.per_query[0]->scores;
-  CHECK(q0.nn == 1);
-  CHECK(q0.ft == doctest::Approx(0.5));
-  CHECK(q0.st == doctest::Approx(1));
-  CHECK(q0.e == doctest::Approx(4.0 / 7));
-  CHECK(q0.dcg == doctest::Approx((1 + 1 / l3) / 2));
-  const auto& p0 = ev.per_query[0]->precision;
-  REQUIRE(p0.size() == 20);
-  CHECK(p0[0] == doctest::Approx(1));
-  CHECK(p0[9] == doctest::Approx(1));  // recall 0.5
-  CHECK(p0[10] == doctest::Approx(2.0 / 3));
-  CHECK(p0[19] == doctest::Approx(2.0 / 3));
-
-  // Query 1: the tie at 0.3 is ranked 0, 2, 3 by index, so relevance 0 0 1 1 0: ST = 2/2 (any
-  // other order of the tie that puts 3 before 0 or 2 would give 1/2).
-  const auto& q1 = ev.per_query[1]->scores;
-  CHECK(q1.nn == 0);
-  CHECK(q1.ft == 0);
-  CHECK(q1.st == doctest::Approx(1));
-  CHECK(q1.e == doctest::Approx(4.0 / 7));
-  CHECK(q1.dcg == doctest::Approx((1 / l3 + 1 / std::log2(4.0)) / 2));
-  // Precision 1/3 at the first relevant, 2/4 at the second: interpolated 1/2 at every level.
-  for (double p : ev.per_query[1]->precision) CHECK(p == doctest::Approx(0.5));
-
-  const auto& q2 = ev.per_query[2]->scores;  // relevance 1 1 0 0 0: perfect but for E
-  CHECK(q2.nn == 1);
-  CHECK(q2.ft == 1);
-  CHECK(q2.st == 1);
-  CHECK(q2.dcg == doctest::Approx(1));
-
-  // Query 3 (R = 1): its one relevant object last of 5. E: P = 1/5, R' = 1: 1/3.
-  const auto& q3 = ev.per_query[3]->scores;
-  CHECK(q3.nn == 0);
-  CHECK(q3.ft == 0);
-  CHECK(q3.st == 0);
-  CHECK(q3.e == doctest::Approx(1.0 / 3));
-  CHECK(q3.dcg == doctest::Approx(1 / l5));
-  for (double p : ev.per_query[3]->precision) CHECK(p == doctest::Approx(0.2));
-
-  // Query 4: the nearest, 3, is its only relevant object.
-  const auto& q4 = ev.per_query[4]->scores;
-  CHECK(q4.nn == 1);
-  CHECK(q4.ft == 1);
-  CHECK(q4.dcg == doctest::Approx(1));
-
-  // Averages: per class over its queries, overall over the five counted queries.
-  const auto& a = ev.classes.at("A");
-  CHECK(ev.class_queries.at("A") == 3);
-  CHECK(a.nn == doctest::Approx(2.0 / 3));
-  CHECK(a.ft == doctest::Approx(0.5));
-  CHECK(a.st == doctest::Approx(1));
-  CHECK(a.e == doctest::Approx(4.0 / 7));
-  CHECK(a.dcg == doctest::Approx(((1 + 1 / l3) / 2 + (1 / l3 + 0.5) / 2 + 1) / 3));
-  const auto& b = ev.classes.at("B");
-  CHECK(b.nn == doctest::Approx(0.5));
-  CHECK(b.e == doctest::Approx(1.0 / 3));
-  CHECK(b.dcg == doctest::Approx((1 / l5 + 1) / 2));
-  CHECK(ev.all.nn == doctest::Approx(3.0 / 5));
-  CHECK(ev.all.ft == doctest::Approx(2.5 / 5));
-  CHECK(ev.all.st == doctest::Approx(4.0 / 5));
-  CHECK(ev.all.e == doctest::Approx((3 * 4.0 / 7 + 2.0 / 3) / 5));
-  REQUIRE(ev.pr_curve.size() == 20);
-  CHECK(ev.pr_curve[0].recall == doctest::Approx(0.05));
-  CHECK(ev.pr_curve[0].precision == doctest::Approx((1 + 0.5 + 1 + 0.2 + 1) / 5));
-  CHECK(ev.pr_curve[19].recall == doctest::Approx(1));
-  CHECK(ev.pr_curve[19].precision == doctest::Approx((2.0 / 3 + 0.5 + 1 + 0.2 + 1) / 5));
-  CHECK(ev.class_pr_curves.at("B")[19].precision == doctest::Approx(0.6));
-
-  const auto pc = percent(ev.all);
-  CHECK(pc.nn == doctest::Approx(60));
-  CHECK(pc.ft == doctest::Approx(50));
-}
-
-TEST_CASE("retrieval measures: the three entry points agree") {
-  const Eigen::MatrixXd d = six_distances();
-  const auto by_matrix = evaluate_retrieval(d, six_labels);
-  const auto by_callable = evaluate_retrieval(
-      6, [&](index_t q, index_t o) { return d(q, o); }, six_labels);
-  const std::vector<std::vector<index_t>> rankings{
-      {2, 3, 1, 5, 4}, {4, 5, 0, 2, 3}, {0, 1, 3, 4, 5},
-      {5, 2, 1, 0, 4}, {3, 0, 1, 2, 5}, {0, 1, 2, 3, 4}};
-  const auto by_ranking = evaluate_rankings(rankings, six_labels);
-  for (const auto* ev : {&by_callable, &by_ranking}) {
-    CHECK(ev->all.nn == doctest::Approx(by_matrix.all.nn));
-    CHECK(ev->all.st == doctest::Approx(by_matrix.all.st));
-    CHECK(ev->all.dcg == doctest::Approx(by_matrix.all.dcg));
-    CHECK(ev->pr_curve[10].precision == doctest::Approx(by_matrix.pr_curve[10].precision));
+TEST_CASE("protrusion function: maxima at the tips, sampled close to exact") {
+  const topology t = make_topology(ellipsoid(3));
+  const auto exact = protrusion::exact{}(t);
+  const auto sampled = protrusion::sampled{}(t);
+  const auto argmax = [](const std::vector<double>& f) {
+    return static_cast<index_t>(std::max_element(f.begin(), f.end()) - f.begin());
+  };
+  for (const auto* pf : {&exact, &sampled}) {
+    const index_t top = argmax(*pf);
+    CHECK(std::abs(t.positions[top].x()) > 2.9);  // a tip of the long axis
+    const auto low = static_cast<index_t>(std::min_element(pf->begin(), pf->end()) - pf->begin());
+    CHECK(std::abs(t.positions[low].x()) < 0.6);  // the waist, within two edges
   }
+  CHECK(max_relative_difference(sampled, exact) < 0.02);
+  protrusion::sampled few{{.base_vertices = 8}};
+  CHECK(max_relative_difference(few(t), exact) > max_relative_difference(sampled, exact));
 }
 
-TEST_CASE("retrieval measures: E-Measure over the first 32 of a larger collection") {
-  // Two classes of 20, each object nearest to its own class: NN = FT = ST = DCG = 1. The first
-  // 32 results hold all 19 relevant objects: P = 19/32, R' = 1, E = 2 * 19 / (32 + 19).
-  std::vector<std::string> labels;
-  for (int i = 0; i < 40; ++i) labels.push_back(i < 20 ? "x" : "y");
-  const auto ev = evaluate_retrieval(
-      40, [&](index_t q, index_t o) { return labels[static_cast<std::size_t>(q)] ==
-                                             labels[static_cast<std::size_t>(o)] ? 0.1 : 1.0; },
-      labels);
-  CHECK(ev.queries == 40);
-  CHECK(ev.all.nn == 1);
-  CHECK(ev.all.ft == doctest::Approx(1));
-  CHECK(ev.all.st == doctest::Approx(1));
-  CHECK(ev.all.dcg == doctest::Approx(1));
-  CHECK(ev.all.e == doctest::Approx(38.0 / 51));
-  for (const auto& p : ev.pr_curve) CHECK(p.precision == doctest::Approx(1));
-  // Ten results only: E over them, P = 10/10, R' = 10/19.
-  const auto short_e = evaluate_retrieval(
-      40, [&](index_t q, index_t o) { return labels[static_cast<std::size_t>(q)] ==
-                                             labels[static_cast<std::size_t>(o)] ? 0.1 : 1.0; },
-      labels, {.e_measure_depth = 10});
-  CHECK(short_e.all.e == doctest::Approx(2 / (1 + 19.0 / 10)));
-}
-
-TEST_CASE("retrieval measures: bad input") {
-  const Eigen::MatrixXd d = six_distances();
-  const std::vector<std::string> five(six_labels.begin(), six_labels.end() - 1);
-  CHECK_THROWS_AS(evaluate_retrieval(d, five), invalid_argument);
-  CHECK_THROWS_AS(evaluate_retrieval(Eigen::MatrixXd(6, 5), six_labels), invalid_argument);
-  Eigen::MatrixXd nan = d;
-  nan(2, 4) = std::nan("");
-  CHECK_THROWS_WITH(evaluate_retrieval(nan, six_labels),
-                    doctest::Contains("object 4 from query 2 is NaN"));
-  const std::vector<std::vector<index_t>> repeated{
-      {2, 3, 1, 5, 4}, {4, 4, 0, 2, 3}, {0, 1, 3, 4, 5},
-      {5, 2, 1, 0, 4}, {3, 0, 1, 2, 5}, {0, 1, 2, 3, 4}};
-  CHECK_THROWS_WITH(evaluate_rankings(repeated, six_labels), doctest::Contains("query 1"));
-  const std::vector<std::vector<index_t>> with_self{
-      {0, 3, 1, 5, 4}, {4, 5, 0, 2, 3}, {0, 1, 3, 4, 5},
-      {5, 2, 1, 0, 4}, {3, 0, 1, 2, 5}, {0, 1, 2, 3, 4}};
-  CHECK_THROWS_WITH(evaluate_rankings(with_self, six_labels), doctest::Contains("query 0"));
-  CHECK_THROWS_AS(evaluate_retrieval(d, six_labels, {.recall_levels = 0}), invalid_argument);
+TEST_CASE("protrusion function: invariant under rotation, scale and renumbering") {
+  const eigen_mesh m = ellipsoid(3);
+  const topology t = make_topology(m);
+  const double scale = 2.5;
+  const topology moved = make_topology(test::transformed(m, scale));
+  std::vector<int> vmap;
+  const topology renum = make_topology(test::renumbered(m, &vmap));
+  // pf has units of length^3: divide by scale^3 to compare.
+  auto check = [&](auto policy, double tol) {
+    const auto a = policy(t);
+    auto b = policy(moved);
+    for (double& x : b) x /= scale * scale * scale;
+    CHECK(max_relative_difference(b, a) < tol);
+    const auto c = policy(renum);
+    std::vector<double> back(a.size());
+    for (std::size_t v = 0; v < a.size(); ++v) back[v] = c[vmap[v]];
+    CHECK(max_relative_difference(back, a) < tol);
+  };
+  check(protrusion::exact{}, 1e-9);
+  check(protrusion::sampled{}, 0.02);  // a different sample set where geometry ties
 }
