@@ -1,5 +1,8 @@
-# One executable per area: tests/test_<area>.cpp. Files named test_cgal_*.cpp link arges::cgal;
-# the others prove that the core needs Eigen (and oneTBB, LEMON) only.
+# One executable per area, named after it: test_<area>.cpp tests include/arges/<area> (a folder, or
+# a header at the top) with the core only, and test_cgal_<area>.cpp holds the cases that need CGAL,
+# <area> being the folder or header of include/arges/cgal they test, else the core area they test.
+# Files named test_cgal_*.cpp link arges::cgal; the others prove that the core needs Eigen (and
+# oneTBB, LEMON) only.
 include(argesWarnings)
 find_package(doctest REQUIRED)
 include(doctest)

@@ -4,7 +4,7 @@
 # (LDIR/N.seg) and scored against the other humans of N (a copy of the benchmark folder whose
 # seg/N/ lacks K). The mean over K must be the mesh's human-vs-human figure, computed by the
 # library's evaluator (score_against_each_other, segmentation/scores.hpp), whose means over the
-# benchmark reproduce the published human row (tests/test_cgal_psb_scores.cpp). Exit 77 (a
+# benchmark reproduce the published human row (tests/test_cgal_segmentation.cpp). Exit 77 (a
 # skip) when PSB is empty. The tolerance, 1e-6, is the rounding of the JSON's six significant
 # digits averaged over the humans.
 set -euo pipefail

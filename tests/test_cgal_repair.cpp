@@ -1,8 +1,10 @@
-// Tests of the hole repair (cgal/repair.hpp) on seeded holes (generate/holes.hpp) cut
-// into spheres, generated creatures and PSB meshes: holes within the limits are filled by a
-// faired patch, the segmentation and the EMD-CRSP ranking of the holed mesh are those of the
-// closed one, and a larger opening is refused with its size or, with raised limits, filled and
-// reported.
+// Tests of the repair (include/arges/cgal/repair.hpp): the defects it mends (flipped faces,
+// duplicates, non-manifold vertices and edges, small holes, extra components, zero-area faces)
+// and those it refuses; the loss it allows; and the hole repair on seeded holes
+// (generate/holes.hpp) cut into spheres, generated creatures and PSB meshes: holes within the
+// limits are filled by a faired patch, the segmentation and the EMD-CRSP ranking of the holed
+// mesh are those of the closed one, and a larger opening is refused with its size or, with
+// raised limits, filled and reported.
 #include <doctest/doctest.h>
 #include <tbb/parallel_for.h>
 
@@ -24,10 +26,13 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "creature_cases.hpp"
+#include "mesh_files.hpp"
 #include "shapes.hpp"
 #include "skip.hpp"
 
@@ -257,26 +262,6 @@ TEST_CASE("loss: PSB mesh 351 loses under 1 % of its faces, and its labels are t
   CHECK(input_face_labels(r, segment(r.topo).labels).size() == 10380);
 }
 
-TEST_CASE("holes: the generator cuts seeded discs, the same for the same seed") {
-  const topology t = make_topology(test::icosphere(4));
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    CAPTURE(seed);
-    const holed_mesh a = cut_holes(t, {.seed = seed}), b = cut_holes(t, {.seed = seed});
-    CHECK(a.mesh.F == b.mesh.F);
-    REQUIRE(a.holes.size() >= 1);
-    CHECK(a.holes.size() <= 4);
-    std::size_t removed = 0;
-    for (const cut_hole& h : a.holes) {
-      CHECK(h.boundary_edges >= 6);
-      CHECK(h.boundary_edges <= 60 + 2);  // one face adds at most two edges past the target
-      CHECK(h.area_fraction <= 0.025);
-      removed += h.faces;
-    }
-    CHECK(a.kept_faces.size() + removed == t.face_count());
-    CHECK_THROWS_WITH_AS(validate(a.mesh), doctest::Contains("open boundary"), invalid_mesh);
-  }
-}
-
 TEST_CASE("holes: a hole within the limits is filled by a faired patch on the surface") {
   const topology t = make_topology(test::icosphere(4));
   const hole_options o{.seed = 3, .min_holes = 1, .max_holes = 1, .min_edges = 30,
@@ -501,4 +486,322 @@ TEST_CASE("holes: PSB meshes with holes are nearer to their original than to the
     CHECK(e.own[i] < e.nearest_other[i]);
     CHECK(e.rand_error[i] <= 0.02);  // the bound of docs/results.md, "Meshes with holes", mesh by mesh
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Repair (cgal/repair.hpp).
+
+namespace {
+
+using test::off;
+using test::tetra_faces;
+using test::tetra_points;
+using test::write_file;
+
+// `m` with the faces of `flip` traversed the other way.
+eigen_mesh flipped(eigen_mesh m, const std::vector<Eigen::Index>& flip) {
+  for (Eigen::Index f : flip) std::swap(m.F(f, 1), m.F(f, 2));
+  return m;
+}
+
+// The faces of `m` whose centroid satisfies `pred`.
+template <class P>
+std::vector<Eigen::Index> faces_where(const eigen_mesh& m, P pred) {
+  std::vector<Eigen::Index> out;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const Eigen::Vector3d c =
+        (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3;
+    if (pred(c)) out.push_back(f);
+  }
+  return out;
+}
+
+// The union of two meshes, b's vertices after a's; the vertices of b listed in `glue` as
+// (b vertex, a vertex) are replaced by a's, which makes the two share them.
+eigen_mesh joined(const eigen_mesh& a, const eigen_mesh& b,
+                  const std::vector<std::pair<int, int>>& glue = {}) {
+  std::vector<int> map(static_cast<std::size_t>(b.V.rows()), -1);
+  for (const auto& [vb, va] : glue) map[static_cast<std::size_t>(vb)] = va;
+  int next = static_cast<int>(a.V.rows());
+  for (auto& x : map)
+    if (x < 0) x = next++;
+  eigen_mesh m;
+  m.V.resize(next, 3);
+  m.V.topRows(a.V.rows()) = a.V;
+  for (Eigen::Index v = 0; v < b.V.rows(); ++v)
+    if (const int w = map[static_cast<std::size_t>(v)]; w >= a.V.rows()) m.V.row(w) = b.V.row(v);
+  m.F.resize(a.F.rows() + b.F.rows(), 3);
+  m.F.topRows(a.F.rows()) = a.F;
+  for (Eigen::Index f = 0; f < b.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      m.F(a.F.rows() + f, k) = map[static_cast<std::size_t>(b.F(f, k))];
+  return m;
+}
+
+eigen_mesh translated(eigen_mesh m, const Eigen::RowVector3d& t) {
+  m.V.rowwise() += t;
+  return m;
+}
+
+mesh_defect defect_of(const eigen_mesh& m) {
+  try {
+    validate(m);
+  } catch (const invalid_mesh& e) {
+    return e.defect();
+  }
+  FAIL("the mesh is valid");
+  return mesh_defect::empty;
+}
+
+// Checks what every repair must give: a valid closed manifold, a report that says it changed
+// and names the input's defect, and the same area as `clean` within 1 %.
+repaired_mesh check_repair(const eigen_mesh& broken, const eigen_mesh& clean,
+                           const repair_options& options = {}) {
+  const mesh_defect defect = defect_of(broken);
+  repaired_mesh r = repair(broken, options);
+  CAPTURE(r.report.to_string());
+  CHECK(r.report.changed);
+  CHECK(r.report.input_defect == defect);
+  validate(r.mesh);
+  CHECK(2 * r.topo.edge_vertices.size() == 3 * r.topo.faces.size());
+  CHECK(r.topo.area == doctest::Approx(make_topology(clean).area).epsilon(0.01));
+  CHECK(r.topo.faces.size() == static_cast<std::size_t>(r.mesh.F.rows()));
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("repair: a valid mesh passes through byte for byte") {
+  for (const eigen_mesh& m : {test::icosphere(2), test::renumbered(test::icosphere(3))}) {
+    const repaired_mesh r = repair(m);
+    CHECK_FALSE(r.report.changed);
+    CHECK(r.report.to_string() == "unchanged");
+    CHECK(r.report.to_json().rfind("{\"changed\": false, \"points_merged\": 0", 0) == 0);
+    REQUIRE(r.mesh.V.rows() == m.V.rows());
+    REQUIRE(r.mesh.F.rows() == m.F.rows());
+    CHECK(std::memcmp(r.mesh.V.data(), m.V.data(), sizeof(double) * std::size_t(m.V.size())) == 0);
+    CHECK(r.mesh.F == m.F);
+    CHECK(r.topo.faces.size() == static_cast<std::size_t>(m.F.rows()));
+  }
+}
+
+TEST_CASE("repair: one flipped face") {
+  const eigen_mesh clean = test::icosphere(2);
+  const repaired_mesh r = check_repair(flipped(clean, {17}), clean);
+  CHECK(r.report.faces_flipped == 1);
+  CHECK(r.mesh.V.rows() == clean.V.rows());
+  CHECK(r.mesh.F.rows() == clean.F.rows());
+  CHECK(r.report.vertices_split == 0);
+  CHECK(r.report.to_string() == "repaired (inconsistent_orientation): 1 faces flipped");
+  CHECK(r.report.to_json().find("\"faces_flipped\": 1,") != std::string::npos);
+  CHECK(r.report.to_json().find("\"input_defect\": \"inconsistent_orientation\"") !=
+        std::string::npos);
+}
+
+TEST_CASE("repair: a flipped region, half and three quarters of the faces") {
+  const eigen_mesh clean = test::icosphere(3);
+  for (double z : {0.0, -0.5}) {
+    CAPTURE(z);
+    const auto region = faces_where(clean, [&](const Eigen::Vector3d& c) { return c.z() > z; });
+    const repaired_mesh r = check_repair(flipped(clean, region), clean);
+    // Outward orientation is geometric: exactly the flipped faces are turned back.
+    CHECK(r.report.faces_flipped == region.size());
+    CHECK(r.mesh.V.rows() == clean.V.rows());
+    CHECK(r.mesh.F.rows() == clean.F.rows());
+  }
+}
+
+TEST_CASE("repair: the whole mesh inside out") {
+  const eigen_mesh clean = test::icosphere(2);
+  std::vector<Eigen::Index> all(static_cast<std::size_t>(clean.F.rows()));
+  for (std::size_t f = 0; f < all.size(); ++f) all[f] = static_cast<Eigen::Index>(f);
+  // Consistent but inward: make_topology rejects it (inside_out: the Katz-Tal capacities
+  // need the outward sign of the dihedral angles), and repair turns every face over.
+  const repaired_mesh r = check_repair(flipped(clean, all), clean);
+  CHECK(r.report.input_defect == mesh_defect::inside_out);
+  CHECK(r.report.faces_flipped == static_cast<std::size_t>(clean.F.rows()));
+  CHECK(r.mesh.V.rows() == clean.V.rows());
+}
+
+TEST_CASE("repair: duplicated faces, with either orientation") {
+  const eigen_mesh clean = test::icosphere(2);
+  for (bool reverse : {false, true}) {
+    eigen_mesh m = clean;
+    m.F.conservativeResize(m.F.rows() + 1, 3);
+    m.F.row(m.F.rows() - 1) = clean.F.row(30);
+    if (reverse) std::swap(m.F(m.F.rows() - 1, 0), m.F(m.F.rows() - 1, 1));
+    const repaired_mesh r = check_repair(m, clean);
+    CHECK(r.report.duplicate_faces_removed == 1);
+    CHECK(r.mesh.F.rows() == clean.F.rows());
+    CHECK(r.mesh.V.rows() == clean.V.rows());
+    CHECK(r.report.faces_flipped == 0);
+  }
+}
+
+TEST_CASE("repair: two spheres glued at one vertex") {
+  // Vertex 3 of the icosphere is the antipode of vertex 0: the sphere moved by twice vertex 0
+  // touches the first one at vertex 0 exactly.
+  const eigen_mesh a = test::icosphere(2), small = test::icosphere(1);
+  const Eigen::RowVector3d p = a.V.row(0);
+  const eigen_mesh m = joined(a, translated(small, 2 * p), {{3, 0}});
+  CHECK(defect_of(m) == mesh_defect::non_manifold_vertex);
+  // The small sphere is a fifth of the faces and half the area: above the default max_loss.
+  const repaired_mesh r = check_repair(m, a, {.max_loss = 0.5});
+  CHECK(r.report.vertices_split == 1);
+  CHECK(r.report.components_dropped == 1);
+  CHECK(r.report.faces_dropped == static_cast<std::size_t>(small.F.rows()));
+  // The vertices of the big sphere, the split copy went with the small one.
+  CHECK(r.mesh.V.rows() == m.V.rows() + 1 - small.V.rows());
+  CHECK(r.mesh.F.rows() == a.F.rows());
+
+  // Without keeping the largest component, the input's error stands.
+  CHECK_THROWS_AS(repair(m, {.keep_largest_component = false}), invalid_mesh);
+  try {
+    (void)repair(m, {.keep_largest_component = false});
+  } catch (const invalid_mesh& e) {
+    CHECK(e.defect() == mesh_defect::non_manifold_vertex);
+    CHECK(contains(e.what(), "repair failed: 2 connected components"));
+  }
+}
+
+TEST_CASE("repair: an edge shared by four faces") {
+  // A small tetrahedron glued on edge (a, b) of the sphere, outside it.
+  const eigen_mesh a = test::icosphere(2);
+  const int va = a.F(0, 0), vb = a.F(0, 1);
+  const Eigen::RowVector3d pa = a.V.row(va), pb = a.V.row(vb);
+  const Eigen::RowVector3d mid = (pa + pb) / 2, out = mid.normalized();
+  eigen_mesh tet;
+  tet.V.resize(4, 3);
+  tet.V << pa, pb, mid + 0.2 * out + 0.1 * (pb - pa).cross(out),
+      mid + 0.2 * out - 0.1 * (pb - pa).cross(out);
+  tet.F.resize(4, 3);
+  tet.F << 0, 1, 2, 1, 0, 3, 0, 3, 2, 1, 2, 3;
+  const eigen_mesh m = joined(a, tet, {{0, va}, {1, vb}});
+  CHECK(defect_of(m) == mesh_defect::non_manifold_edge);
+  const repaired_mesh r = check_repair(m, a);
+  CHECK(r.report.vertices_split >= 2);
+  CHECK(r.report.components_dropped == 1);
+  CHECK(r.report.faces_dropped == 4);
+  CHECK(r.mesh.V.rows() == a.V.rows());
+  CHECK(r.mesh.F.rows() == a.F.rows());
+}
+
+TEST_CASE("repair: a missing face is filled, a large hole is not") {
+  const eigen_mesh clean = test::icosphere(2);
+  eigen_mesh m = clean;
+  m.F.row(9) = m.F.row(m.F.rows() - 1);
+  m.F.conservativeResize(m.F.rows() - 1, 3);
+  const repaired_mesh r = check_repair(m, clean);
+  CHECK(r.report.holes_filled == 1);
+  CHECK(r.report.hole_faces_added == 1);
+  CHECK(r.mesh.F.rows() == clean.F.rows());
+
+  // The southern hemisphere, removed: a hole of many edges stays and the mesh is rejected.
+  const auto north = faces_where(clean, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  eigen_mesh cap = clean;
+  cap.F.resize(static_cast<Eigen::Index>(north.size()), 3);
+  for (std::size_t i = 0; i < north.size(); ++i)
+    cap.F.row(static_cast<Eigen::Index>(i)) = clean.F.row(north[i]);
+  try {
+    (void)repair(cap);
+    FAIL("a hemisphere was repaired");
+  } catch (const invalid_mesh& e) {
+    CHECK(e.defect() == mesh_defect::open_boundary);
+    CHECK(contains(e.what(), "repair failed"));
+  }
+}
+
+TEST_CASE("repair: several components keep the largest") {
+  const eigen_mesh a = test::icosphere(2), b = test::icosphere(1);
+  const eigen_mesh m = joined(a, translated(b, {5, 0, 0}));
+  // A fifth of the faces and half the area: above the default max_loss.
+  CHECK_THROWS_AS(repair(m), invalid_mesh);
+  const repaired_mesh r = check_repair(m, a, {.max_loss = 0.5});
+  CHECK(r.report.components_dropped == 1);
+  CHECK(r.report.faces_dropped == static_cast<std::size_t>(b.F.rows()));
+  CHECK(r.mesh.V.rows() == a.V.rows());
+}
+
+TEST_CASE("repair: a zero-area face") {
+  // Edge (a, b) of face 0 split at its midpoint m on one side only, closed by the zero-area
+  // triangle (m, a, b): a closed manifold with one degenerate face.
+  const eigen_mesh clean = test::icosphere(2);
+  eigen_mesh m = clean;
+  const int a = m.F(0, 0), b = m.F(0, 1), c = m.F(0, 2);
+  const int mid = static_cast<int>(m.V.rows());
+  m.V.conservativeResize(mid + 1, 3);
+  m.V.row(mid) = (m.V.row(a) + m.V.row(b)) / 2;
+  m.F.row(0) << a, mid, c;
+  m.F.conservativeResize(m.F.rows() + 2, 3);
+  m.F.row(m.F.rows() - 2) << mid, b, c;
+  m.F.row(m.F.rows() - 1) << mid, a, b;
+  CHECK(defect_of(m) == mesh_defect::degenerate_face);
+  const repaired_mesh r = check_repair(m, clean);
+  CHECK(r.report.degenerate_faces_removed >= 1);
+  CHECK(r.mesh.V.rows() <= m.V.rows());
+}
+
+TEST_CASE("repair: a random triangle soup is rejected with the input's error") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  eigen_mesh m;
+  m.V.resize(300, 3);
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) m.V.row(v) << u(rng), u(rng), u(rng);
+  m.F.resize(100, 3);
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    m.F.row(f) << static_cast<int>(3 * f), static_cast<int>(3 * f + 1), static_cast<int>(3 * f + 2);
+  const mesh_defect defect = defect_of(m);
+  try {
+    (void)repair(m);
+    FAIL("a random soup was repaired");
+  } catch (const invalid_mesh& e) {
+    CHECK(e.defect() == defect);
+    CHECK(contains(e.what(), "repair failed: the largest of 100 connected components has 1 of"));
+  }
+}
+
+TEST_CASE("repair: defects no repair addresses keep their error") {
+  eigen_mesh m = test::icosphere(1);
+  m.V(4, 1) = std::nan("");
+  CHECK_THROWS_WITH_AS(repair(m), doctest::Contains("non-finite coordinate"), invalid_mesh);
+  m = test::icosphere(1);
+  m.F(3, 2) = 1000;
+  CHECK_THROWS_AS(repair(m), invalid_mesh);
+}
+
+TEST_CASE("repair: from a file, with the path in the error") {
+  const fs::path dup =
+      write_file("dup_repair.off", off(4, 5, tetra_points + tetra_faces + "3 0 1 3\n"));
+  const repaired_mesh r = read_repaired(dup);
+  CHECK(r.report.duplicate_faces_removed == 1);
+  CHECK(r.mesh.F.rows() == 4);
+  // Two triangles: filling their hole would double the faces, so they stay open.
+  const fs::path open = write_file("half.off", off(4, 2, tetra_points + "3 0 2 1\n3 0 1 3\n"));
+  try {
+    (void)read_repaired(open);
+    FAIL("two triangles were repaired");
+  } catch (const invalid_mesh& e) {
+    CHECK(e.defect() == mesh_defect::open_boundary);
+    CHECK(std::string(e.what()).rfind(open.string() + ": open boundary", 0) == 0);
+  }
+}
+
+TEST_CASE("repair: PSB mesh 351, zero-area faces CGAL leaves, stays outward") {
+  const std::string psb = test::psb_folder().string();
+  if (psb.empty()) ARGES_SKIP(test::psb_missing);
+  const fs::path p = fs::path(psb) / "off" / "351.off";
+  const eigen_mesh m = read_mesh(p);
+  CHECK(defect_of(m) == mesh_defect::degenerate_face);
+  const repaired_mesh r = read_repaired(p);
+  CAPTURE(r.report.to_string());
+  CHECK(r.report.degenerate_faces_removed >= 1);
+  CHECK(r.report.faces_flipped == 0);
+  CHECK(r.mesh.V.rows() < m.V.rows());
+  // Zero-area faces removed: the area is the input's.
+  double area = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  CHECK(r.topo.area == doctest::Approx(area).epsilon(1e-3));
 }

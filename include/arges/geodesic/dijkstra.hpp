@@ -3,7 +3,7 @@
 // Geodesic distances in arges are Dijkstra distances along mesh edges, as in the paper
 // (section 3.1: the protrusion function, the salient-point neighbourhoods, the distance D of
 // eq. 2). They overestimate the true surface geodesic by a factor that depends on the mesh
-// (tests/test_mesh.cpp, "Dijkstra geodesics on the icosphere", states the bound measured on an
+// (tests/test_geodesic.cpp, "Dijkstra geodesics on the icosphere", states the bound measured on an
 // icosphere).
 //
 // `dijkstra_search` keeps its buffers between runs and resets only the vertices a run touched,

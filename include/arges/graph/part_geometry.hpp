@@ -16,7 +16,7 @@
 // sum to the object's volume up to rounding: `capping_error` is ~1e-15. Where three parts meet
 // along a loop, the loop of each part differs from its neighbours' and the caps no longer
 // cancel; `capping_error` = |sum of part volumes - object volume| / object volume measures it
-// (tests/test_cgal_arg.cpp reports it on a sphere cut into three sectors).
+// (tests/test_cgal_graph.cpp reports it on a sphere cut into three sectors).
 //
 // Volume moments of a closed oriented triangle surface, by signed tetrahedra from a reference
 // point r (the centre of the object's bounding box, so that rounding does not grow with the

@@ -21,7 +21,7 @@
 //     sum_f area_f |centroid_f - c| / area, c the area-weighted centroid of the surface, not
 //     over vertices. No value when either labelling has no cut (a single segment).
 // With these choices the README's human-versus-human row over all 380 meshes is reproduced to
-// its three decimals (tests/test_cgal_psb_scores.cpp, run by scripts/test).
+// its three decimals (tests/test_cgal_segmentation.cpp, run by scripts/test).
 //
 // Labels are any integers (they are compacted internally); one per face, in face order.
 // Definitions: scores.ipp (compiled.hpp: header-only, or compiled once).

@@ -1,4 +1,4 @@
-// tests/test_cgal_options.cpp: every number option declares its range once (parameters.hpp
+// tests/test_cgal_parameters.cpp: every number option declares its range once (parameters.hpp
 // `value_range`), every reader of a value holds it there, and both ends of every range run to
 // completion on a small mesh.
 #include <doctest/doctest.h>
