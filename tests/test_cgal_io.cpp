@@ -4,10 +4,8 @@
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <doctest/doctest.h>
-#include <unistd.h>
 
 #include <arges/cgal/io.hpp>
-#include <arges/cgal/repair.hpp>
 #include <arges/cgal/surface_mesh.hpp>
 #include <arges/io/mesh_file.hpp>
 #include <algorithm>
@@ -27,8 +25,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "shapes.hpp"
 #include "mesh_files.hpp"
+#include "shapes.hpp"
 #include "skip.hpp"
 
 // The largest single allocation since the last reset: the readers must not allocate what a
@@ -51,7 +49,6 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace fs = std::filesystem;
 using namespace arges;
 using surface_mesh = CGAL::Surface_mesh<cgal_point>;
-
 
 namespace {
 

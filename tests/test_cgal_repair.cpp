@@ -489,7 +489,7 @@ TEST_CASE("holes: PSB meshes with holes are nearer to their original than to the
 }
 
 // ---------------------------------------------------------------------------------------------
-// Repair (cgal/repair.hpp).
+// The defects the repair mends, and those it refuses.
 
 namespace {
 

@@ -689,7 +689,7 @@ creature make_fish(double fin) {
 // (a fin 0.05 thick). Its sweep from the body narrows smoothly, without a jump, and the tail
 // was cut at its saddle, far into the body (PSB fish). The humans cut a fluke at its neck: with
 // `blade` the tail's part is the fluke and the stalk. (A round end is no blade: its section's
-// aspect is near 1, test_mesh's "loop aspect".)
+// aspect is near 1, test_geodesic's "loop aspect".)
 TEST_CASE("merge tree: a tail ending in a blade is cut at the blade's neck") {
   const double body_end = -2.2;
   const creature fish = make_fish(0.8);
