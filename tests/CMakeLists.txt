@@ -1,5 +1,8 @@
-# One executable per area: tests/test_<area>.cpp. Files named test_cgal_*.cpp link arges::cgal;
-# the others prove that the core needs Eigen (and oneTBB, LEMON) only.
+# One executable per area, named after it: test_<area>.cpp tests include/arges/<area> (a folder, or
+# a header at the top) with the core only, and test_cgal_<area>.cpp holds the cases that need CGAL,
+# <area> being the folder or header of include/arges/cgal they test, else the core area they test.
+# Files named test_cgal_*.cpp link arges::cgal; the others prove that the core needs Eigen (and
+# oneTBB, LEMON) only.
 include(argesWarnings)
 find_package(doctest REQUIRED)
 include(doctest)
@@ -14,7 +17,9 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "^test_" "" area ${name})
-  if(ARGES_TESTS AND NOT area IN_LIST ARGES_TESTS)
+  # ARGES_TESTS names areas; "core" stands for every area tested without CGAL.
+  if(ARGES_TESTS AND NOT area IN_LIST ARGES_TESTS
+     AND NOT ("core" IN_LIST ARGES_TESTS AND NOT name MATCHES "^test_cgal"))
     continue()
   endif()
   if(name MATCHES "^test_cgal" AND NOT ARGES_WITH_CGAL)
