@@ -62,21 +62,22 @@ inline int run_creature(int argc, char** argv) {
       faces.push_back({static_cast<std::size_t>(c.mesh.F(f, 0)),
                        static_cast<std::size_t>(c.mesh.F(f, 1)),
                        static_cast<std::size_t>(c.mesh.F(f, 2))});
-    // As CGAL's write_polygon_soup writes each format (PLY and STL binary), to memory.
-    std::ostringstream out(std::ios::binary);
-    const auto np = CGAL::parameters::stream_precision(17);
-    if (ext == ".ply" || ext == ".stl") CGAL::IO::set_mode(out, CGAL::IO::BINARY);
-    const bool written = ext == ".off"   ? CGAL::IO::write_OFF(out, points, faces, np)
-                         : ext == ".obj" ? CGAL::IO::write_OBJ(out, points, faces, np)
-                         : ext == ".ply" ? CGAL::IO::write_PLY(out, points, faces, np)
-                                         : CGAL::IO::write_STL(out, points, faces, np);
-    if (!written) throw std::runtime_error("cannot write " + pos[0]);
-    write_file_atomically(pos[0], out.str(), "the creature");
-    if (labels) {
-      std::ostringstream seg;
-      write_seg(seg, c.labels);
-      write_file_atomically(*labels, seg.str(), "its labels (--labels)");
-    }
+    // As CGAL's write_polygon_soup writes each format (PLY and STL binary).
+    write_file_atomically(
+        pos[0],
+        [&](std::ostream& out) {
+          const auto np = CGAL::parameters::stream_precision(17);
+          if (ext == ".ply" || ext == ".stl") CGAL::IO::set_mode(out, CGAL::IO::BINARY);
+          const bool written = ext == ".off"   ? CGAL::IO::write_OFF(out, points, faces, np)
+                               : ext == ".obj" ? CGAL::IO::write_OBJ(out, points, faces, np)
+                               : ext == ".ply" ? CGAL::IO::write_PLY(out, points, faces, np)
+                                               : CGAL::IO::write_STL(out, points, faces, np);
+          if (!written) throw std::runtime_error("cannot write " + pos[0]);
+        },
+        "the creature");
+    if (labels)
+      write_file_atomically(
+          *labels, [&](std::ostream& seg) { write_seg(seg, c.labels); }, "its labels (--labels)");
     std::printf("%s: creature with %d limbs, %zu vertices, %zu faces\n", pos[0].c_str(), o.limbs,
                 points.size(), faces.size());
     return exit_ok;

@@ -238,20 +238,23 @@ inline int run_eval(int argc, char** argv) {
     for (const auto& r : results) method_curves.emplace_back(r.method, r.ev.pr_curve);
     if (html) {
       const auto t0 = std::chrono::steady_clock::now();
-      std::ostringstream page;
-      write_page_head(page, "Retrieval: " + detail::joined(files));
-      page << "<h2>Precision and recall</h2>\n";
-      write_precision_recall_svg(page, method_curves, "precision-recall");
-      for (std::size_t i = 0; i < results.size(); ++i) {
-        const auto& r = results[i];
-        page << "<h2>" << xml_text(r.method) << "</h2>\n<p class=\"note\">" << xml_text(r.file)
-             << " (" << xml_text(r.indexed_as) << "): " << r.ev.queries << " queries</p>\n";
-        write_scores_table(page, r.ev);
-        page << r.worst_queries;
-      }
-      write_page_tail(page);
-      write_file_atomically(*html, page.str(), "the page (--html)");
-      std::cerr << "page: " << html->string() << " (" << page.str().size() / 1024 << " KiB, "
+      const std::size_t bytes = write_file_atomically(
+          *html,
+          [&](std::ostream& page) {
+            write_page_head(page, "Retrieval: " + detail::joined(files));
+            page << "<h2>Precision and recall</h2>\n";
+            write_precision_recall_svg(page, method_curves, "precision-recall");
+            for (const auto& r : results) {
+              page << "<h2>" << xml_text(r.method) << "</h2>\n<p class=\"note\">"
+                   << xml_text(r.file) << " (" << xml_text(r.indexed_as) << "): " << r.ev.queries
+                   << " queries</p>\n";
+              write_scores_table(page, r.ev);
+              page << r.worst_queries;
+            }
+            write_page_tail(page);
+          },
+          "the page (--html)");
+      std::cerr << "page: " << html->string() << " (" << bytes / 1024 << " KiB, "
                 << std::fixed << std::setprecision(2) << detail::seconds_since(t0) << " s to write)\n";
     }
     if (pr) {

@@ -48,14 +48,17 @@ inline std::pair<std::size_t, std::size_t> range_option(const std::string& optio
 }
 
 inline void write_off(const std::filesystem::path& file, const eigen_mesh& m) {
-  std::ostringstream out;
-  out << std::setprecision(17) << "OFF\n" << m.V.rows() << ' ' << m.F.rows() << " 0\n";
-  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
-    out << m.V(v, 0) << ' ' << m.V(v, 1) << ' ' << m.V(v, 2) << '\n';
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    out << "3 " << m.F(f, 0) << ' ' << m.F(f, 1) << ' ' << m.F(f, 2) << '\n';
   std::filesystem::create_directories(file.parent_path());
-  write_file_atomically(file, out.str(), "a holed mesh");
+  write_file_atomically(
+      file,
+      [&](std::ostream& out) {
+        out << std::setprecision(17) << "OFF\n" << m.V.rows() << ' ' << m.F.rows() << " 0\n";
+        for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+          out << m.V(v, 0) << ' ' << m.V(v, 1) << ' ' << m.V(v, 2) << '\n';
+        for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+          out << "3 " << m.F(f, 0) << ' ' << m.F(f, 1) << ' ' << m.F(f, 2) << '\n';
+      },
+      "a holed mesh");
 }
 
 }  // namespace detail
@@ -114,16 +117,22 @@ inline int run_holes(int argc, char** argv) {
             << ':' << h.holes[k].faces << ':' << h.holes[k].area_fraction;
       rows[i] = row.str();
     });
-    std::ostringstream l, s;
-    l << "path\tclass\n";
-    s << "path\tholes\tsite:boundary_edges:faces:area_fraction\n";
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      l << paths[i] << '\t' << items[i].label << '\n';
-      s << rows[i] << '\n';
-    }
     fs::create_directories(out_dir);
-    write_file_atomically(out_dir / "labels.tsv", l.str(), "the labels file");
-    write_file_atomically(out_dir / "holes.tsv", s.str(), "the holes file");
+    write_file_atomically(
+        out_dir / "labels.tsv",
+        [&](std::ostream& l) {
+          l << "path\tclass\n";
+          for (std::size_t i = 0; i < items.size(); ++i)
+            l << paths[i] << '\t' << items[i].label << '\n';
+        },
+        "the labels file");
+    write_file_atomically(
+        out_dir / "holes.tsv",
+        [&](std::ostream& s) {
+          s << "path\tholes\tsite:boundary_edges:faces:area_fraction\n";
+          for (const auto& row : rows) s << row << '\n';
+        },
+        "the holes file");
     std::printf("%s: %zu meshes with holes\n", out_dir.c_str(), items.size());
     return exit_ok;
   });

@@ -106,11 +106,14 @@ int report_match(const Policy& policy, const std::string& amplifier, const std::
       for (const auto* side : {&a, &b})
         if (!side->object.problem.empty())
           throw format_error("cannot draw " + side->name + ": " + side->object.problem);
-      std::ostringstream picture;
-      write_match_svg(picture, a.object.mesh, b.object.mesh, a.graph.node_count(),
-                      b.graph.node_count(), c,
-                      {.title_a = "A: " + a.name, .title_b = "B: " + b.name});
-      write_file_atomically(*svg, picture.str(), "the picture (--svg)");
+      write_file_atomically(
+          *svg,
+          [&](std::ostream& picture) {
+            write_match_svg(picture, a.object.mesh, b.object.mesh, a.graph.node_count(),
+                            b.graph.node_count(), c,
+                            {.title_a = "A: " + a.name, .title_b = "B: " + b.name});
+          },
+          "the picture (--svg)");
     }
     if (json) {
       std::cout << std::setprecision(9) << "{\"a\": {\"name\": " << json_string(a.name)

@@ -94,16 +94,20 @@ inline int run_query(int argc, char** argv) {
           for (auto& c : answer_cells(db, finder, g, answers, d,
                                       mesh_reading::recorded(db.repair_parameters())))
             cells.push_back(std::move(c));
-          std::ostringstream page;
-          write_page_head(page, positional[1] + ": " + std::to_string(answers.size()) +
-                                    " nearest of " + std::to_string(db.size()));
-          page << "<p class=\"note\">" << xml_text(positional[0]) << ": "
-               << xml_text(detail::method_name(h)) << ", " << amplifier << " amplifier; the query has "
-               << g.protrusion_count() << " protrusions.</p>\n";
-          write_cells(page, cells, "q");
-          write_page_tail(page);
-          write_file_atomically(*html, page.str(), "the page (--html)");
-          std::cerr << "page: " << html->string() << " (" << page.str().size() / 1024
+          const std::size_t bytes = write_file_atomically(
+              *html,
+              [&](std::ostream& page) {
+                write_page_head(page, positional[1] + ": " + std::to_string(answers.size()) +
+                                          " nearest of " + std::to_string(db.size()));
+                page << "<p class=\"note\">" << xml_text(positional[0]) << ": "
+                     << xml_text(detail::method_name(h)) << ", " << amplifier
+                     << " amplifier; the query has " << g.protrusion_count()
+                     << " protrusions.</p>\n";
+                write_cells(page, cells, "q");
+                write_page_tail(page);
+              },
+              "the page (--html)");
+          std::cerr << "page: " << html->string() << " (" << bytes / 1024
                     << " KiB, " << std::fixed << std::setprecision(2)
                     << detail::seconds_since(t2) << " s)\n";
         }

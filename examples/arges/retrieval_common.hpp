@@ -284,9 +284,9 @@ inline void refuse_non_database(const std::string& option, const std::filesystem
 // The precision-recall plot (draw/precision_recall_svg.hpp) written to `file`.
 inline void write_pr_svg(const std::filesystem::path& file, const std::vector<precision_recall_curve>& curves,
                          const std::string& title) {
-  std::ostringstream out;
-  write_precision_recall_svg(out, curves, title);
-  write_file_atomically(file, out.str(), "the precision-recall plot (--pr)");
+  write_file_atomically(
+      file, [&](std::ostream& out) { write_precision_recall_svg(out, curves, title); },
+      "the precision-recall plot (--pr)");
 }
 
 // A mesh file as a topology: repaired (cgal/repair.hpp, what changed said on stderr), or with

@@ -110,22 +110,22 @@ inline int run_segment(int argc, char** argv) {
     const double read_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const segmentation s = pipeline(t);
-    if (ply) {
-      std::ostringstream out;
-      write_segmentation_ply(out, t, s.labels);
-      write_file_atomically(*ply, out.str(), "the coloured mesh (--ply)");
-    }
-    if (svg) {
-      std::ostringstream out;
-      write_segmentation_svg(out, t, s,
-                             {.title = std::filesystem::path(pos[0]).filename().string()});
-      write_file_atomically(*svg, out.str(), "the picture (--svg)");
-    }
-    if (seg) {
-      std::ostringstream out;
-      write_seg(out, input_face_labels(input, s.labels));
-      write_file_atomically(*seg, out.str(), "the face labels (--seg)");
-    }
+    if (ply)
+      write_file_atomically(
+          *ply, [&](std::ostream& out) { write_segmentation_ply(out, t, s.labels); },
+          "the coloured mesh (--ply)");
+    if (svg)
+      write_file_atomically(
+          *svg,
+          [&](std::ostream& out) {
+            write_segmentation_svg(out, t, s,
+                                   {.title = std::filesystem::path(pos[0]).filename().string()});
+          },
+          "the picture (--svg)");
+    if (seg)
+      write_file_atomically(
+          *seg, [&](std::ostream& out) { write_seg(out, input_face_labels(input, s.labels)); },
+          "the face labels (--seg)");
     if (json) {
       std::cout << "{\"mesh\": " << json_string(pos[0]) << ", \"vertices\": " << t.vertex_count()
                 << ", \"faces\": " << t.face_count() << ", \"parts\": [";

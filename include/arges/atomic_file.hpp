@@ -8,8 +8,12 @@
 
 #include <unistd.h>
 
+#include <concepts>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -45,6 +49,20 @@ inline void write_file_atomically(const std::filesystem::path& file, std::string
     throw format_error(file.string() + ": cannot write " + what +
                        " (renaming the temporary file into place: " + ec.message() + ")");
   }
+}
+
+/// Writes to `file`, as the function above does, what `write(out)` puts in the stream `out`
+/// (text, or bytes once the stream is set to a binary format); returns how many bytes. What
+/// `write` throws leaves `file` as it was.
+template <class Write>
+  requires std::invocable<Write&, std::ostream&>
+std::size_t write_file_atomically(const std::filesystem::path& file, Write&& write,
+                                  const std::string& what) {
+  std::ostringstream out;
+  write(static_cast<std::ostream&>(out));
+  const std::string bytes = out.str();
+  write_file_atomically(file, bytes, what);
+  return bytes.size();
 }
 
 }  // namespace arges
