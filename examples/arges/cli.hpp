@@ -364,6 +364,30 @@ inline bool printed_help(arguments& args, const std::string& text) {
   return true;
 }
 
+/// The opening every command shares: its arguments (argv after the command's name) read,
+/// `help()` printed for --help or -h, else `body(args)` run; through `run_command` above, which
+/// turns what either throws into the command's message and exit status.
+template <class Help, class Body>
+int run_command(std::string_view name, std::string_view usage, int argc, char** argv,
+                Help&& help, Body&& body) {
+  return run_command(name, usage, [&] {
+    arguments args(argc, argv);
+    if (printed_help(args, help())) return exit_ok;
+    return body(args);
+  });
+}
+
+/// The value of --threads, `text`, as a count (0, all cores, when not given).
+inline std::size_t thread_count(const std::optional<std::string>& text) {
+  return text ? number<std::size_t>("--threads", *text, thread_range) : 0;
+}
+
+/// The value of an option that names a file, if given.
+inline std::optional<std::filesystem::path> path_option(const std::optional<std::string>& text) {
+  if (!text) return std::nullopt;
+  return std::filesystem::path(*text);
+}
+
 /// The items of a comma-separated option value (`--classes A,B`), empty ones left out; a
 /// `usage_error` naming `option` when none is left.
 inline std::vector<std::string> comma_list(const std::string& option, const std::string& text) {

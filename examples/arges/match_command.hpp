@@ -152,83 +152,109 @@ auto side_from_mesh(const std::string& path, const Segmentation& segment, const 
   return side;
 }
 
+// The command line of `arges match`, read and checked.
+struct match_options {
+  typed_options typed;  // the segmentation options
+  bool repair_typed = false, json = false, strict = false;
+  repair_options repair;
+  std::optional<std::string> method, attributes, attribute_options, db_file, labels;
+  std::optional<std::filesystem::path> svg;
+  std::string amplifier, a, b;  // a, b: the two objects
+};
+
+inline match_options read_match_options(arguments& args) {
+  match_options o;
+  o.typed = take_segmentation_options(args);
+  o.repair = repair_options_from(args, o.repair_typed);
+  o.method = args.option("--method");
+  o.attributes = args.option("--attributes");
+  o.attribute_options = args.option("--attribute-options");
+  o.db_file = args.option("--db");
+  o.labels = args.option("--labels");
+  o.svg = path_option(args.option("--svg"));
+  o.amplifier = args.option("--amplifier").value_or("power");
+  o.json = args.flag("--json");
+  o.strict = args.flag("--strict");
+  const auto pos = args.positional();
+  if (pos.size() != 2) throw usage_error("match takes two objects (A B)");
+  refuse_repair_with_strict(o.strict, o.repair_typed);
+  if (o.labels && !o.db_file) throw usage_error("--labels is for the meshes of --db");
+  if (o.svg) {
+    input_files inputs{{"the object A", pos[0]}, {"the object B", pos[1]}};
+    if (o.db_file) inputs.push_back({"the database", *o.db_file});
+    if (o.labels) inputs.push_back({"the labels file", *o.labels});
+    refuse_input_as_output("--svg", *o.svg, inputs);
+  }
+  o.a = pos[0];
+  o.b = pos[1];
+  return o;
+}
+
+// The match of two mesh files, segmented and described with the policies the command line
+// names.
+inline int match_meshes(const match_options& o) {
+  const std::string method = o.method.value_or(std::string(default_method));
+  refuse_foreign_options({method}, o.method.has_value(), o.typed);
+  const database_header h =
+      policies_header(o.attributes.value_or(std::string(default_attributes)), o.attribute_options,
+                      method, o.typed);
+  // The method as match names a run without DB: by the policies' names alone.
+  database_header named;
+  named.policy_name = h.policy_name;
+  named.segmentation_name = h.segmentation_name;
+  const mesh_reading reading{o.strict, o.repair};
+  // The header is the command line's, its values checked: no error names it as a file.
+  return with_policies("the command line", h, [&]<class P, class S>(P policy, S segment) {
+    const bool draw = o.svg.has_value();
+    const auto a = side_from_mesh(o.a, segment, policy, reading, draw);
+    const auto b = side_from_mesh(o.b, segment, policy, reading, draw);
+    return report_match(policy, o.amplifier, method_name(named), a, b, o.json, o.svg);
+  });
+}
+
+// The match of two objects of the database `o.db_file` (its graphs, or a mesh file segmented
+// and described as its objects were), with its policies; options that would change them are
+// refused.
+inline int match_in_database(const match_options& o) {
+  if (o.method || o.attributes || o.attribute_options || !o.typed.empty() || o.repair_typed)
+    throw usage_error("with --db the attributes, segmentation and repair are DB's");
+  const std::string& file = *o.db_file;
+  const database_header h = read_database_header(file);
+  return with_policies(file, h, [&]<class P, class S>(P policy, S segmentation) {
+    const database<P, S> db = load_database<P, S>(file, policy, segmentation);
+    const mesh_reading reading =
+        o.strict ? mesh_reading{true, {}} : mesh_reading::recorded(db.repair_parameters());
+    const mesh_finder finder(o.labels ? std::filesystem::path(*o.labels) : db.labels_file());
+    using side = match_side<typename database<P, S>::arg_type>;
+    const auto side_of = [&](const std::string& name) {
+      const auto found =
+          std::ranges::find_if(db.entries(), [&](const auto& e) { return e.name == name; });
+      if (found == db.entries().end()) {
+        if (!std::filesystem::exists(name))
+          throw format_error(file + ": no object \"" + name + "\", and no such mesh file");
+        return side_from_mesh(name, db.segmentation(), db.policy(), reading, o.svg.has_value(),
+                              db.fusion().fuses());
+      }
+      side s{found->name, found->graph, {}};
+      if (o.svg) s.object = draw_entry(db, *found, finder, reading, match_picture_cells);
+      return s;
+    };
+    return report_match(db.policy(), o.amplifier, method_name(h), side_of(o.a), side_of(o.b),
+                        o.json, o.svg, db.fusion());
+  });
+}
+
 }  // namespace detail
 
 /// `arges match`: the part correspondence of two objects.
 inline int run_match(int argc, char** argv) {
-  return cli::run_command("match", match_usage, [&] {
-    cli::arguments args(argc, argv);
-    if (cli::printed_help(args, cli::wrapped_usage(match_usage, "usage: ") + match_help +
-                                    cli::segmentation_options_help() + '\n' +
-                                    cli::repair_options_help() + '\n' + cli::exit_status_help()))
-      return cli::exit_ok;
-    const cli::typed_options typed = cli::take_segmentation_options(args);
-    bool repair_typed = false;
-    const repair_options repair_opts = cli::repair_options_from(args, repair_typed);
-    const auto method = args.option("--method"), attributes = args.option("--attributes"),
-               attribute_options = args.option("--attribute-options"),
-               db_file = args.option("--db"), labels = args.option("--labels"),
-               svg_file = args.option("--svg");
-    const std::string amplifier = args.option("--amplifier").value_or("power");
-    const bool json = args.flag("--json"), strict = args.flag("--strict");
-    const auto pos = args.positional();
-    if (pos.size() != 2) throw cli::usage_error("match takes two objects (A B)");
-    if (strict && repair_typed) throw cli::usage_error("--strict runs no repair: no repair option");
-    if (labels && !db_file) throw cli::usage_error("--labels is for the meshes of --db");
-    const std::optional<std::filesystem::path> svg =
-        svg_file ? std::optional<std::filesystem::path>(*svg_file) : std::nullopt;
-    if (svg) {
-      cli::input_files inputs{{"the object A", pos[0]}, {"the object B", pos[1]}};
-      if (db_file) inputs.push_back({"the database", *db_file});
-      if (labels) inputs.push_back({"the labels file", *labels});
-      cli::refuse_input_as_output("--svg", *svg, inputs);
-    }
-
-    if (!db_file) {
-      const std::string m = method.value_or(std::string(cli::default_method));
-      cli::refuse_foreign_options({m}, method.has_value(), typed);
-      const std::string a_name = attributes.value_or(std::string(detail::default_attributes));
-      const mesh_reading reading{strict, repair_opts};
-      return detail::with_policy_type(a_name, [&]<class P>(std::type_identity<P>) {
-        const P policy = P::from_parameters(detail::with_options<P>(P{}.parameters(), attribute_options));
-        return cli::with_segmentation_type(m, [&]<class S>(std::type_identity<S>) {
-          const S segment = cli::with_typed(S{}, typed);
-          database_header h;
-          h.policy_name = P::name;
-          h.segmentation_name = S::name;
-          const auto a = detail::side_from_mesh(pos[0], segment, policy, reading, svg.has_value());
-          const auto b = detail::side_from_mesh(pos[1], segment, policy, reading, svg.has_value());
-          return detail::report_match(policy, amplifier, detail::method_name(h), a, b, json, svg);
-        });
-      });
-    }
-    // From a database: its policies; options that would change them are refused.
-    if (method || attributes || attribute_options || !typed.empty() || repair_typed)
-      throw cli::usage_error("with --db the attributes, segmentation and repair are DB's");
-    const database_header h = read_database_header(*db_file);
-    return detail::with_policies(*db_file, h, [&]<class P, class S>(P policy, S segmentation) {
-      const database<P, S> db = load_database<P, S>(*db_file, policy, segmentation);
-      const mesh_reading reading =
-          strict ? mesh_reading{true, {}} : mesh_reading::recorded(db.repair_parameters());
-      const mesh_finder finder(labels ? std::filesystem::path(*labels) : db.labels_file());
-      using side = detail::match_side<typename database<P, S>::arg_type>;
-      const auto side_of = [&](const std::string& name) {
-        const auto found = std::ranges::find_if(db.entries(), [&](const auto& e) {
-          return e.name == name;
-        });
-        if (found == db.entries().end()) {
-          if (!std::filesystem::exists(name))
-            throw format_error(*db_file + ": no object \"" + name + "\", and no such mesh file");
-          return detail::side_from_mesh(name, db.segmentation(), db.policy(), reading,
-                                        svg.has_value(), db.fusion().fuses());
-        }
-        side s{found->name, found->graph, {}};
-        if (svg) s.object = draw_entry(db, *found, finder, reading, match_picture_cells);
-        return s;
-      };
-      return detail::report_match(db.policy(), amplifier, detail::method_name(h), side_of(pos[0]),
-                                  side_of(pos[1]), json, svg, db.fusion());
-    });
+  const auto help = [] {
+    return wrapped_usage(match_usage, "usage: ") + match_help + segmentation_options_help() +
+           '\n' + repair_options_help() + '\n' + exit_status_help();
+  };
+  return run_command("match", match_usage, argc, argv, help, [](arguments& args) {
+    const detail::match_options o = detail::read_match_options(args);
+    return o.db_file ? detail::match_in_database(o) : detail::match_meshes(o);
   });
 }
 

@@ -35,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "repair_choice.hpp"
+
 namespace arges::cli {
 
 /// The cells along the longest side of the box in which a page's pictures cluster their
@@ -131,17 +133,6 @@ struct page_cell {
   drawn_object object;
   std::vector<part_style> styles;              // by label; empty: the segmentation's colours
   std::optional<correspondence> pairs;         // with the query, for an answer
-};
-
-/// How the tool reads the meshes of a database: repaired with its recorded options, or
-/// validated only ("strict").
-struct mesh_reading {
-  bool strict = false;
-  repair_options repair;
-  static mesh_reading recorded(const std::string& repair_parameters) {
-    if (repair_parameters == "strict") return {true, {}};
-    return {false, repair_options::from_parameters(repair_parameters)};
-  }
 };
 
 /// The object `e` of `db` drawn from its mesh, found by `finder` and read as `reading` says,

@@ -93,15 +93,20 @@ inline global_fusion fusion_of(const database_header& h) {
   return global_fusion::from_parameters(h.fusion_parameters);
 }
 
-// The library's `with_attributes_type` (arges/cgal/policies.hpp), an unknown name a usage
-// error.
-template <class F>
-decltype(auto) with_policy_type(std::string_view name, F&& f) {
+// A usage error for a name that is no offered attribute set's.
+inline void check_attributes_name(std::string_view name) {
   try {
     arges::with_attributes_type(name, [](auto) {});
   } catch (const unknown_policy& e) {
     throw usage_error(e.what());
   }
+}
+
+// The library's `with_attributes_type` (arges/cgal/policies.hpp), an unknown name a usage
+// error, as `with_segmentation_type` (segmentation_choice.hpp) is for the segmentations.
+template <class F>
+decltype(auto) with_attributes_type(std::string_view name, F&& f) {
+  check_attributes_name(name);
   return arges::with_attributes_type(name, std::forward<F>(f));
 }
 
@@ -118,8 +123,27 @@ std::string with_options(const std::string& base, const std::optional<std::strin
   }
 }
 
+// The policies a command line names, as a database header records them: the attribute set
+// `attributes` with the options `attribute_options` (--attribute-options) set on its defaults,
+// the segmentation `method` with the options `typed`; an unknown name or a value a policy does
+// not take is a usage error. A new database records them (index); match builds its graphs
+// with them. Both then get the policies from the header, as from any database's.
+inline database_header policies_header(const std::string& attributes,
+                                       const std::optional<std::string>& attribute_options,
+                                       const std::string& method, const typed_options& typed) {
+  database_header h;
+  h.policy_name = attributes;
+  h.policy_parameters = with_attributes_type(attributes, [&]<class P>(std::type_identity<P>) {
+    return with_options<P>(P{}.parameters(), attribute_options);
+  });
+  h.segmentation_name = method;
+  h.segmentation_parameters = cli::parameters_named(method, typed);
+  return h;
+}
+
 // Calls f with the attribute and segmentation policies the database file `file`, of header
-// `h`, was built with (arges/cgal/policies.hpp; its fusion: `fusion_of(h)`).
+// `h`, was built with (arges/cgal/policies.hpp; its fusion: `fusion_of(h)`): every command
+// gets its policies by name through here.
 template <class F>
 int with_policies(const std::filesystem::path& file, const database_header& h, F&& f) {
   return with_recorded_policies(file, h, std::forward<F>(f));
