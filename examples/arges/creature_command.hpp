@@ -29,12 +29,11 @@ Creature options (cgal/creature.hpp):
 )";
 
 inline int run_creature(int argc, char** argv) {
-  return run_command("creature", creature_usage, [&] {
-    arguments args(argc, argv);
-    if (printed_help(args, wrapped_usage(creature_usage) + creature_help +
-                               options_help(describe_options(creature_options{})) +
-                               exit_status_help()))
-      return exit_ok;
+  const auto help = [] {
+    return wrapped_usage(creature_usage) + creature_help +
+           options_help(describe_options(creature_options{})) + exit_status_help();
+  };
+  return run_command("creature", creature_usage, argc, argv, help, [](arguments& args) {
     // Each value within the range creature_options declares for its field.
     creature_options o;
     apply_typed(o, take_declared(args, describe_options(o)));

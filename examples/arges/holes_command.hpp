@@ -61,65 +61,94 @@ inline void write_off(const std::filesystem::path& file, const eigen_mesh& m) {
       "a holed mesh");
 }
 
+// The command line of `arges holes`, read and checked.
+struct holes_options {
+  hole_options holes;
+  std::uint64_t seed = 1;
+  std::filesystem::path labels_file, out_dir;
+};
+
+inline holes_options read_holes_options(arguments& args) {
+  holes_options o;
+  if (const auto v = args.option("--seed")) o.seed = number<std::uint64_t>("--seed", *v);
+  if (const auto v = args.option("--holes")) {
+    const auto [lo, hi] = range_option("--holes", *v);
+    o.holes.min_holes = static_cast<int>(lo);
+    o.holes.max_holes = static_cast<int>(hi);
+  }
+  if (const auto v = args.option("--edges")) {
+    const auto [lo, hi] = range_option("--edges", *v);
+    o.holes.min_edges = std::max<std::size_t>(lo, 3);
+    o.holes.max_edges = hi;
+  }
+  if (const auto v = args.option("--max-area"))
+    o.holes.max_area_fraction = number<double>("--max-area", *v, 0.0);
+  const auto pos = args.positional();
+  if (pos.size() != 2) throw usage_error("holes takes a labels file and an output folder");
+  o.labels_file = pos[0];
+  o.out_dir = pos[1];
+  return o;
+}
+
+// The paths, relative to the output folder, of the holed meshes of `items` (an OFF file each
+// where its mesh is relative to the labels file); a usage error when an output would be one of
+// the files read or OUTDIR the labels file's folder.
+inline std::vector<std::string> holed_paths(const holes_options& o,
+                                            const std::vector<labelled_mesh>& items) {
+  namespace fs = std::filesystem;
+  const fs::path folder = o.labels_file.parent_path();
+  if (same_file(o.out_dir, folder.empty() ? fs::path(".") : folder))
+    throw usage_error("OUTDIR " + o.out_dir.string() + " is the folder of " +
+                      o.labels_file.string() + ": the holed meshes would replace its meshes");
+  input_files inputs{{"the labels file", o.labels_file}};
+  for (const auto& m : items) inputs.push_back({"the mesh", m.path});
+  std::vector<std::string> paths(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    fs::path rel = items[i].path.lexically_relative(folder);
+    rel.replace_extension(".off");
+    paths[i] = rel.generic_string();
+    refuse_input_as_output("OUTDIR", o.out_dir / rel, inputs);
+  }
+  for (const char* name : {"labels.tsv", "holes.tsv"})
+    refuse_input_as_output("OUTDIR", o.out_dir / name, inputs);
+  return paths;
+}
+
+// Cuts the holes into each mesh of `items` (in parallel), writes it to its path of `paths` and
+// returns its row of holes.tsv.
+inline std::vector<std::string> cut_and_write(const holes_options& o,
+                                              const std::vector<labelled_mesh>& items,
+                                              const std::vector<std::string>& paths) {
+  std::vector<std::string> rows(items.size());
+  tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
+    // Repaired first (PSB 351 has zero-area faces): the holes are cut into a closed mesh.
+    const topology t = read_repaired(items[i].path).topo;
+    hole_options oi = o.holes;
+    oi.seed = o.seed * 1000003 + i;
+    const holed_mesh h = cut_holes(t, oi);
+    write_off(o.out_dir / paths[i], h.mesh);
+    std::ostringstream row;
+    row << std::setprecision(4) << paths[i] << '\t' << h.holes.size() << '\t';
+    for (std::size_t k = 0; k < h.holes.size(); ++k)
+      row << (k ? ";" : "") << to_string(h.holes[k].site) << ':' << h.holes[k].boundary_edges
+          << ':' << h.holes[k].faces << ':' << h.holes[k].area_fraction;
+    rows[i] = row.str();
+  });
+  return rows;
+}
+
 }  // namespace detail
 
 inline int run_holes(int argc, char** argv) {
-  namespace fs = std::filesystem;
-  return run_command("holes", holes_usage, [&] {
-    arguments args(argc, argv);
-    if (printed_help(args, wrapped_usage(holes_usage) + holes_help + exit_status_help()))
-      return exit_ok;
-    hole_options o;
-    std::uint64_t seed = 1;
-    if (const auto v = args.option("--seed")) seed = number<std::uint64_t>("--seed", *v);
-    if (const auto v = args.option("--holes")) {
-      const auto [lo, hi] = detail::range_option("--holes", *v);
-      o.min_holes = static_cast<int>(lo);
-      o.max_holes = static_cast<int>(hi);
-    }
-    if (const auto v = args.option("--edges")) {
-      const auto [lo, hi] = detail::range_option("--edges", *v);
-      o.min_edges = std::max<std::size_t>(lo, 3);
-      o.max_edges = hi;
-    }
-    if (const auto v = args.option("--max-area"))
-      o.max_area_fraction = number<double>("--max-area", *v, 0.0);
-    const auto pos = args.positional();
-    if (pos.size() != 2) throw usage_error("holes takes a labels file and an output folder");
-    const fs::path labels_file = pos[0], out_dir = pos[1];
-    const auto items = read_labels(labels_file);
-    const fs::path folder = labels_file.parent_path();
-    if (same_file(out_dir, folder.empty() ? fs::path(".") : folder))
-      throw usage_error("OUTDIR " + out_dir.string() + " is the folder of " +
-                        labels_file.string() + ": the holed meshes would replace its meshes");
-    input_files inputs{{"the labels file", labels_file}};
-    for (const auto& m : items) inputs.push_back({"the mesh", m.path});
-    std::vector<std::string> rows(items.size()), paths(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      fs::path rel = items[i].path.lexically_relative(folder);
-      rel.replace_extension(".off");
-      paths[i] = rel.generic_string();
-      refuse_input_as_output("OUTDIR", out_dir / rel, inputs);
-    }
-    for (const char* name : {"labels.tsv", "holes.tsv"})
-      refuse_input_as_output("OUTDIR", out_dir / name, inputs);
-    tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
-      // Repaired first (PSB 351 has zero-area faces): the holes are cut into a closed mesh.
-      const topology t = read_repaired(items[i].path).topo;
-      hole_options oi = o;
-      oi.seed = seed * 1000003 + i;
-      const holed_mesh h = cut_holes(t, oi);
-      detail::write_off(out_dir / paths[i], h.mesh);
-      std::ostringstream row;
-      row << std::setprecision(4) << paths[i] << '\t' << h.holes.size() << '\t';
-      for (std::size_t k = 0; k < h.holes.size(); ++k)
-        row << (k ? ";" : "") << to_string(h.holes[k].site) << ':' << h.holes[k].boundary_edges
-            << ':' << h.holes[k].faces << ':' << h.holes[k].area_fraction;
-      rows[i] = row.str();
-    });
-    fs::create_directories(out_dir);
+  const auto help = [] { return wrapped_usage(holes_usage) + holes_help + exit_status_help(); };
+  return run_command("holes", holes_usage, argc, argv, help, [](arguments& args) {
+    const detail::holes_options o = detail::read_holes_options(args);
+    const auto items = read_labels(o.labels_file);
+    const std::vector<std::string> paths = detail::holed_paths(o, items);
+    const std::vector<std::string> rows = detail::cut_and_write(o, items, paths);
+    std::filesystem::create_directories(o.out_dir);
     write_file_atomically(
-        out_dir / "labels.tsv",
+        o.out_dir / "labels.tsv",
         [&](std::ostream& l) {
           l << "path\tclass\n";
           for (std::size_t i = 0; i < items.size(); ++i)
@@ -127,13 +156,13 @@ inline int run_holes(int argc, char** argv) {
         },
         "the labels file");
     write_file_atomically(
-        out_dir / "holes.tsv",
+        o.out_dir / "holes.tsv",
         [&](std::ostream& s) {
           s << "path\tholes\tsite:boundary_edges:faces:area_fraction\n";
           for (const auto& row : rows) s << row << '\n';
         },
         "the holes file");
-    std::printf("%s: %zu meshes with holes\n", out_dir.c_str(), items.size());
+    std::printf("%s: %zu meshes with holes\n", o.out_dir.c_str(), items.size());
     return exit_ok;
   });
 }

@@ -8,22 +8,20 @@ namespace arges::cli {
 
 inline constexpr const char* merge_usage = "arges merge DB... -o DB";
 
+inline constexpr const char* merge_help =
+    "usage: arges merge DB... -o DB\n"
+    "\n"
+    "Joins database files built with the same attributes (the shards of arges index --shard)\n"
+    "into one, in the order of the labels file. An object in two inputs must have the same\n"
+    "class and graph (and mesh file, where both recorded it). The output may be one of the\n"
+    "inputs (all are read before it is written), the way to grow a database by a shard;\n"
+    "any other existing file there must be an arges database.\n";
+
 /// `arges merge`: joins database files (the shards of `arges index --shard`) into one.
 inline int run_merge(int argc, char** argv) {
-  static constexpr const char* help =
-      "usage: arges merge DB... -o DB\n"
-      "\n"
-      "Joins database files built with the same attributes (the shards of arges index --shard)\n"
-      "into one, in the order of the labels file. An object in two inputs must have the same\n"
-      "class and graph (and mesh file, where both recorded it). The output may be one of the\n"
-      "inputs (all are read before it is written), the way to grow a database by a shard;\n"
-      "any other existing file there must be an arges database.\n";
-  return cli::run_command("merge", merge_usage, [&] {
-    cli::arguments args(argc, argv);
-    if (cli::printed_help(args, std::string(help) + cli::exit_status_help())) return cli::exit_ok;
-    const auto out = args.last("-o");
-    const std::optional<std::filesystem::path> output =
-        out ? std::optional<std::filesystem::path>(*out) : std::nullopt;
+  const auto help = [] { return std::string(merge_help) + exit_status_help(); };
+  return run_command("merge", merge_usage, argc, argv, help, [](arguments& args) {
+    const std::optional<std::filesystem::path> output = path_option(args.last("-o"));
     std::vector<std::filesystem::path> inputs;
     for (const auto& a : args.positional()) inputs.emplace_back(a);
     if (inputs.empty()) throw detail::usage_error("no database to merge");
