@@ -1,6 +1,6 @@
-// examples/arges/cli.hpp: what every command of the `arges` tool shares: argument lists and
-// numbers, the exit status and error messages, JSON string escaping, durations, a progress bar
-// on stderr.
+// examples/arges/cli.hpp: what every command of the `arges` tool shares: its opening
+// (`run_command`: the arguments read, --help, errors), argument lists and numbers, the exit
+// status and error messages, JSON string escaping, durations, a progress bar on stderr.
 #pragma once
 
 #include <sys/stat.h>

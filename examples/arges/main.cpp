@@ -2,7 +2,9 @@
 // one file each (*_command.hpp, namespace arges::cli), reads its arguments with the one reader
 // cli::arguments (cli.hpp; the policies' options from their declarations,
 // segmentation_choice.hpp, repair_choice.hpp), calls the library and prints; no algorithm
-// lives here. Each `run_<command>(argc, argv)` gets the arguments after the command's name.
+// lives here. Each `run_<command>(argc, argv)` gets the arguments after the command's name and
+// opens with cli::run_command; its body reads the options, computes, then prints text or JSON,
+// each a named step of its file.
 #include <cstring>
 #include <iostream>
 #include <string_view>

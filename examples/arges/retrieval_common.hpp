@@ -142,8 +142,8 @@ inline database_header policies_header(const std::string& attributes,
 }
 
 // Calls f with the attribute and segmentation policies the database file `file`, of header
-// `h`, was built with (arges/cgal/policies.hpp; its fusion: `fusion_of(h)`): every command
-// gets its policies by name through here.
+// `h`, was built with (arges/cgal/policies.hpp; its fusion: `fusion_of(h)`): every retrieval
+// command gets its policies by name through here.
 template <class F>
 int with_policies(const std::filesystem::path& file, const database_header& h, F&& f) {
   return with_recorded_policies(file, h, std::forward<F>(f));
