@@ -4,6 +4,7 @@
 // the definitions below are ordinary (not inline) functions.
 #include "arges/cgal/attributes/crsp.ipp"
 #include "arges/cgal/attributes/mpeg7.ipp"
+#include "arges/cgal/face_tracing.ipp"
 #include "arges/cgal/generate/creature.ipp"
 #include "arges/cgal/io.ipp"
 #include "arges/cgal/repair.ipp"

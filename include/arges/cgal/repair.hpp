@@ -26,9 +26,10 @@
 //   6. orient the closed result outward (positive enclosed volume, else reverse all faces);
 //   7. validate with `make_topology`;
 //   8. trace each input face to the face on its three points (`repaired_mesh::face_of_input`;
-//      a removed one to the face nearest to it) and refuse a repair that removed more than
-//      `max_loss` of the input's faces or area: one vertex sent to 1e7 makes every face of
-//      normal size flat against the bounding box, and the repair would keep a remnant.
+//      a removed one to the face nearest to it: face_tracing.hpp) and refuse a repair that
+//      removed more than `max_loss` of the input's faces or area: one vertex sent to 1e7 makes
+//      every face of normal size flat against the bounding box, and the repair would keep a
+//      remnant.
 // A mesh that is still invalid after that, or whose defect no repair can address (no face,
 // an index out of range, a non-finite coordinate), keeps the `invalid_mesh` of the validation
 // of the input, its message followed by what stopped the repair.
