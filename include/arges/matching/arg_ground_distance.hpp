@@ -39,7 +39,6 @@
 #include "arges/graph/arg.hpp"
 #include "arges/matching/column_distances.hpp"
 
-
 namespace arges {
 
 namespace amplify {
@@ -193,78 +192,6 @@ signature<arg_node<U, B>> arg_signature(const arg<U, B>& g, std::size_t n) {
 }
 
 namespace detail {
-
-// arg_costs' matched and deleted costs pair by pair, any norm: the sums pair by pair, then the
-// roots and amplifiers in a pass of vectors (map_in_place): they were the bulk of the time,
-// and a vector of AVX-512 computes 8 roots or divisions in the time of one.
-template <class U, class B, class Amplifier, class Norm>
-void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g,
-                        const arg_ground_distance<Amplifier, Norm>& d, double* matched,
-                        double* deleted) {
-  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
-  for (std::size_t i = 0; i < p; ++i) {
-    double* row = matched + i * q;
-    const U& su = s.unary[i + 1];
-    const B& sb = s.binary[i + 1];
-    if (s_is_g)
-      for (std::size_t j = 0; j < q; ++j)
-        row[j] = d.normal_squared(su, sb, l.unary[j + 1], l.binary[j + 1]);
-    else
-      for (std::size_t j = 0; j < q; ++j)
-        row[j] = d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
-  }
-  const auto matched_map = [&](double x) { return d.amplify.matched(x); };
-  const auto deleted_map = [&](double x) { return d.amplify.deleted(x); };
-  map_in_place<true>(matched, cells, matched_map);
-  // l2's distance is std::sqrt of its square: the root in the pass gives d.deleted's bits.
-  constexpr bool l2 = std::same_as<Norm, norm::l2>;
-  for (std::size_t j = 0; j < q; ++j) {
-    const auto values = attribute_values(l.unary[j + 1]);
-    const auto to = d.delete_values(values.size());
-    deleted[j] = l2 ? d.norm.squared(values, to) : d.norm(values, to);
-  }
-  map_in_place<l2>(deleted, q, deleted_map);
-}
-
-// arg_costs' matched and deleted costs with the vectorised kernel (column_distances.hpp), for
-// the L2 and L1 norms: l's protrusions are its columns, s's its rows, u_delete one more row;
-// the kernel applies the amplifiers. Out of line: inlined, it made the small matches of a
-// database scan, which take the pairs' way, slower (docs/performance.md; bench_retrieval).
-template <class U, class B, class Amplifier, class Norm>
-[[gnu::noinline]] void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l,
-                                            const arg_ground_distance<Amplifier, Norm>& d,
-                                            double* matched, double* deleted) {
-  constexpr bool l2 = std::same_as<Norm, norm::l2>;
-  constexpr auto sums = l2 ? component_sum::squares : component_sum::magnitudes;
-  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
-  const std::size_t unary_size = attribute_values(l.unary[1]).size();
-  const std::size_t binary_size = attribute_values(l.binary[1]).size();
-  const auto checked = [](std::span<const double> x, std::size_t size) {
-    if (x.size() != size) throw_length_mismatch(x.size(), size);  // the norms' error
-    return x;
-  };
-  thread_local attribute_columns columns;
-  thread_local std::vector<const double*> pointers;  // l's unary, l's binary, s's, s's
-  pointers.resize(2 * (q + p));
-  const auto l_unary = std::span(pointers).first(q), l_binary = std::span(pointers).subspan(q, q);
-  const auto s_unary = std::span(pointers).subspan(2 * q, p);
-  const auto s_binary = std::span(pointers).subspan(2 * q + p, p);
-  for (std::size_t j = 0; j < q; ++j) {
-    l_unary[j] = checked(attribute_values(l.unary[j + 1]), unary_size).data();
-    l_binary[j] = checked(attribute_values(l.binary[j + 1]), binary_size).data();
-  }
-  for (std::size_t i = 0; i < p; ++i) {
-    s_unary[i] = checked(attribute_values(s.unary[i + 1]), unary_size).data();
-    s_binary[i] = checked(attribute_values(s.binary[i + 1]), binary_size).data();
-  }
-  columns.assign(l_unary, l_binary, unary_size, binary_size);
-  column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::root_of_squares>(
-      {s_unary, binary_size > 0 ? s_binary : s_binary.first(0)}, columns, matched, q,
-      [&](double x) { return d.amplify.matched(x); });
-  const double* deleting[] = {checked(d.delete_values(unary_size), unary_size).data()};
-  column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::unary_sum, 1>(
-      {deleting, {}}, columns, deleted, q, [&](double x) { return d.amplify.deleted(x); });
-}
 
 // The costs of two ARGs, for both paths of arg_distance: A(D_normal) of protrusion i + 1 of s
 // against j + 1 of l into matched[i * q + j] (p x q), B(D_delete) of l's protrusion j + 1 into

@@ -1,5 +1,6 @@
 // arges/matching/column_distances.hpp: the attribute distances of many pairs at once, vectorised
-// across columns; the kernel of the ARG costs (arg_ground_distance.hpp).
+// across columns, and the two ways of the ARG costs on them (`arg_costs_by_columns`,
+// `arg_costs_by_pairs`), between which arg_ground_distance.hpp's `arg_costs` picks.
 //
 // For rows r (each a unary and a binary attribute vector) against columns j stored transposed
 // (value k of column j at values[k * stride + j]), every lane of a SIMD register takes one
@@ -25,9 +26,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <span>
 #include <vector>
+
+#include "arges/emd/ground_distance.hpp"
+#include "arges/graph/arg.hpp"
+#include "arges/math/norms.hpp"
 
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
 #define ARGES_X86_LANES 1
@@ -326,19 +332,94 @@ void column_distances(attribute_rows rows, const attribute_columns& c, double* o
 }
 
 /// x[k] = map(sqrt(x[k])) (`root`) or map(x[k]) for k < n, a vector of the lane set in use at a
-/// time: the roots and divisions of the costs computed pair by pair (arg_ground_distance.hpp),
+/// time: the roots and divisions of the costs computed pair by pair (arg_costs_by_pairs below),
 /// which a vector of AVX-512 computes 8 at a time in the time of one. The same bits as in
-/// scalar code, with column_distances' caveat on `map`. Fewer than 8 values go one by one: a
-/// vector load of values just stored one by one waits for the stores to retire, which made
-/// the 3-node costs of bench_emd half again as slow (arg_part_costs/3: 35 ns to 54).
+/// scalar code, with column_distances' caveat on `map`. Fewer than 8 values go one by one (the
+/// scalar lanes): a vector load of values just stored one by one waits for the stores to
+/// retire, which made the 3-node costs of bench_emd slower (docs/performance.md, "Measured
+/// choices cited by the code").
 template <bool root, class Map>
 void map_in_place(double* x, std::size_t n, const Map& map) {
-  if (n < 8) {
-    for (std::size_t k = 0; k < n; ++k) x[k] = map(root ? std::sqrt(x[k]) : x[k]);
-    return;
-  }
+  if (n < 8)
+    return kernels_of<scalar_lanes>::type::template map_in_place<scalar_lanes, root>(x, n, map);
   with_lane_set(
       [&]<class L>() { kernels_of<L>::type::template map_in_place<L, root>(x, n, map); });
+}
+
+/// arg_costs' matched and deleted costs (arg_ground_distance.hpp) pair by pair, for an
+/// `arg_ground_distance` `d` of any norm; s_is_g: s is the first argument of `d`. The sums pair
+/// by pair, then the roots and amplifiers in a pass of vectors (map_in_place): they were the
+/// bulk of the time, and a vector of AVX-512 computes 8 roots or divisions in the time of one.
+template <class U, class B, class D>
+void arg_costs_by_pairs(const arg<U, B>& s, const arg<U, B>& l, bool s_is_g, const D& d,
+                        double* matched, double* deleted) {
+  using Norm = decltype(D::norm);
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1, cells = p * q;
+  for (std::size_t i = 0; i < p; ++i) {
+    double* row = matched + i * q;
+    const U& su = s.unary[i + 1];
+    const B& sb = s.binary[i + 1];
+    if (s_is_g)
+      for (std::size_t j = 0; j < q; ++j)
+        row[j] = d.normal_squared(su, sb, l.unary[j + 1], l.binary[j + 1]);
+    else
+      for (std::size_t j = 0; j < q; ++j)
+        row[j] = d.normal_squared(l.unary[j + 1], l.binary[j + 1], su, sb);
+  }
+  const auto matched_map = [&](double x) { return d.amplify.matched(x); };
+  const auto deleted_map = [&](double x) { return d.amplify.deleted(x); };
+  map_in_place<true>(matched, cells, matched_map);
+  // l2's distance is std::sqrt of its square: the root in the pass gives d.deleted's bits.
+  constexpr bool l2 = std::same_as<Norm, norm::l2>;
+  for (std::size_t j = 0; j < q; ++j) {
+    const auto values = attribute_values(l.unary[j + 1]);
+    const auto to = d.delete_values(values.size());
+    deleted[j] = l2 ? d.norm.squared(values, to) : d.norm(values, to);
+  }
+  map_in_place<l2>(deleted, q, deleted_map);
+}
+
+/// arg_costs' matched and deleted costs (arg_ground_distance.hpp) with the kernel above, for an
+/// `arg_ground_distance` `d` with the L2 or L1 norm: A(D_normal) of protrusion i + 1 of s against
+/// j + 1 of l into matched[i * q + j], B(D_delete) of l's protrusion j + 1 into deleted[j]. l's
+/// protrusions are the columns, s's the rows, u_delete one more row; the kernel applies the
+/// amplifiers. Out of line: inlined, it made the small matches of a database scan, which take
+/// the pairs' way, slower (docs/performance.md; bench_retrieval).
+template <class U, class B, class D>
+[[gnu::noinline]] void arg_costs_by_columns(const arg<U, B>& s, const arg<U, B>& l, const D& d,
+                                            double* matched, double* deleted) {
+  using Norm = decltype(D::norm);
+  static_assert(std::same_as<Norm, norm::l2> || std::same_as<Norm, norm::l1>);
+  constexpr bool l2 = std::same_as<Norm, norm::l2>;
+  constexpr auto sums = l2 ? component_sum::squares : component_sum::magnitudes;
+  const std::size_t p = s.node_count() - 1, q = l.node_count() - 1;
+  const std::size_t unary_size = attribute_values(l.unary[1]).size();
+  const std::size_t binary_size = attribute_values(l.binary[1]).size();
+  const auto checked = [](std::span<const double> x, std::size_t size) {
+    if (x.size() != size) throw_length_mismatch(x.size(), size);  // the norms' error
+    return x;
+  };
+  thread_local attribute_columns columns;
+  thread_local std::vector<const double*> pointers;  // l's unary, l's binary, s's, s's
+  pointers.resize(2 * (q + p));
+  const auto l_unary = std::span(pointers).first(q), l_binary = std::span(pointers).subspan(q, q);
+  const auto s_unary = std::span(pointers).subspan(2 * q, p);
+  const auto s_binary = std::span(pointers).subspan(2 * q + p, p);
+  for (std::size_t j = 0; j < q; ++j) {
+    l_unary[j] = checked(attribute_values(l.unary[j + 1]), unary_size).data();
+    l_binary[j] = checked(attribute_values(l.binary[j + 1]), binary_size).data();
+  }
+  for (std::size_t i = 0; i < p; ++i) {
+    s_unary[i] = checked(attribute_values(s.unary[i + 1]), unary_size).data();
+    s_binary[i] = checked(attribute_values(s.binary[i + 1]), binary_size).data();
+  }
+  columns.assign(l_unary, l_binary, unary_size, binary_size);
+  column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::root_of_squares>(
+      {s_unary, binary_size > 0 ? s_binary : s_binary.first(0)}, columns, matched, q,
+      [&](double x) { return d.amplify.matched(x); });
+  const double* deleting[] = {checked(d.delete_values(unary_size), unary_size).data()};
+  column_distances<sums, l2 ? lane_result::root_of_sum : lane_result::unary_sum, 1>(
+      {deleting, {}}, columns, deleted, q, [&](double x) { return d.amplify.deleted(x); });
 }
 
 }  // namespace arges::detail

@@ -17,6 +17,22 @@ struct ARGES_KERNELS {
     L::store(out, L::load(mapped), lanes);
   }
 
+  // sums[r] += f(x[r][k] - y[k * stride + j]) for k < values, over the vector of columns from j,
+  // f the square (`squares`) or the magnitude: a block's unary sums, and its binary sums.
+  template <class L, bool squares, std::size_t block>
+  [[gnu::always_inline]] static void add_components(typename L::vec (&sums)[block],
+                                                    const double* const (&x)[block],
+                                                    const double* y, std::size_t values,
+                                                    std::size_t stride, std::size_t j) {
+    for (std::size_t k = 0; k < values; ++k) {
+      const typename L::vec column = L::load(y + k * stride + j);
+      for (std::size_t r = 0; r < block; ++r) {
+        const typename L::vec d = L::sub(L::broadcast(x[r][k]), column);
+        sums[r] = L::add(sums[r], squares ? L::mul(d, d) : L::abs(d));
+      }
+    }
+  }
+
   // column_distances at lane set L: `block` rows against every column, `width` columns a time.
   template <class L, component_sum S, lane_result R, std::size_t block, class Map>
   static void column_distances(attribute_rows rows, const attribute_columns& c, double* out,
@@ -37,20 +53,8 @@ struct ARGES_KERNELS {
       for (std::size_t j = 0; j < c.count; j += L::width) {
         vec su[block], sb[block];
         for (std::size_t r = 0; r < block; ++r) su[r] = sb[r] = L::zero();
-        for (std::size_t k = 0; k < c.unary_size; ++k) {
-          const vec y = L::load(c.unary.data() + k * c.stride + j);
-          for (std::size_t r = 0; r < block; ++r) {
-            const vec d = L::sub(L::broadcast(xu[r][k]), y);
-            su[r] = L::add(su[r], squares ? L::mul(d, d) : L::abs(d));
-          }
-        }
-        for (std::size_t k = 0; k < binary_size; ++k) {
-          const vec y = L::load(c.binary.data() + k * c.stride + j);
-          for (std::size_t r = 0; r < block; ++r) {
-            const vec d = L::sub(L::broadcast(xb[r][k]), y);
-            sb[r] = L::add(sb[r], squares ? L::mul(d, d) : L::abs(d));
-          }
-        }
+        add_components<L, squares>(su, xu, c.unary.data(), c.unary_size, c.stride, j);
+        add_components<L, squares>(sb, xb, c.binary.data(), binary_size, c.stride, j);
         const std::size_t lanes = std::min(L::width, c.count - j);
         for (std::size_t r = 0; r < live; ++r) {
           vec v = su[r];
