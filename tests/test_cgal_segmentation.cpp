@@ -11,13 +11,13 @@
 #include <arges/cgal/surface_mesh.hpp>
 #include <arges/geodesic/dijkstra.hpp>
 #include <arges/geodesic/iso_contour.hpp>
-#include <arges/segmentation/cut_crease.hpp>
-#include <arges/segmentation/handles.hpp>
 #include <arges/segmentation/merge_tree.hpp>
+#include <arges/segmentation/merge_tree/core_handles.hpp>
+#include <arges/segmentation/merge_tree/cut_crease.hpp>
+#include <arges/segmentation/merge_tree/thin_wall.hpp>
 #include <arges/segmentation/refine.hpp>
 #include <arges/segmentation/segment.hpp>
 #include <arges/segmentation/segmenter.hpp>
-#include <arges/segmentation/thin_wall.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -559,8 +559,8 @@ TEST_CASE("merge tree: a vessel's inside and outside are its core, not limbs") {
   CHECK(merge_tree_segmenter{}(cup).protrusion_count() == 0);
 }
 
-// A handle is a loop of the surface, no branch of the merge tree (handles.hpp). A sphere with a
-// handle (the union of a unit sphere and a torus whose ring passes through it, CGAL's
+// A handle is a loop of the surface, no branch of the merge tree (core_handles.hpp). A sphere
+// with a handle (the union of a unit sphere and a torus whose ring passes through it, CGAL's
 // corefinement) has one: the faces outside the sphere but its foot. A ring alone (a bearing)
 // and the sphere have none. PSB 21's handle is a part of the default segmentation, of kind
 // "handle", and part of the core in its ARG.

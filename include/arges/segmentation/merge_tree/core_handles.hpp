@@ -1,6 +1,6 @@
-// arges/segmentation/handles.hpp: the handles of a core (a cup's handle, a vase's ears): the
-// thin tubes that join the body at both ends, found by the level sets of pf that go round
-// them without cutting the surface in two.
+// arges/segmentation/merge_tree/core_handles.hpp: the handles of a core (a cup's handle, a vase's
+// ears): the thin tubes that join the body at both ends, found by the level sets of pf that go
+// round them without cutting the surface in two.
 //
 //   const auto found = arges::core_handles(t, pf, in_part, {});
 //   for (const auto& h : found) ... h.faces, a part of its own (merge_tree/handles.hpp)
@@ -19,7 +19,7 @@
 // joined across a meridian are one handle, returned when it holds `min_area` to `max_area` of
 // the surface. Exact topology, so the noise of a mesh makes no handle; a ring (a bearing), whose
 // two sections at a level are as long as each other, has no short meridian.
-// Definitions: handles.ipp (compiled.hpp: header-only, or compiled once).
+// Definitions: core_handles.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
 #include <span>
@@ -52,5 +52,5 @@ std::vector<core_handle> core_handles(const topology& t, std::span<const double>
 }  // namespace arges
 
 #ifndef ARGES_COMPILED
-#include "arges/segmentation/handles.ipp"
+#include "arges/segmentation/merge_tree/core_handles.ipp"
 #endif

@@ -1,5 +1,5 @@
-// arges/segmentation/handles.ipp: the definitions of handles.hpp. Included by handles.hpp
-// when header-only, by src/compiled.cpp otherwise (compiled.hpp).
+// arges/segmentation/merge_tree/core_handles.ipp: the definitions of core_handles.hpp. Included by
+// core_handles.hpp when header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "arges/geodesic/iso_contour.hpp"
-#include "arges/segmentation/handles.hpp"
+#include "arges/segmentation/merge_tree/core_handles.hpp"
 
 namespace arges {
 

@@ -1,5 +1,6 @@
-// arges/segmentation/core_neck.hpp: a core that is two bodies joined by a neck (the lenses of
-// a pair of glasses at their bridge, a bust's head on its shoulders) cut in two at the neck.
+// arges/segmentation/merge_tree/core_neck.hpp: a core that is two bodies joined by a neck (the
+// lenses of a pair of glasses at their bridge, a bust's head on its shoulders) cut in two at the
+// neck.
 //
 //   const auto cut = arges::core_neck(t, pf, in_part, min_persistence, {.ratio = 2.0});
 //   if (cut) ... cut->faces, the smaller body, a part of its own (merge_tree/neck.hpp)
@@ -50,5 +51,5 @@ std::optional<core_neck_cut> core_neck(const topology& t, std::span<const double
 }  // namespace arges
 
 #ifndef ARGES_COMPILED
-#include "arges/segmentation/core_neck.ipp"
+#include "arges/segmentation/merge_tree/core_neck.ipp"
 #endif

@@ -1,5 +1,5 @@
-// arges/segmentation/core_neck.ipp: the definitions of core_neck.hpp. Included by core_neck.hpp
-// when header-only, by src/compiled.cpp otherwise (compiled.hpp).
+// arges/segmentation/merge_tree/core_neck.ipp: the definitions of core_neck.hpp. Included by
+// core_neck.hpp when header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
 #include <algorithm>
@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "arges/geodesic/iso_contour.hpp"
-#include "arges/segmentation/core_neck.hpp"
-#include "arges/segmentation/superlevel_branches.hpp"
+#include "arges/segmentation/merge_tree/core_neck.hpp"
+#include "arges/segmentation/merge_tree/superlevel_branches.hpp"
 
 namespace arges {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "arges/mesh/smoothed_dihedrals.hpp"
-#include "arges/segmentation/cut_crease.hpp"
 #include "arges/segmentation/merge_tree/crease.hpp"
+#include "arges/segmentation/merge_tree/cut_crease.hpp"
 
 namespace arges::merge_tree {
 

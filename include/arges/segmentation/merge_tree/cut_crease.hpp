@@ -1,5 +1,5 @@
-// arges/segmentation/cut_crease.hpp: how long a part's cut is and how concave the surface
-// turns across it (the minima rule).
+// arges/segmentation/merge_tree/cut_crease.hpp: how long a part's cut is and how concave the
+// surface turns across it (the minima rule).
 //
 //   const auto c = arges::cut_crease(t, owner, part, angles, 0.08 * std::sqrt(t.area));
 //   // c.length: the cut's length; c.concavity: the mean concave turn across it (radians)
@@ -41,5 +41,5 @@ cut_crease_measure cut_crease(const topology& t, std::span<const int> owner, int
 }  // namespace arges
 
 #ifndef ARGES_COMPILED
-#include "arges/segmentation/cut_crease.ipp"
+#include "arges/segmentation/merge_tree/cut_crease.ipp"
 #endif

@@ -1,4 +1,4 @@
-// arges/segmentation/cut_crease.ipp: the definitions of cut_crease.hpp. Included by
+// arges/segmentation/merge_tree/cut_crease.ipp: the definitions of cut_crease.hpp. Included by
 // cut_crease.hpp when header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "arges/geodesic/dijkstra.hpp"
-#include "arges/segmentation/cut_crease.hpp"
+#include "arges/segmentation/merge_tree/cut_crease.hpp"
 
 namespace arges {
 

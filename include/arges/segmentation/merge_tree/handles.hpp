@@ -1,10 +1,10 @@
-// arges/segmentation/merge_tree/handles.hpp: the handles of the core (a cup's handle, a
-// vase's ears: loops of the surface, not branches of the merge tree), found by their
-// meridians, short level sets of pf that do not cut the surface in two (core_handles,
-// segmentation/handles.hpp): each is a part of the labels, of kind `handle`, and part of the
-// core in the object's ARG (arg_labels: as a protrusion it cost retrieval).
-// docs/merge-tree.md, "Handles".
-// Definitions: handles.ipp (compiled.hpp: header-only, or compiled once).
+// arges/segmentation/merge_tree/handles.hpp: the handles of the core (a cup's handle, a vase's
+// ears: loops of the surface, not branches of the merge tree), found by their meridians, short
+// level sets of pf that do not cut the surface in two (core_handles,
+// segmentation/merge_tree/core_handles.hpp): each is a part of the labels, of kind `handle`, and
+// part of the core in the object's ARG (arg_labels: as a protrusion it cost retrieval).
+// docs/merge-tree.md, "Handles". Definitions: handles.ipp (compiled.hpp: header-only, or compiled
+// once).
 #pragma once
 
 #include "arges/compiled.hpp"

@@ -2,7 +2,7 @@
 // handles.hpp when header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
-#include "arges/segmentation/handles.hpp"
+#include "arges/segmentation/merge_tree/core_handles.hpp"
 #include "arges/segmentation/merge_tree/handles.hpp"
 
 namespace arges::merge_tree {

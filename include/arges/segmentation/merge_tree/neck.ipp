@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "arges/segmentation/core_neck.hpp"
+#include "arges/segmentation/merge_tree/core_neck.hpp"
 #include "arges/segmentation/merge_tree/neck.hpp"
-#include "arges/segmentation/thin_wall.hpp"
+#include "arges/segmentation/merge_tree/thin_wall.hpp"
 
 namespace arges::merge_tree {
 

@@ -10,10 +10,10 @@
 
 #include "arges/compiled.hpp"
 #include "arges/mesh/topology.hpp"
+#include "arges/segmentation/merge_tree/superlevel_branches.hpp"
+#include "arges/segmentation/merge_tree/thin_wall.hpp"
 #include "arges/segmentation/refine.hpp"
 #include "arges/segmentation/segmenter.hpp"
-#include "arges/segmentation/superlevel_branches.hpp"
-#include "arges/segmentation/thin_wall.hpp"
 
 namespace arges::merge_tree {
 

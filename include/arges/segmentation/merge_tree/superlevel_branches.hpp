@@ -1,4 +1,4 @@
-// arges/segmentation/superlevel_branches.hpp: the merge tree of a vertex function's
+// arges/segmentation/merge_tree/superlevel_branches.hpp: the merge tree of a vertex function's
 // superlevel sets, as one branch per maximum (persistence, elder rule).
 //
 //   std::vector<arges::index_t> rank;
@@ -55,5 +55,5 @@ void superlevel_component(const topology& t, std::span<const index_t> rank, inde
 }  // namespace arges
 
 #ifndef ARGES_COMPILED
-#include "arges/segmentation/superlevel_branches.ipp"
+#include "arges/segmentation/merge_tree/superlevel_branches.ipp"
 #endif

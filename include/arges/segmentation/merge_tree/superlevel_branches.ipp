@@ -1,11 +1,12 @@
-// arges/segmentation/superlevel_branches.ipp: the definitions of superlevel_branches.hpp. Included
-// by superlevel_branches.hpp when header-only, by src/compiled.cpp otherwise (compiled.hpp).
+// arges/segmentation/merge_tree/superlevel_branches.ipp: the definitions of
+// superlevel_branches.hpp. Included by superlevel_branches.hpp when header-only, by
+// src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
 #include <algorithm>
 #include <numeric>
 
-#include "arges/segmentation/superlevel_branches.hpp"
+#include "arges/segmentation/merge_tree/superlevel_branches.hpp"
 
 namespace arges {
 

@@ -1,5 +1,5 @@
-// arges/segmentation/thin_wall.hpp: which regions of a surface are one side of a thin wall
-// (the inside of a cup against its outside).
+// arges/segmentation/merge_tree/thin_wall.hpp: which regions of a surface are one side of a thin
+// wall (the inside of a cup against its outside).
 //
 //   const auto side = arges::thin_wall_sides(t, region_of, regions,
 //                                            {.thickness = 0.06 * std::sqrt(t.area)});
@@ -42,5 +42,5 @@ std::vector<char> thin_wall_sides(const topology& t, std::span<const int> region
 }  // namespace arges
 
 #ifndef ARGES_COMPILED
-#include "arges/segmentation/thin_wall.ipp"
+#include "arges/segmentation/merge_tree/thin_wall.ipp"
 #endif

@@ -1,4 +1,4 @@
-// arges/segmentation/thin_wall.ipp: the definitions of thin_wall.hpp. Included by
+// arges/segmentation/merge_tree/thin_wall.ipp: the definitions of thin_wall.hpp. Included by
 // thin_wall.hpp when header-only, by src/compiled.cpp otherwise (compiled.hpp).
 #pragma once
 
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "arges/segmentation/thin_wall.hpp"
+#include "arges/segmentation/merge_tree/thin_wall.hpp"
 
 namespace arges {
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "arges/segmentation/merge_tree/thin_wall.hpp"
 #include "arges/segmentation/merge_tree/wall.hpp"
-#include "arges/segmentation/thin_wall.hpp"
 
 namespace arges::merge_tree {
 
