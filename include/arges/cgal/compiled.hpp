@@ -7,7 +7,7 @@
 // attributes/mpeg7.hpp, attributes/crsp.hpp) and defined in the .ipp file beside it.
 //   - Header-only (target arges::cgal, the default): the header includes its .ipp, the
 //     functions are `inline`, and every translation unit that includes the header parses
-//     those CGAL packages and compiles what it calls (example 01: 105 s of CPU at -O3).
+//     those CGAL packages and compiles what it calls (docs/compile-times.md).
 //   - Compiled (target arges::cgal_compiled, CMake option ARGES_BUILD_COMPILED): the target
 //     defines ARGES_CGAL_COMPILED for its users, the headers only declare the functions, and
 //     the library arges_cgal (src/cgal_compiled.cpp) compiles them once.

@@ -1,10 +1,10 @@
 // arges/cgal/repair.hpp: turning the defective meshes of real collections into valid closed
 // manifolds with CGAL's Polygon Mesh Processing, and saying what changed (docs/safety.md).
 //
-// About 2 to 3 % of the files of public articulated-shape collections are not closed
-// manifolds although each is meant to be one: a few faces or a whole region with flipped
-// orientation, duplicated faces, non-manifold edges (an edge with four faces), non-manifold
-// vertices (two sheets touching at a point). The paper's authors closed every object before
+// Some files of public articulated-shape collections are not closed manifolds although each
+// is meant to be one (docs/performance.md, "Measured choices cited by the code"): a few faces
+// or a whole region with flipped orientation, duplicated faces, non-manifold edges (an edge
+// with four faces), non-manifold vertices (two sheets touching at a point). The paper's authors closed every object before
 // indexing (section 4); `repair` does it for the user.
 //
 // A mesh that `make_topology` accepts comes out untouched: same vertices, same faces, same
@@ -41,10 +41,10 @@
 //   - each hole's boundary length L <= `max_hole_perimeter` * sqrt(A), A the surface area of
 //     the open mesh (default 1.5). sqrt(A), not the bounding-box diagonal: the diagonal changes
 //     when a figure stretches its arms, the area does not (the method's invariance, section 3).
-//     A round flat disc of perimeter L covers L^2 / (4 pi): 2 % of A at L = 0.5 sqrt(A). But a
-//     hole's boundary runs along the mesh's edges and zigzags: a disc of 2.4 % of the area cut
-//     from whole faces of PSB mesh 125 (2.7k faces) has L = 1.13 sqrt(A), twice a round one's;
-//     1.5 leaves room for that. Above it: a sphere without its southern hemisphere
+//     A round flat disc of perimeter L covers L^2 / (4 pi). But a hole's boundary runs along
+//     the mesh's edges and zigzags, about twice a round one's for a small disc cut from whole
+//     faces (docs/performance.md, "Measured choices cited by the code"); 1.5 leaves room for
+//     that. Above it: a sphere without its southern hemisphere
 //     (L = 2.5 sqrt(A)), a mesh missing a side (two triangles: L = 4 sqrt(A));
 //   - the patches together add an area <= `max_patch_area` * A (default 0.10): the faired patch
 //     bulges, and this bounds how much of the object is made up, whatever the holes' shapes.

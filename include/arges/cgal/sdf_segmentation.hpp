@@ -17,9 +17,9 @@
 // stage fields (pf, salient, core, boundaries, refined, group_label) stay empty.
 //
 // Segments are the connected components of each cluster after the graph cut, so their number is
-// not bounded by `clusters` (CGAL's documentation says so): 14 on a 4-limb creature, 15 on PSB
-// mesh 1; the smoothing can also merge everything (PSB hand 185: one segment at lambda 0.26).
-// `min_area_fraction` (off by default) merges the slivers away, for retrieval.
+// not bounded by `clusters` (CGAL's documentation says so), and the smoothing can also merge
+// everything (docs/performance.md, "Measured choices cited by the code"). `min_area_fraction`
+// (off by default) merges the slivers away, for retrieval.
 //
 // Cost: nearly all of it is sdf_values' ray casting (docs/performance.md, "Segmentation").
 //
@@ -64,9 +64,10 @@ struct sdf_segmenter {
     std::size_t rays = 25;             // sdf_values: number_of_rays per face
     /// Not CGAL's: segments under this share of the surface area are merged, smallest first,
     /// into the neighbour they share the longest border with. 0 (default) keeps CGAL's output
-    /// as it is. CGAL's segments can be dozens of slivers (71 on PSB bust 310, most under
-    /// 0.1% of the area); with the EMD's uniform node weights such an object is near every
-    /// other one (its slivers match the delete nodes almost for free), which ruins retrieval.
+    /// as it is. CGAL's segments can be dozens of slivers (docs/performance.md, "Measured
+    /// choices cited by the code"); with the EMD's uniform node weights such an object is near
+    /// every other one (its slivers match the delete nodes almost for free), which ruins
+    /// retrieval.
     double min_area_fraction = 0;
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>

@@ -82,8 +82,8 @@ bool assignment::reduce_and_augment(std::size_t rows, std::size_t cols, const do
     // padding rows' included, and the column goes to that row if it is free (to the next
     // free padding row for a padding minimum). With u = 0 the potentials are feasible and the
     // matching tight. From v = free_cost instead, every row wants the columns dearest to
-    // delete, and the price war that follows made the solve of near-square problems twice as
-    // slow (bench_emd, arg_part_solve). The minima row by row, with selects: contiguous, and
+    // delete, and the price war that follows made the solve of near-square problems slower
+    // (docs/performance.md, "Measured choices cited by the code"). The minima row by row, with selects: contiguous, and
     // no branch on which row wins.
     index_t* least_row = w.remaining.data();  // scratch until augment
     for (std::size_t j = 0; j < cols; ++j) {

@@ -1,10 +1,10 @@
 // arges/mesh/huge_page_allocator.hpp: an allocator for the large arrays of a `topology` that
 // asks the kernel for transparent huge pages.
 //
-// Why: a fresh topology of 50k vertices writes about 13 MB of new arrays. In 4 KiB pages that
-// is some 3,200 page faults, and on the project's machine (a virtual machine) each costs 10 to
-// 15 us: two thirds of the build, whose computation alone takes 14 ms (bench_mesh.cpp). In
-// 2 MiB pages the same arrays take about ten faults.
+// Why: a fresh topology writes its arrays into new memory, and in 4 KiB pages the page faults
+// of a large mesh cost more than the build's computation on a virtual machine; in 2 MiB pages
+// the same arrays take a few hundred times fewer faults (docs/performance.md, "Measured choices
+// cited by the code"; bench_mesh.cpp).
 //
 // An allocation of at least `threshold` bytes is mapped on its own (mmap), its address and size
 // rounded up to 2 MiB, and marked MADV_HUGEPAGE. The kernel honours the mark when transparent
@@ -40,8 +40,8 @@ struct huge_page_allocator {
   static constexpr std::size_t huge_page = std::size_t{1} << 21;
   /// Allocations from this size up get their own huge-page mapping. From 1 MiB, rounding up to
   /// 2 MiB at most doubles an array's memory. A lower threshold speeds up smaller meshes too
-  /// (128 KiB: 10k vertices in 5 ms instead of 10) but wastes up to 16 times an array's size
-  /// in memory, which a caller holding many topologies would pay.
+  /// (docs/performance.md, "Measured choices cited by the code") but wastes up to 16 times an
+  /// array's size in memory, which a caller holding many topologies would pay.
   static constexpr std::size_t threshold = std::size_t{1} << 20;
 
   huge_page_allocator() = default;

@@ -20,8 +20,8 @@
 //     directions, divided by the average radius. The average radius is discretised over faces:
 //     sum_f area_f |centroid_f - c| / area, c the area-weighted centroid of the surface, not
 //     over vertices. No value when either labelling has no cut (a single segment).
-// With these choices the README's human-versus-human row over all 380 meshes is reproduced to
-// its three decimals (tests/test_cgal_psb_scores.cpp, run by scripts/test).
+// With these choices the benchmark's published human-versus-human scores are reproduced
+// (tests/test_cgal_psb_scores.cpp, run by scripts/test; docs/results.md).
 //
 // Labels are any integers (they are compacted internally); one per face, in face order.
 // Definitions: scores.ipp (compiled.hpp: header-only, or compiled once).

@@ -11,8 +11,8 @@
 // protrusion left with less than half of its faces, or without a valid boundary, is dropped
 // and its faces return to the core. So is a protrusion that would leave the core without a
 // face: its cut went round the body, not round a protrusion. (Dropping also the protrusions
-// that hold half of the core approximation's vertices was measured on the PSB: Rand Index
-// error 0.233 against 0.218 without, so it is not done.) Protrusions are numbered by
+// that hold half of the core approximation's vertices scored worse on the PSB, so it is not
+// done: docs/performance.md, "Measured choices cited by the code".) Protrusions are numbered by
 // decreasing pf of their representative salient point, so the numbering follows the geometry,
 // not the vertex order.
 #pragma once

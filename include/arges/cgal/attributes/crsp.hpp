@@ -36,8 +36,8 @@
 // thickness; 16 degrees: the low-order harmonics carry the shape of a part (a limb, a head) and
 // the rest is mostly the aliasing of the inside/outside steps; grid 24 (1152 rays per frame)
 // samples 1.5 times the bandwidth, which keeps the aliasing of those steps into the kept
-// degrees small while the ARG of an 8k-vertex object stays under 100 ms (grid 32 took 114 ms,
-// benchmarks/bench_cgal_arg.cpp). outer_radius 2.5: a limb of aspect ratio up to about 8 fits
+// degrees small while the ARG of an object stays fast (docs/performance.md, "Measured choices
+// cited by the code"; benchmarks/bench_cgal_arg.cpp). outer_radius 2.5: a limb of aspect ratio up to about 8 fits
 // inside the outermost sphere; beyond it is clipped. (The CRSP paper itself was not at hand:
 // these are choices made here, not its values.)
 // Size: 2 frames x spheres x bandwidth values (per_degree), or x bandwidth (bandwidth + 1) / 2.

@@ -34,8 +34,8 @@ struct crsp_profile_edges {
   static constexpr std::string_view name = "crsp+profile+edges";
 
   struct options {
-    // The binary values' share: they lie in [0, 1], where two parts' crsp+profile values
-    // differ by about 140 in L1 on the PSB.
+    // The binary values' share: they lie in [0, 1], far below the L1 differences of two parts'
+    // crsp+profile values (docs/performance.md, "Measured choices cited by the code").
     double edge_weight = 100;
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
