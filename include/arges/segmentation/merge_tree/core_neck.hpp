@@ -1,5 +1,6 @@
-// arges/segmentation/core_neck.hpp: a core that is two bodies joined by a neck (the lenses of
-// a pair of glasses at their bridge, a bust's head on its shoulders) cut in two at the neck.
+// arges/segmentation/merge_tree/core_neck.hpp: a core that is two bodies joined by a neck (the
+// lenses of a pair of glasses at their bridge, a bust's head on its shoulders) cut in two at the
+// neck.
 //
 //   const auto cut = arges::core_neck(t, pf, in_part, min_persistence, {.ratio = 2.0});
 //   if (cut) ... cut->faces, the smaller body, a part of its own (merge_tree/neck.hpp)
@@ -14,8 +15,9 @@
 // of the core's area, so that a small end of the core (where a limb was cut off) is not a
 // body; and the neck no longer than `narrowing` times the widest level set of the branch's
 // body (8 levels from the saddle to its maximum), so that the middle of a long board (a
-// table's top), as wide as the board, is no neck. The smaller body is returned. README: the
-// ratio and the narrowing measured by two-fold cross-validation on the PSB.
+// table's top), as wide as the board, is no neck. The smaller body is returned. The ratio and
+// the narrowing were chosen by two-fold cross-validation on the PSB (docs/merge-tree.md, "The
+// neck").
 // Definitions: core_neck.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
@@ -50,5 +52,5 @@ std::optional<core_neck_cut> core_neck(const topology& t, std::span<const double
 }  // namespace arges
 
 #ifndef ARGES_COMPILED
-#include "arges/segmentation/core_neck.ipp"
+#include "arges/segmentation/merge_tree/core_neck.ipp"
 #endif
