@@ -482,8 +482,8 @@ class py_database {
   // What a fill reports: workers count (counter()), the Python thread passes the count on to
   // the progress reporter (report()) and, on Ctrl-C, sets `stop`.
   struct progress_state {
-    progress_state(const py::object& progress, std::size_t total, const char* what)
-        : reporter(progress_reporter(progress, total, what)), total(total) {}
+    progress_state(const py::object& progress, std::size_t count, const char* what)
+        : reporter(progress_reporter(progress, count, what)), total(count) {}
     std::function<void(std::size_t, std::size_t)> counter() {
       return [this](std::size_t d, std::size_t t) {
         total = t;

@@ -108,11 +108,12 @@ template <class Policy>
 keyword_options set_policy_options(Policy& p, const keyword_options& options,
                                    std::string_view who) {
   keyword_options left;
-  for (const auto& [key, value] : options) {
+  for (const auto& option : options) {  // not a structured binding: Clang 14 cannot capture one
     bool found = false;
-    for_each_options_struct(
-        p, [&](auto& opt) { found = set_python_option(opt, key, value, who) || found; });
-    if (!found) left.emplace_back(key, value);
+    for_each_options_struct(p, [&](auto& opt) {
+      found = set_python_option(opt, option.first, option.second, who) || found;
+    });
+    if (!found) left.push_back(option);
   }
   return left;
 }
