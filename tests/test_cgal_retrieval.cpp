@@ -17,6 +17,7 @@
 #include <arges/retrieval/fusion.hpp>
 #include <arges/retrieval/labels.hpp>
 #include <arges/retrieval/measures.hpp>
+#include <arges/segmentation/merge_tree.hpp>
 #include <arges/segmentation/whole_object.hpp>
 #include <algorithm>
 #include <atomic>
@@ -414,6 +415,58 @@ TEST_CASE("parameters are recorded in their shortest text, and 17-digit records 
   other.boundary.opt.delta = 0.41;
   CHECK_FALSE(detail::same_parameters(old, other));
   CHECK_FALSE(detail::same_parameters(old + " clusters=5", segmenter<>{}));  // not an option
+}
+
+TEST_CASE("a version-8 merge-tree text lacking a key has its old meaning, a version-9 one today's default") {
+  // A file of version 8 recorded before the keys fallback, step, neck, ... existed: its keys are
+  // renamed (B) and the absent ones get the values they meant then, as the file is read.
+  const auto upgraded = [](std::uint32_t version, std::string name, std::string text) {
+    database_header h;
+    h.version = version;
+    h.segmentation_name = std::move(name);
+    h.segmentation_parameters = std::move(text);
+    detail::upgrade_recorded_parameters(h);
+    return h.segmentation_parameters;
+  };
+  const merge_tree_segmenter today;
+  const auto old = merge_tree_segmenter::from_parameters(
+      upgraded(8, "merge_tree", "B=64 persistence=0.15"));
+  CHECK(old.opt.base_vertices == 64);
+  CHECK(old.opt.persistence == 0.15);
+  CHECK(old.opt.fallback == 0);
+  CHECK(old.opt.step == 0);  // `steps` levels
+  CHECK(old.opt.narrowest);
+  CHECK(old.opt.blade == 0);
+  CHECK(old.opt.neck == 0);
+  CHECK(old.opt.neck_narrowing == 0);
+  CHECK(old.opt.neck_persistence == 1);
+  CHECK(old.opt.wall == 0);
+  CHECK(old.opt.handles == 0);
+  CHECK(old.opt.katz_tal.smoothing == 0);  // the mesh's own angles
+  CHECK(old.opt.crease == 0);
+  // The keys recorded keep their values, the companions of an absent key too.
+  const auto necked = merge_tree_segmenter::from_parameters(
+      upgraded(8, "merge_tree", "base_vertices=64 step=0.03 neck=2 neck_persistence=0.7"));
+  CHECK(necked.opt.step == 0.03);
+  CHECK(necked.opt.narrowest == today.opt.narrowest);
+  CHECK(necked.opt.neck == 2);
+  CHECK(necked.opt.neck_narrowing == 0);
+  CHECK(necked.opt.neck_persistence == 0.7);
+  // A text of today's version lacking those keys means today's defaults: nothing is added.
+  CHECK(upgraded(9, "merge_tree", "base_vertices=64 persistence=0.15") ==
+        "base_vertices=64 persistence=0.15");
+  const auto now = merge_tree_segmenter::from_parameters("base_vertices=64 persistence=0.15");
+  CHECK(now.opt.fallback == today.opt.fallback);
+  CHECK(now.opt.step == today.opt.step);
+  CHECK(now.opt.neck_narrowing == today.opt.neck_narrowing);
+  CHECK(now.opt.neck_persistence == today.opt.neck_persistence);
+  CHECK(now.opt.katz_tal.smoothing == today.opt.katz_tal.smoothing);
+  CHECK(now.opt.crease == today.opt.crease);
+  CHECK(now.opt.blade > 0);
+  // A version-8 text that records every key is left as recorded; other segmentations get no
+  // merge-tree keys.
+  CHECK(upgraded(8, "merge_tree", today.parameters()) == today.parameters());
+  CHECK(upgraded(8, "sdf", "lambda=0.3") == "smoothing_lambda=0.3");
 }
 
 TEST_CASE("a database file round trips, and bad files are format errors naming the file") {

@@ -910,34 +910,25 @@ TEST_CASE("merge tree: the segmenter is rebuilt from its recorded parameters") {
   CHECK(b.opt.katz_tal.band_high == 1.2);
   CHECK(merge_tree_segmenter::from_parameters("").parameters() ==
         merge_tree_segmenter{}.parameters());
-  // A database recorded before `fallback` and `step` existed keeps the cut it was built with
-  // (its keys renamed as the file loads: database_file.hpp, upgrade_parameter_keys).
-  const merge_tree_segmenter old =
-      merge_tree_segmenter::from_parameters("base_vertices=64 persistence=0.15");
-  CHECK(old.opt.fallback == 0);
-  CHECK(old.opt.step == 0);
-  CHECK(old.opt.narrowest);
-  CHECK(old.opt.neck == 0);  // and no neck
-  CHECK(b.opt.step == merge_tree_segmenter{}.opt.step);
-  CHECK(!b.opt.narrowest);
-  // One recorded with a neck before its narrowing keeps that neck.
-  const merge_tree_segmenter necked =
-      merge_tree_segmenter::from_parameters("base_vertices=64 step=0.03 neck=2 neck_balance=0.25");
-  CHECK(necked.opt.neck == 2);
-  CHECK(necked.opt.neck_narrowing == 0);
-  CHECK(necked.opt.neck_persistence == 1);
-  CHECK(b.opt.neck_narrowing == merge_tree_segmenter{}.opt.neck_narrowing);
-  CHECK(necked.opt.wall == 0);  // and, recorded before the wall rule, none
-  CHECK(b.opt.wall == merge_tree_segmenter{}.opt.wall);
-  CHECK(necked.opt.handles == 0);  // nor handles
-  CHECK(necked.opt.katz_tal.smoothing == 0);  // and the cut on the mesh's own angles
-  CHECK(b.opt.katz_tal.smoothing == 5);
-  CHECK(necked.opt.blade == 0);  // nor blades
-  CHECK(b.opt.blade == merge_tree_segmenter{}.opt.blade);
-  CHECK(b.opt.blade > 0);
-  CHECK(necked.opt.crease == 0);  // nor the crease rule
-  CHECK(b.opt.crease == merge_tree_segmenter{}.opt.crease);
-  CHECK(b.opt.crease > 0);
+  // A text lacking keys means today's defaults for them (a database file of an older version
+  // has the values its absent keys meant then added as it is read: test_cgal_retrieval.cpp).
+  const merge_tree_segmenter partial =
+      merge_tree_segmenter::from_parameters("base_vertices=64 neck=2 neck_balance=0.25");
+  const merge_tree_segmenter today;
+  CHECK(partial.opt.base_vertices == 64);
+  CHECK(partial.opt.neck == 2);
+  CHECK(partial.opt.fallback == today.opt.fallback);
+  CHECK(partial.opt.step == today.opt.step);
+  CHECK(partial.opt.narrowest == today.opt.narrowest);
+  CHECK(partial.opt.neck_narrowing == today.opt.neck_narrowing);
+  CHECK(partial.opt.neck_persistence == today.opt.neck_persistence);
+  CHECK(partial.opt.wall == today.opt.wall);
+  CHECK(partial.opt.handles == today.opt.handles);
+  CHECK(partial.opt.katz_tal.smoothing == 5);
+  CHECK(partial.opt.blade == today.opt.blade);
+  CHECK(partial.opt.blade > 0);
+  CHECK(partial.opt.crease == today.opt.crease);
+  CHECK(partial.opt.crease > 0);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("cut=knee"), arges::invalid_argument);
   CHECK_THROWS_AS(merge_tree_segmenter::from_parameters("group_factor=0.3"),
                   arges::invalid_argument);

@@ -30,6 +30,7 @@
 // the target and renames it into place, so an interrupted save leaves the previous file intact.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -63,8 +64,10 @@ namespace arges {
 /// re-index it). Version 7 had no mesh fingerprints; it is still read, its fingerprints
 /// unknown (a changed file of a name present is then not noticed: re-index to record them).
 /// Version 8 recorded some options under other keys than their fields' names (B, grouping,
-/// lambda, coefficients); it is still read, its keys renamed as it loads
-/// (`detail::upgrade_parameter_keys`), its objects and distances unchanged.
+/// lambda, coefficients), and its merge-tree texts may lack the keys of rules added while it
+/// was written; it is still read, its keys renamed and the absent merge-tree keys given the
+/// values they meant then as it loads (`detail::upgrade_recorded_parameters`), its objects and
+/// distances unchanged.
 inline constexpr std::uint32_t database_file_version = 9;
 inline constexpr std::uint32_t oldest_database_file_version = 4;
 
@@ -160,24 +163,21 @@ inline std::string read_whole_file(const std::filesystem::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The options that files before version 9 recorded under another key than their field's name
-// (parameters.hpp: since version 9 every key is its field's name), renamed in `h`: the one
-// place where old keys are known. Values and their order stay as recorded.
-inline void upgrade_parameter_keys(database_header& h) {
-  if (h.version >= 9) return;
+// The recorded parameters of a file of version `h.version` given today's meanings: the one
+// place where what older files recorded is known, each version's changes in order. Today a
+// text without a key means today's default for it (a file of this version records every key),
+// so the keys an older file lacked are added with the values they meant then; values and the
+// order of the keys recorded stay as they were.
+//   before 9: some options were recorded under another key than their field's name (B,
+//             grouping, lambda, coefficients): renamed. A merge-tree text lacking a key was
+//             recorded before that key's rule existed (every rule below came before version 9),
+//             so the rule is off or has its old default there: fallback, blade, neck, wall,
+//             handles, smoothing (the mesh's own angles) and crease 0; step 0 (`steps` levels)
+//             with narrowest; neck_narrowing 0 (any) with neck_persistence 1. The keys are
+//             merge_tree_segmenter's, the pipeline that wrote such files.
+inline void upgrade_recorded_parameters(database_header& h) {
   struct renamed {
     std::string_view policy, from, to;
-  };
-  static constexpr renamed segmentation[] = {
-      {"paper", "B", "base_vertices"},
-      {"merge_tree", "B", "base_vertices"},
-      {"paper", "grouping", "linkage"},
-      {"sdf", "lambda", "smoothing_lambda"},
-  };
-  static constexpr renamed attributes[] = {
-      {"crsp", "coefficients", "kept"},
-      {"crsp+profile", "coefficients", "kept"},
-      {"crsp+profile+edges", "coefficients", "kept"},
   };
   const auto rename = [](std::string& text, std::string_view policy, const auto& table) {
     std::string out;
@@ -188,8 +188,50 @@ inline void upgrade_parameter_keys(database_header& h) {
     }
     text = out;
   };
-  rename(h.segmentation_parameters, h.segmentation_name, segmentation);
-  rename(h.policy_parameters, h.policy_name, attributes);
+  // A key absent from a text (`when`) means `key=value` for each of its keys also absent.
+  struct meant {
+    std::string_view when, key, value;
+  };
+  const auto add_absent = [](std::string& text, const auto& table) {
+    const auto pairs = parameter_pairs(text);
+    const auto absent = [&](std::string_view key) {
+      return std::none_of(pairs.begin(), pairs.end(),
+                          [&](const auto& p) { return p.first == key; });
+    };
+    for (const meant& m : table)
+      if (absent(m.when) && absent(m.key))
+        text += (text.empty() ? "" : " ") + std::string(m.key) + "=" + std::string(m.value);
+  };
+
+  if (h.version < 9) {
+    static constexpr renamed segmentation[] = {
+        {"paper", "B", "base_vertices"},
+        {"merge_tree", "B", "base_vertices"},
+        {"paper", "grouping", "linkage"},
+        {"sdf", "lambda", "smoothing_lambda"},
+    };
+    static constexpr renamed attributes[] = {
+        {"crsp", "coefficients", "kept"},
+        {"crsp+profile", "coefficients", "kept"},
+        {"crsp+profile+edges", "coefficients", "kept"},
+    };
+    rename(h.segmentation_parameters, h.segmentation_name, segmentation);
+    rename(h.policy_parameters, h.policy_name, attributes);
+    static constexpr meant merge_tree[] = {
+        {"fallback", "fallback", "0"},
+        {"step", "step", "0"},
+        {"step", "narrowest", "1"},
+        {"blade", "blade", "0"},
+        {"neck", "neck", "0"},
+        {"neck_narrowing", "neck_narrowing", "0"},
+        {"neck_narrowing", "neck_persistence", "1"},
+        {"wall", "wall", "0"},
+        {"handles", "handles", "0"},
+        {"smoothing", "smoothing", "0"},
+        {"crease", "crease", "0"},
+    };
+    if (h.segmentation_name == "merge_tree") add_absent(h.segmentation_parameters, merge_tree);
+  }
 }
 
 // The header and the checked payload reader of a whole file's bytes.
@@ -220,7 +262,7 @@ inline database_header read_database_header(byte_reader& r, std::string_view byt
   if (h.version >= 5) h.labels_file = r.get_string("the labels file");
   if (h.version >= 6) h.fusion_parameters = r.get_string("the fusion");
   try {
-    upgrade_parameter_keys(h);
+    upgrade_recorded_parameters(h);
   } catch (const invalid_argument& e) {
     r.fail(std::string("the recorded parameters: ") + e.what());
   }

@@ -23,7 +23,6 @@
 
 #include "arges/parameters.hpp"
 #include "arges/segmentation/merge_tree/state.hpp"
-#include "arges/segmentation/merge_tree/upgrade.hpp"
 #include "arges/segmentation/segmenter.hpp"
 
 namespace arges::merge_tree {
@@ -80,12 +79,11 @@ struct pipeline<passes<Run...>, passes<Record...>> {
   /// Its name in database files (segmenter.hpp, `segmentation_policy`).
   static constexpr std::string_view name = "merge_tree";
   std::string parameters() const { return parameters_of(opt); }
-  /// The segmenter whose `parameters()` are `text`. Absent keys keep their defaults, except in
-  /// parameters recorded before a key existed (upgrade.hpp, upgrade_recorded_parameters).
+  /// The segmenter whose `parameters()` are `text`; absent keys keep today's defaults. A
+  /// database file of an older version has the values its absent keys meant then added as it
+  /// is read (retrieval/database_file.hpp, `detail::upgrade_recorded_parameters`).
   static pipeline from_parameters(std::string_view text) {
-    options base{};
-    upgrade_recorded_parameters(text, base);
-    return {options_from<options>(text, "merge_tree_segmenter", base)};
+    return {options_from<options>(text, "merge_tree_segmenter")};
   }
 
   /// Pass P with its options.
