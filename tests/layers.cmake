@@ -11,7 +11,7 @@ set(layers
   "math"                # the norms of attribute vectors
   "mesh"                # triangle_mesh, eigen_mesh, topology, validation
   "io"                  # arges's mesh readers (to points and polygons, eigen_mesh)
-  "geodesic"            # Dijkstra, iso-contours
+  "geodesic spectral"   # Dijkstra, iso-contours; the Laplace-Beltrami operator and its spectrum
   "segmentation graph"  # the segmentations; the ARG, its construction and attributes
   "emd"                 # signatures, the transport solvers, the plain ground distance
   "matching"            # EMD between ARGs: ground distances, node weights, part pairs
