@@ -170,13 +170,12 @@ inline part_kind part_kind_named(const std::string& name) {
   throw invalid_argument("a pickled Segmentation: no part kind \"" + name + "\"");
 }
 
-// Indices of `o` (integers), each in [lowest, bound).
-inline std::vector<index_t> indices_of(const py::handle& o, long long bound, const char* name,
-                                       bool none_allowed = false) {
+// Indices of `o` (integers), each in [0, bound).
+inline std::vector<index_t> indices_of(const py::handle& o, long long bound, const char* name) {
   const py::array a = numbers(o, name, number_kind::integer, 1, -1, "a 1-D array of indices");
   const std::vector<int> v = int_values(a, name, -1, "");
   for (const int x : v)
-    if (x >= bound || x < (none_allowed ? -1 : 0))
+    if (x >= bound || x < 0)
       throw invalid_argument(std::string("a pickled Segmentation: ") + name + " holds " +
                              std::to_string(x) + ", out of [0, " + std::to_string(bound) + ")");
   return {v.begin(), v.end()};
