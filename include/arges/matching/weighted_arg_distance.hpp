@@ -16,8 +16,8 @@
 //     w_i = (p/n) a_i^e / sum_k a_k^e; h's likewise, q/n in all. Keeping the paper's totals
 //     keeps what uniform weights tell by the count of parts: the larger graph's surplus mass
 //     pays B(D_delete), where shares normalised to one total per graph match a graph of 3
-//     parts to one of 9 without a deletion (which cost First Tier on the PSB:
-//     docs/performance.md, "Measured choices cited by the code");
+//     parts to one of 9 without a deletion, and the count of parts would tell nothing
+//     (docs/performance.md, "Measured choices cited by the code");
 //   - each graph gets one delete node carrying the other's protrusion mass (S_h = sum w_j for
 //     g's, S_g for h's), so that both sides total 1/n + S_g + S_h: a balanced problem, in which
 //     a protrusion of mass w matched to one of mass v < w moves v at A(D_normal) and pays
@@ -33,9 +33,9 @@
 // solver of the workspace's type (`transportation_simplex` by default). Distance = total cost /
 // mass moved, the delete nodes' exchange left out (no matching, only the balance): eq. 3's cost
 // per unit of flow. The mass moved is 1, as the paper's, unless parts of both graphs are
-// deleted (then the mean cost per unit moved, still within the range of the ground costs; the
-// PSB's rankings are those of the total cost alone: docs/performance.md, "Measured choices cited
-// by the code").
+// deleted (then the mean cost per unit moved, so that a distance stays within the range of the
+// ground costs, whatever the mass moved; the choice against the total cost: docs/performance.md,
+// "Measured choices cited by the code").
 //
 // Uniform weights (`node_weights{}`, the default) are the paper's: `arg_distance` with
 // `assignment`, to the bit.

@@ -12,8 +12,8 @@
 // the attributes (the EMD of eqs. 3-5 lies in [0, 1] and crowds near its top; CRSP's L1
 // distance of whole objects is in the tens). The parts tell articulated objects apart, where
 // a global descriptor sees the pose; a global descriptor tells apart the rigid objects whose
-// parts are not the ones a person sees (a cup's rim, a vase, a table). The weight was chosen
-// by two-fold cross-validation on the PSB (docs/experiments/fusion.md).
+// parts are not the ones a person sees (a cup's rim, a vase, a table). How the weight was
+// chosen: docs/experiments/fusion.md.
 //
 // A database that fuses (`global_fusion`, its third policy) keeps the means it measured over
 // its own objects (`database::calibrate_fusion`, with the default ground distance), so that the

@@ -10,8 +10,8 @@
 //   - `exact`: every vertex is a source, O(V) Dijkstra runs, parallel over sources (oneTBB);
 //     the reference.
 //   - `sampled`: Hilaga et al. (SIGGRAPH 2001): B base vertices by farthest-point sampling,
-//     each weighted by the area of its geodesic Voronoi cell; B Dijkstra runs. The default B:
-//     sampled against exact on PSB meshes, docs/method.md#9-choices-where-the-paper-is-silent.
+//     each weighted by the area of its geodesic Voronoi cell; B Dijkstra runs. Why the default
+//     B: docs/method.md#9-choices-where-the-paper-is-silent.
 // Definitions: protrusion.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 

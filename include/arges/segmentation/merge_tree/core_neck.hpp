@@ -15,9 +15,9 @@
 // of the core's area, so that a small end of the core (where a limb was cut off) is not a
 // body; and the neck no longer than `narrowing` times the widest level set of the branch's
 // body (8 levels from the saddle to its maximum), so that the middle of a long board (a
-// table's top), as wide as the board, is no neck. The smaller body is returned. The ratio and
-// the narrowing were chosen by two-fold cross-validation on the PSB (docs/merge-tree.md, "The
-// neck").
+// table's top), as wide as the board, is no neck. The smaller body is returned. How the ratio
+// and the narrowing were chosen, and what the rule does to retrieval: docs/merge-tree.md,
+// "The neck".
 // Definitions: core_neck.ipp (compiled.hpp: header-only, or compiled once).
 #pragma once
 
