@@ -600,7 +600,7 @@ one size, a negative weight or a mean that is not positive.)");
 An empty database, as a new `arges index -o DB` makes it: attributes and method as in
 arg() and segment(); attribute_options a dict or the tool's text ("spheres=16 bandwidth=8");
 global_weight the share of the global distance fused with the parts' (arges index
---global-weight; None: 0.2 with merge_tree, 0 otherwise);
+--global-weight; None: 0.8 with merge_tree, 0 otherwise);
 options: the segmentation options of `method` (segment()) and the repair options
 (read_mesh()); strict=True: meshes are validated, not repaired.)")
       .def_static("open", &py_database::open, "path"_a,

@@ -14,6 +14,8 @@
 #include <arges/matching/policy_ground_distance.hpp>
 #include <arges/mesh/topology.hpp>
 #include <arges/retrieval/block_sketch.hpp>
+#include <arges/retrieval/object_arg.hpp>
+#include <arges/spectral/heat_kernel_signature.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -336,4 +338,63 @@ TEST_CASE("crsp+profile+edges: crsp+profile's nodes, MPEG-7's edges times edge_w
   CHECK_THROWS_AS(crsp_profile_edges::from_parameters("edge_weight=x"), arges::invalid_argument);
   edges.opt.edge_weight = -1;
   CHECK_THROWS_AS(arges::build_arg(t, c.labels, edges), arges::invalid_argument);
+}
+
+namespace {
+// The heat-kernel histogram of a creature's whole surface, as crsp+profile appends it.
+std::vector<double> creature_histogram(const arges::creature_options& o, double scale = 1) {
+  auto c = arges::make_creature(o);
+  c.mesh.V *= scale;
+  const auto t = arges::make_topology(c.mesh);
+  return arges::heat_kernel_histogram{}(t.positions, t.faces);
+}
+double histogram_l1(const std::vector<double>& a, const std::vector<double>& b) {
+  REQUIRE(a.size() == b.size());
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a[i] - b[i]);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("heat-kernel histogram: a bent creature and a remeshed one are near their straight copy, unlike another body") {
+  // Bending the knees does not stretch the surface; a mesh of 2.5 times the vertices samples
+  // the same surface; limbs 20 % thicker are another body of the same topology.
+  const arges::creature_options straight{.limbs = 4, .limb_radius = 0.25, .vertices = 2500};
+  arges::creature_options bent = straight, dense = straight, thick = straight;
+  bent.bend = 1.0;
+  dense.vertices = 6000;
+  thick.limb_radius = 0.30;
+  const auto s = creature_histogram(straight), b = creature_histogram(bent),
+             d = creature_histogram(dense), t = creature_histogram(thick);
+  const double pose = histogram_l1(s, b), mesh = histogram_l1(s, d), body = histogram_l1(s, t);
+  MESSAGE("L1 to the straight creature: bent " << pose << ", remeshed " << mesh
+                                                << ", limbs 20 % thicker " << body);
+  CHECK(pose < body / 2);
+  CHECK(mesh < body / 2);
+  // Scale changes nothing.
+  CHECK(histogram_l1(s, creature_histogram(straight, 3)) < body / 100);
+}
+
+TEST_CASE("crsp+profile: the whole object's attributes end with hks_weight times its heat-kernel histogram") {
+  using arges::attributes::crsp_profile;
+  static_assert(arges::whole_attribute_policy<crsp_profile>);
+  const auto c = arges::make_creature({.limbs = 2, .vertices = 1500});
+  const auto t = arges::make_topology(c.mesh);
+  crsp_profile p;
+  p.opt.hks_weight = 3;
+  const auto g = arges::build_arg(t, c.labels, p);
+  const auto w = arges::whole_attributes(t, p);
+  p.opt.hks_weight = 0;
+  CHECK(g.unary == arges::build_arg(t, c.labels, p).unary);  // the parts are described as before
+  const auto plain = arges::whole_attributes(t, p);
+  const std::vector<double> h = p.intrinsic(t.positions, t.faces);
+  REQUIRE(w.size() == plain.size() + h.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) CHECK(w[i] == plain[i]);
+  for (std::size_t i = 0; i < h.size(); ++i)
+    CHECK(w[plain.size() + i] == doctest::Approx(3 * h[i]).epsilon(1e-12));
+  p.opt.hks_weight = 3;
+  CHECK(p.whole_sketch_blocks().size() == w.size());
+  CHECK(crsp_profile::from_parameters(p.parameters()).parameters() == p.parameters());
+  CHECK_THROWS_WITH_AS(crsp_profile::from_parameters("t_min=5 t_max=1"), doctest::Contains("t_min"),
+                       arges::invalid_argument);
 }

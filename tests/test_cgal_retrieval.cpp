@@ -6,6 +6,8 @@
 #include <tbb/global_control.h>
 
 #include <arges/cgal/attributes/crsp.hpp>
+#include <arges/cgal/attributes/crsp_profile.hpp>
+#include <arges/cgal/policies.hpp>
 #include <arges/cgal/attributes/mpeg7.hpp>
 #include <arges/cgal/generate/creature.hpp>
 #include <arges/cgal/io.hpp>
@@ -467,6 +469,25 @@ TEST_CASE("a version-8 merge-tree text lacking a key has its old meaning, a vers
   // merge-tree keys.
   CHECK(upgraded(8, "merge_tree", today.parameters()) == today.parameters());
   CHECK(upgraded(8, "sdf", "lambda=0.3") == "smoothing_lambda=0.3");
+}
+
+TEST_CASE("a crsp+profile text before version 10 had no heat-kernel histogram: hks_weight 0") {
+  const auto upgraded = [](std::uint32_t version, std::string name, std::string text) {
+    database_header h;
+    h.version = version;
+    h.policy_name = std::move(name);
+    h.policy_parameters = std::move(text);
+    detail::upgrade_recorded_parameters(h);
+    return h.policy_parameters;
+  };
+  CHECK(upgraded(9, "crsp+profile", "profile_weight=120") == "profile_weight=120 hks_weight=0");
+  CHECK(upgraded(9, "crsp+profile+edges", "edge_weight=100") == "edge_weight=100 hks_weight=0");
+  CHECK(upgraded(9, "crsp+profile", "hks_weight=3") == "hks_weight=3");
+  CHECK(upgraded(9, "crsp", "spheres=8") == "spheres=8");
+  // Today's text lacking the key means today's default.
+  CHECK(upgraded(10, "crsp+profile", "profile_weight=120") == "profile_weight=120");
+  CHECK(attributes::crsp_profile::from_parameters(upgraded(9, "crsp+profile", "")).opt.hks_weight == 0);
+  CHECK(attributes::crsp_profile::from_parameters("").opt.hks_weight > 0);
 }
 
 TEST_CASE("a database file round trips, and bad files are format errors naming the file") {
@@ -956,7 +977,7 @@ namespace {
 // A policy of long attributes in blocks (no geometry: ARGs are generated), whose queries the
 // database prunes by the sketches' bounds (retrieval/block_sketch.hpp, retrieval/sketch_index.hpp).
 struct blocky_attributes {
-  static constexpr std::size_t blocks = 12, size = 16;
+  static constexpr std::size_t blocks = 12, size = 16, whole_blocks = blocks;
   using unary_type = std::vector<double>;
   using binary_type = no_binary;
   using norm_type = norm::l1;
@@ -974,6 +995,19 @@ struct blocky_attributes {
   }
 };
 static_assert(sketched_policy<blocky_attributes>);
+
+// The same, its whole attributes longer than a part's with blocks of their own (as
+// crsp+profile's with the heat-kernel histogram appended).
+struct blocky_with_whole : blocky_attributes {
+  static constexpr std::size_t whole_blocks = blocks + 6;
+  unary_type whole_unary(const part_geometry&, const object_geometry&) const { return {}; }
+  std::vector<std::uint32_t> whole_sketch_blocks() const {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < whole_blocks * size; ++i) out.push_back(static_cast<std::uint32_t>(i / size));
+    return out;
+  }
+};
+static_assert(whole_attribute_policy<blocky_with_whole>);
 
 // The ground distance of eqs. 4-5 as a plain functor: the database cannot bound it, so it
 // matches every object.
@@ -994,9 +1028,10 @@ struct unbounded_l1 {
 namespace {
 // A query pruned by the sketches against the full scan, on 2000 objects of 40 classes, the
 // database fused with the objects' whole attributes at `weight`.
+template <class Policy = blocky_attributes>
 void check_pruned_queries(double weight) {
   CAPTURE(weight);
-  using db_type = database<blocky_attributes, whole_object>;
+  using db_type = database<Policy, whole_object>;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u01(0, 1);
   std::lognormal_distribution<double> noise(0, 0.15);
@@ -1005,10 +1040,10 @@ void check_pruned_queries(double weight) {
   // Their own: the parts are those of the test without fusion.
   std::mt19937_64 whole_rng(4);
   std::lognormal_distribution<double> whole_noise(0, 0.15);
-  std::vector<db_type::arg_type> prototypes(40);
-  const auto values = [&](std::mt19937_64& r) {
+  std::vector<typename db_type::arg_type> prototypes(40);
+  const auto values = [&](std::mt19937_64& r, std::size_t blocks = Policy::blocks) {
     std::vector<double> u;
-    for (std::size_t b = 0; b < blocky_attributes::blocks; ++b) {
+    for (std::size_t b = 0; b < blocks; ++b) {
       const double level = 10 * u01(r);
       for (std::size_t k = 0; k < blocky_attributes::size; ++k) u.push_back(level * u01(r));
     }
@@ -1020,9 +1055,9 @@ void check_pruned_queries(double weight) {
       g.unary.push_back(values(rng));
       g.binary.push_back({});
     }
-    g.whole.push_back(values(whole_rng));
+    g.whole.push_back(values(whole_rng, Policy::whole_blocks));
   }
-  const auto copy = [&](const db_type::arg_type& g) {
+  const auto copy = [&](const typename db_type::arg_type& g) {
     auto out = g;
     for (auto& u : out.unary)
       for (double& x : u) x *= noise(rng);
@@ -1082,6 +1117,10 @@ TEST_CASE("a query pruned by the sketches gives the full scan's answers, bit for
 
 TEST_CASE("fused with whole attributes, a pruned query still gives the full scan's answers") {
   check_pruned_queries(0.7);
+}
+
+TEST_CASE("whole attributes longer than a part's, in blocks of their own: still the full scan's answers") {
+  check_pruned_queries<blocky_with_whole>(0.7);
 }
 
 TEST_CASE("fuse_distances: each distance in units of its mean, the weight the global one's share") {
@@ -1233,4 +1272,34 @@ TEST_CASE("node weights from areas: recorded shares, a version-6 file refused by
   CHECK(fused.applied_fusion().whole_scale == recorded.whole_scale);
   fused.set_weights({});
   CHECK(fused.applied_fusion().parameters() == recorded.parameters());
+}
+
+TEST_CASE("two bodies of one topology in three poses each: the default database finds the body first") {
+  // Four-legged creatures whose legs differ by 20 % in thickness, knees bent 0, 0.6 and 1.2 rad:
+  // the parts' CRSP sees the pose as much as the body, the whole surface's heat-kernel
+  // histogram (crsp+profile's hks_weight) the body and not the pose.
+  using db_type = database<attributes::crsp_profile>;
+  const auto run = [](const attributes::crsp_profile& policy) {
+    db_type db(policy, {}, {.weight = default_global_weight});
+    std::size_t i = 0;
+    for (const double radius : {0.25, 0.30})
+      for (const double bend : {0.0, 0.6, 1.2}) {
+        const auto c = make_creature({.limbs = 4, .limb_radius = radius, .bend = bend, .vertices = 2500});
+        const topology t = make_topology(c.mesh);
+        db.add({"body " + std::to_string(radius) + " bend " + std::to_string(bend),
+                std::to_string(radius), i++, db.describe(t)});
+      }
+    db.calibrate_fusion();
+    return evaluate_retrieval(db.distance_matrix(), db.labels());
+  };
+  const auto today = run({});
+  attributes::crsp_profile without;
+  without.opt.hks_weight = 0;
+  const auto before = run(without);
+  MESSAGE("nearest neighbour of its own body: " << today.all.nn << " (without the heat-kernel "
+          "histogram: " << before.all.nn << "); first tier " << today.all.ft << " (" << before.all.ft << ")");
+  // Measured: NN 1 and FT 1 (without the histogram: NN 1, FT 0.67).
+  CHECK(today.all.nn == 1.0);
+  CHECK(today.all.ft == 1.0);
+  CHECK(today.all.ft > before.all.ft);
 }

@@ -147,7 +147,7 @@ def test_distance_matrix_and_evaluate_retrieval(py_db):
     assert np.array_equal(d, db.distance_matrix(threads=1))  # the same at any thread count
     # Fused by default: the parts' EMD in units of its mean, plus the global distance's share.
     f = db.fusion
-    assert f["weight"] == 0.2 and f["part_scale"] > 0 and f["whole_scale"] > 0
+    assert f["weight"] == 0.8 and f["part_scale"] > 0 and f["whole_scale"] > 0
     assert d[0, 1] > arges.distance(db.graph(0), db.graph(1)) / f["part_scale"]
     assert arges.evaluate_retrieval(d, db.classes)["all"] == db.evaluate()["all"]
     perfect = np.array([[0, 1, 5, 5], [1, 0, 5, 5], [5, 5, 0, 1], [5, 5, 1, 0]], np.float64)

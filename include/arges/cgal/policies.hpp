@@ -64,10 +64,10 @@ inline constexpr std::string_view default_segmentation_name = default_segmentati
 inline constexpr std::string_view default_attributes = attributes::crsp_profile::name;
 
 /// The share of the global distance fused with the part distance without a choice
-/// (retrieval/fusion.hpp; its choice: docs/experiments/fusion.md);
+/// (retrieval/fusion.hpp; its choice: docs/experiments/intrinsic.md);
 /// only with the default segmentation: the paper's method and whole objects do not fuse unless
 /// told.
-inline constexpr double default_global_weight = 0.2;
+inline constexpr double default_global_weight = 0.8;
 inline double default_weight_of(std::string_view segmentation) {
   return segmentation == default_segmentation_name ? default_global_weight : 0.0;
 }

@@ -41,6 +41,16 @@ concept attribute_policy = requires(const P& p, const part_geometry& part,
   { p.binary(part, part, object) } -> std::same_as<typename P::binary_type>;
 };
 
+/// An attribute policy that describes a whole object otherwise than its parts: `whole_unary`
+/// (for example with a global descriptor appended, cgal/attributes/crsp_profile.hpp). A
+/// database that fuses compares the whole objects' (retrieval/object_arg.hpp).
+template <class P>
+concept whole_attribute_policy =
+    attribute_policy<P> && requires(const P& p, const part_geometry& part,
+                                    const object_geometry& object) {
+      { p.whole_unary(part, object) } -> std::same_as<typename P::unary_type>;
+    };
+
 /// The ARG of `t` segmented by `labels` (one per face: 0 = core, 1..k = protrusions, every
 /// label of 0..k used): node i is label i, `binary[i]` the edge core - i, `binary[0]`
 /// value-initialised, `area[i]` the share of the object's surface area of part i's faces (the

@@ -188,7 +188,7 @@ class database {
         segmentation_(std::move(segmentation)),
         fusion_(global_fusion::checked(fusion)),
         sketches_(make_sketches(policy_)),
-        whole_sketches_(make_sketches(policy_)) {}
+        whole_sketches_(make_whole_sketches(policy_)) {}
 
   const Policy& policy() const { return policy_; }
   const Segmentation& segmentation() const { return segmentation_; }
@@ -204,7 +204,7 @@ class database {
     apply_weights_to_fusion(policy_ground_distance(policy_));
     if constexpr (prunes)
       if (was != fusion_.fuses()) {
-        whole_sketches_ = make_sketches(policy_);
+        whole_sketches_ = make_whole_sketches(policy_);
         if (fusion_.fuses())
           for (std::size_t i = 0; i < entries_.size(); ++i)
             whole_sketches_.insert(i, whole_node(entries_[i].graph));
@@ -316,7 +316,7 @@ class database {
       return gone.size();
     if constexpr (prunes) {
       sketches_ = make_sketches(policy_);
-      whole_sketches_ = make_sketches(policy_);
+      whole_sketches_ = make_whole_sketches(policy_);
       for (std::size_t i = 0; i < entries_.size(); ++i) {
         sketches_.insert(i, entries_[i].graph);
         if (fusion_.fuses()) whole_sketches_.insert(i, whole_node(entries_[i].graph));
@@ -576,6 +576,17 @@ class database {
                          detail::attribute_values(del), binary_values);
     } else {
       return {};
+    }
+  }
+  // The sketches of the whole attributes (a core only, so no delete node): blocks of the
+  // policy's `whole_sketch_blocks` when it has them (whole_attribute_policy).
+  static sketch_type make_whole_sketches(const Policy& policy) {
+    if constexpr (!prunes) {
+      return {};
+    } else if constexpr (requires { policy.whole_sketch_blocks(); }) {
+      return sketch_type(block_sketch<sketch_norm>(policy.whole_sketch_blocks()), {}, binary_values);
+    } else {
+      return make_sketches(policy);
     }
   }
 

@@ -67,8 +67,9 @@ namespace arges {
 /// lambda, coefficients), and its merge-tree texts may lack the keys of rules added while it
 /// was written; it is still read, its keys renamed and the absent merge-tree keys given the
 /// values they meant then as it loads (`detail::upgrade_recorded_parameters`), its objects and
-/// distances unchanged.
-inline constexpr std::uint32_t database_file_version = 9;
+/// distances unchanged. Version 9 had no heat-kernel histogram in the whole attributes of
+/// crsp+profile (`hks_weight`); it is still read, as hks_weight 0.
+inline constexpr std::uint32_t database_file_version = 10;
 inline constexpr std::uint32_t oldest_database_file_version = 4;
 
 /// The policies a database file was built with.
@@ -175,6 +176,7 @@ inline std::string read_whole_file(const std::filesystem::path& file) {
 //             handles, smoothing (the mesh's own angles) and crease 0; step 0 (`steps` levels)
 //             with narrowest; neck_narrowing 0 (any) with neck_persistence 1. The keys are
 //             merge_tree_segmenter's, the pipeline that wrote such files.
+//   before 10: crsp+profile's whole attributes had no heat-kernel histogram: hks_weight 0.
 inline void upgrade_recorded_parameters(database_header& h) {
   struct renamed {
     std::string_view policy, from, to;
@@ -231,6 +233,10 @@ inline void upgrade_recorded_parameters(database_header& h) {
         {"crease", "crease", "0"},
     };
     if (h.segmentation_name == "merge_tree") add_absent(h.segmentation_parameters, merge_tree);
+  }
+  if (h.version < 10 && h.policy_name.starts_with("crsp+profile")) {
+    static constexpr meant intrinsic[] = {{"hks_weight", "hks_weight", "0"}};
+    add_absent(h.policy_parameters, intrinsic);
   }
 }
 

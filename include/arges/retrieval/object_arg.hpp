@@ -11,10 +11,16 @@
 
 namespace arges {
 
-/// The attributes of the whole mesh unsegmented, one part (`arg::whole`).
+/// The attributes of the whole mesh unsegmented, one part (`arg::whole`): the policy's
+/// `whole_unary` when it has one (`whole_attribute_policy`), else its `unary`.
 template <attribute_policy P>
 typename P::unary_type whole_attributes(const topology& t, const P& policy) {
-  return build_arg(t, whole_object{}(t).labels, policy).unary[0];
+  if constexpr (whole_attribute_policy<P>) {
+    const segmented_geometry s = make_part_geometry(t, whole_object{}(t).labels);
+    return policy.whole_unary(s.parts[0], s.object);
+  } else {
+    return build_arg(t, whole_object{}(t).labels, policy).unary[0];
+  }
 }
 
 /// The ARG of mesh `t` segmented as `s`, as the database builds it: `build_arg` on the

@@ -12,14 +12,17 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCore>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,15 +55,21 @@ struct laplace_beltrami {
   Eigen::VectorXd mass;                   // the lumped mass, per vertex
 };
 
-/// L and M of `t` (see the header comment); `max_cot` bounds each corner's cotangent.
-inline laplace_beltrami make_laplace_beltrami(const topology& t, double max_cot = 1e4) {
-  const auto n = static_cast<Eigen::Index>(t.positions.size());
+/// L and M of the closed triangle surface with vertices `positions` and faces `triangles`
+/// (see the header comment), the mass a third of each face's area at each of its corners;
+/// `max_cot` bounds each corner's cotangent.
+inline laplace_beltrami make_laplace_beltrami(std::span<const Eigen::Vector3d> positions,
+                                              std::span<const std::array<index_t, 3>> triangles,
+                                              double max_cot = 1e4) {
+  const auto n = static_cast<Eigen::Index>(positions.size());
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(t.faces.size() * 12);
-  for (const auto& f : t.faces) {
-    const Eigen::Vector3d& p0 = t.positions[static_cast<std::size_t>(f[0])];
-    const Eigen::Vector3d& p1 = t.positions[static_cast<std::size_t>(f[1])];
-    const Eigen::Vector3d& p2 = t.positions[static_cast<std::size_t>(f[2])];
+  entries.reserve(triangles.size() * 12);
+  laplace_beltrami lb;
+  lb.mass = Eigen::VectorXd::Zero(n);
+  for (const auto& f : triangles) {
+    const Eigen::Vector3d& p0 = positions[static_cast<std::size_t>(f[0])];
+    const Eigen::Vector3d& p1 = positions[static_cast<std::size_t>(f[1])];
+    const Eigen::Vector3d& p2 = positions[static_cast<std::size_t>(f[2])];
     // Side k is opposite corner k.
     const auto cot = corner_cotangents((p1 - p2).norm(), (p2 - p0).norm(), (p0 - p1).norm(), max_cot);
     for (int k = 0; k < 3; ++k) {
@@ -71,13 +80,17 @@ inline laplace_beltrami make_laplace_beltrami(const topology& t, double max_cot 
       entries.emplace_back(i, i, w);
       entries.emplace_back(j, j, w);
     }
+    const double third = (p1 - p0).cross(p2 - p0).norm() / 6;
+    for (const index_t v : f) lb.mass[v] += third;
   }
-  laplace_beltrami lb;
   lb.stiffness.resize(n, n);
   lb.stiffness.setFromTriplets(entries.begin(), entries.end());
-  lb.mass.resize(n);
-  for (Eigen::Index v = 0; v < n; ++v) lb.mass[v] = t.vertex_areas[static_cast<std::size_t>(v)];
   return lb;
+}
+
+/// L and M of a mesh's `topology`.
+inline laplace_beltrami make_laplace_beltrami(const topology& t, double max_cot = 1e4) {
+  return make_laplace_beltrami(t.positions, t.faces, max_cot);
 }
 
 /// The first `count` eigenpairs of L phi = lambda M phi, lambda ascending and multiplied by the
@@ -88,31 +101,44 @@ struct spectrum {
   Eigen::MatrixXd vectors;  // vertices x count
 };
 
-inline spectrum laplace_beltrami_spectrum(const topology& t, int count, double max_cot = 1e4) {
-  const auto n = static_cast<Eigen::Index>(t.positions.size());
-  if (count < 1 || count >= n - 1)
-    throw invalid_argument("laplace_beltrami_spectrum: " + std::to_string(count) +
-                           " eigenpairs of a mesh of " + std::to_string(n) + " vertices");
-  const laplace_beltrami lb = make_laplace_beltrami(t, max_cot);
-  Eigen::SparseMatrix<double> M(n, n);
-  std::vector<Eigen::Triplet<double>> d;
-  for (Eigen::Index v = 0; v < n; ++v) d.emplace_back(v, v, lb.mass[v]);
-  M.setFromTriplets(d.begin(), d.end());
-  using op_type = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
-  using b_op_type = Spectra::SparseSymMatProd<double>;
-  op_type op(lb.stiffness, M);
-  b_op_type b_op(M);
-  // A shift below 0, the smallest eigenvalue, keeps L - sigma M positive definite.
-  const double sigma = -1e-3 / t.area;
-  const auto ncv = static_cast<Eigen::Index>(std::min<Eigen::Index>(n, std::max(4 * count, count + 40)));
-  Spectra::SymGEigsShiftSolver<op_type, b_op_type, Spectra::GEigsMode::ShiftInvert> eigs(
-      op, b_op, count, ncv, sigma);
-  eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
-  if (eigs.info() != Spectra::CompInfo::Successful)
-    throw numerical_error("laplace_beltrami_spectrum: the eigensolver did not converge");
-  const Eigen::VectorXd values = eigs.eigenvalues();
-  const Eigen::MatrixXd vectors = eigs.eigenvectors();
+namespace detail {
+// The generalized problem's eigenpairs, ascending, sign-fixed and M-orthonormal; values times
+// `area`. Below `dense_below` vertices a dense solver (exact, and Spectra needs more Krylov
+// vectors than a small mesh has vertices); above, Spectra's shift-invert Lanczos.
+inline spectrum solve_spectrum(const laplace_beltrami& lb, int count, double area) {
+  constexpr Eigen::Index dense_below = 400;
+  const Eigen::Index n = lb.mass.size();
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  if (n < dense_below) {
+    const Eigen::MatrixXd L(lb.stiffness);
+    const Eigen::MatrixXd M = lb.mass.asDiagonal();
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(L, M);
+    if (dense.info() != Eigen::Success)
+      throw numerical_error("laplace_beltrami_spectrum: the dense eigensolver failed");
+    values = dense.eigenvalues().head(count);
+    vectors = dense.eigenvectors().leftCols(count);
+  } else {
+    Eigen::SparseMatrix<double> M(n, n);
+    std::vector<Eigen::Triplet<double>> d;
+    for (Eigen::Index v = 0; v < n; ++v) d.emplace_back(v, v, lb.mass[v]);
+    M.setFromTriplets(d.begin(), d.end());
+    using op_type = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
+    using b_op_type = Spectra::SparseSymMatProd<double>;
+    op_type op(lb.stiffness, M);
+    b_op_type b_op(M);
+    // A shift below 0, the smallest eigenvalue, keeps L - sigma M positive definite.
+    const double sigma = -1e-3 / area;
+    const auto ncv = std::min<Eigen::Index>(n, std::max(4 * count, count + 40));
+    Spectra::SymGEigsShiftSolver<op_type, b_op_type, Spectra::GEigsMode::ShiftInvert> eigs(
+        op, b_op, count, ncv, sigma);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
+    if (eigs.info() != Spectra::CompInfo::Successful)
+      throw numerical_error("laplace_beltrami_spectrum: the eigensolver did not converge");
+    values = eigs.eigenvalues();
+    vectors = eigs.eigenvectors();
+  }
   std::vector<Eigen::Index> order(static_cast<std::size_t>(values.size()));
   std::iota(order.begin(), order.end(), Eigen::Index{0});
   std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return values[a] < values[b]; });
@@ -121,7 +147,7 @@ inline spectrum laplace_beltrami_spectrum(const topology& t, int count, double m
   s.vectors.resize(n, count);
   for (int k = 0; k < count; ++k) {
     const Eigen::Index from = order[static_cast<std::size_t>(k)];
-    s.values[k] = values[from] * t.area;
+    s.values[k] = values[from] * area;
     Eigen::VectorXd phi = vectors.col(from);
     Eigen::Index at = 0;
     phi.cwiseAbs().maxCoeff(&at);
@@ -129,6 +155,29 @@ inline spectrum laplace_beltrami_spectrum(const topology& t, int count, double m
     s.vectors.col(k) = phi;
   }
   return s;
+}
+}  // namespace detail
+
+/// The first `count` eigenpairs of the closed surface `positions`, `triangles` (as above).
+/// Throws `invalid_argument` when `count` is not in [1, vertices - 2] or the surface has no
+/// area, `numerical_error` when the solver does not converge.
+inline spectrum laplace_beltrami_spectrum(std::span<const Eigen::Vector3d> positions,
+                                          std::span<const std::array<index_t, 3>> triangles,
+                                          int count, double max_cot = 1e4) {
+  const auto n = static_cast<Eigen::Index>(positions.size());
+  if (count < 1 || count >= n - 1)
+    throw invalid_argument("laplace_beltrami_spectrum: " + std::to_string(count) +
+                           " eigenpairs of a mesh of " + std::to_string(n) + " vertices");
+  const laplace_beltrami lb = make_laplace_beltrami(positions, triangles, max_cot);
+  const double area = lb.mass.sum();
+  if (!(area > 0) || !std::isfinite(area) || !(lb.mass.minCoeff() > 0))
+    throw invalid_argument("laplace_beltrami_spectrum: a surface with a vertex of no area");
+  return detail::solve_spectrum(lb, count, area);
+}
+
+/// The same of a mesh's `topology`.
+inline spectrum laplace_beltrami_spectrum(const topology& t, int count, double max_cot = 1e4) {
+  return laplace_beltrami_spectrum(t.positions, t.faces, count, max_cot);
 }
 
 }  // namespace arges

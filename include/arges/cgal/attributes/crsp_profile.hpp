@@ -10,6 +10,11 @@
 //
 // profile_weight scales the profile so that both distances have the same say in the sum
 // (its choice: docs/experiments/attributes.md, "Part attributes that do not change with pose").
+//
+// The whole object (`whole_unary`, the global descriptor a fused database compares,
+// retrieval/fusion.hpp) is described as a part is, followed by `hks_weight` times its
+// heat-kernel histogram (spectral/heat_kernel_signature.hpp), which sees the shape and not the
+// pose (its choice: docs/experiments/intrinsic.md). hks_weight 0 leaves the whole as a part.
 #pragma once
 
 #include "arges/cgal/component.hpp"
@@ -27,6 +32,7 @@
 #include "arges/graph/part_geometry.hpp"
 #include "arges/math/norms.hpp"
 #include "arges/parameters.hpp"
+#include "arges/spectral/heat_kernel_signature.hpp"
 
 namespace arges::attributes {
 
@@ -40,20 +46,28 @@ struct crsp_profile {
 
   struct options {
     double profile_weight = 120;  // the profile's share against CRSP's
+    double hks_weight = 8;        // the whole object's heat-kernel histogram's share
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
       visit("profile_weight", o.profile_weight,
             option_spec{.range = {0, 1e6}, .help = "the profile's weight against CRSP's"});
+      visit("hks_weight", o.hks_weight,
+            option_spec{.range = {0, 1e6},
+                        .help = "the whole object's heat-kernel histogram's weight in its "
+                                "global descriptor (0: none)"});
     }
   };
   crsp shape{};
   geodesic_profile profile{};
+  heat_kernel_histogram intrinsic{};
   options opt{};
 
-  /// crsp's parameters, the profile's, then profile_weight (their keys differ).
+  /// crsp's parameters, the profile's, the heat-kernel histogram's, then profile_weight and
+  /// hks_weight (their keys differ).
   std::string parameters() const {
-    return shape.parameters() + ' ' + profile.parameters() + ' ' + parameters_of(opt);
+    return shape.parameters() + ' ' + profile.parameters() + ' ' + parameters_of(intrinsic.opt) +
+           ' ' + parameters_of(opt);
   }
   /// The policy whose `parameters()` are `text` (keys absent keep their defaults). Throws
   /// `invalid_argument` naming a key that is not an option or a value that does not read.
@@ -62,9 +76,11 @@ struct crsp_profile {
     crsp_profile c;
     p.read(c.shape.opt);
     p.read(c.profile.opt);
+    p.read(c.intrinsic.opt);
     p.read(c.opt);
     p.expect_all_read("crsp+profile");
     c.shape.check();
+    c.intrinsic.check();
     return c;
   }
 
@@ -91,6 +107,24 @@ struct crsp_profile {
 
   binary_type binary(const part_geometry&, const part_geometry&, const object_geometry&) const {
     return {};
+  }
+
+  /// The whole object's attributes (`whole`, the surface of one part without caps): its
+  /// `unary`, then hks_weight times its heat-kernel histogram when hks_weight > 0.
+  unary_type whole_unary(const part_geometry& whole, const object_geometry& object) const {
+    unary_type u = unary(whole, object);
+    if (opt.hks_weight > 0)
+      for (const double x : intrinsic(whole.positions, whole.triangles)) u.push_back(opt.hks_weight * x);
+    return u;
+  }
+  /// The blocks of `whole_unary`'s values: `sketch_blocks`, then the histogram's.
+  std::vector<std::uint32_t> whole_sketch_blocks() const {
+    std::vector<std::uint32_t> out = sketch_blocks();
+    if (opt.hks_weight > 0) {
+      const std::uint32_t next = *std::max_element(out.begin(), out.end()) + 1;
+      for (const auto b : intrinsic.sketch_blocks(next)) out.push_back(b);
+    }
+    return out;
   }
 };
 

@@ -57,10 +57,12 @@ struct crsp_profile_edges {
     crsp_profile_edges c;
     p.read(c.parts.shape.opt);
     p.read(c.parts.profile.opt);
+    p.read(c.parts.intrinsic.opt);
     p.read(c.parts.opt);
     p.read(c.opt);
     p.expect_all_read("crsp+profile+edges");
     c.parts.shape.check();
+    c.parts.intrinsic.check();
     return c;
   }
 
@@ -69,6 +71,10 @@ struct crsp_profile_edges {
   unary_type unary(const part_geometry& part, const object_geometry& object) const {
     return parts.unary(part, object);
   }
+  unary_type whole_unary(const part_geometry& whole, const object_geometry& object) const {
+    return parts.whole_unary(whole, object);
+  }
+  std::vector<std::uint32_t> whole_sketch_blocks() const { return parts.whole_sketch_blocks(); }
   binary_type binary(const part_geometry& core, const part_geometry& part,
                      const object_geometry& object) const {
     check_options(opt, "crsp+profile+edges");
