@@ -131,6 +131,20 @@ def creature(*, limbs: int = 4, bend: float = 0.0, vertices: int = 4000, jitter:
              seed: int = 1) -> tuple[Vertices, npt.NDArray[np.int32], npt.NDArray[np.int32]]:
     """A generated test shape with its ground-truth parts: (V, F, labels)."""
 
+
+def laplace_beltrami_spectrum(V: Any, F: Any = None, k: int = 20) -> tuple[
+        npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """The first k Laplace-Beltrami eigenpairs: (values (k,) times the area, vectors (n, k))."""
+
+def heat_kernel_signature(V: Any, F: Any = None, times: Sequence[float] = (),
+                          eigenpairs: int = 20) -> npt.NDArray[np.float64]:
+    """The scale-free heat-kernel signature of every vertex at each time: (n, len(times))."""
+
+def heat_kernel_histogram(V: Any, F: Any = None, *, eigenpairs: int = ..., t_min: float = ...,
+                          t_max: float = ..., times: int = ..., bins: int = ...,
+                          log_range: float = ...) -> npt.NDArray[np.float64]:
+    """The whole surface's heat-kernel histogram: (times, bins), each row summing to 1."""
+
 class Object(NamedTuple):
     """An object of a Database: its name, its class and its ARG."""
     name: str

@@ -5,7 +5,8 @@
 // declarations give them (options.hpp: `min_area_fraction=0.01` is the tool's
 // `--min-area-fraction 0.01`), so a database file built here and one built by `arges index` are
 // the same file. Long calls release the GIL and stop on Ctrl-C (interrupt.hpp). Each area's
-// bindings are in a header of their own: meshes, segmentation, ARGs, retrieval (docs/python.md).
+// bindings are in a header of their own: meshes, segmentation, ARGs, retrieval, spectra
+// (docs/python.md).
 #include <pybind11/pybind11.h>
 
 #include "arg_bindings.hpp"
@@ -13,6 +14,7 @@
 #include "errors.hpp"
 #include "mesh_bindings.hpp"
 #include "segmentation_bindings.hpp"
+#include "spectral_bindings.hpp"
 
 PYBIND11_MODULE(arges, m) {
   m.doc() =
@@ -29,4 +31,5 @@ PYBIND11_MODULE(arges, m) {
   arges::python::bind_segmentation(m);
   arges::python::bind_args(m);
   arges::python::bind_retrieval(m);
+  arges::python::bind_spectral(m);
 }

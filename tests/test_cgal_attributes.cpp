@@ -398,3 +398,40 @@ TEST_CASE("crsp+profile: the whole object's attributes end with hks_weight times
   CHECK_THROWS_WITH_AS(crsp_profile::from_parameters("t_min=5 t_max=1"), doctest::Contains("t_min"),
                        arges::invalid_argument);
 }
+
+TEST_CASE("crsp+profile: a part's attributes end with part_hks_weight times its mean heat-kernel signature") {
+  using arges::attributes::crsp_profile;
+  const auto c = arges::make_creature({.limbs = 3, .limb_radius = 0.2, .vertices = 2000});
+  const auto t = arges::make_topology(c.mesh);
+  crsp_profile p;
+  p.opt.part_hks_weight = 2;
+  const auto g = arges::build_arg(t, c.labels, p);
+  crsp_profile plain = p;
+  plain.opt.part_hks_weight = 0;
+  const auto h = arges::build_arg(t, c.labels, plain);
+  REQUIRE(g.node_count() == 4);
+  const auto times = static_cast<std::size_t>(p.intrinsic.opt.times);
+  CHECK(p.delete_unary().size() == h.unary[0].size() + times);
+  CHECK(p.sketch_blocks().size() == p.delete_unary().size());
+  for (std::size_t i = 0; i < g.node_count(); ++i) {
+    REQUIRE(g.unary[i].size() == h.unary[i].size() + times);
+    for (std::size_t k = 0; k < h.unary[i].size(); ++k) CHECK(g.unary[i][k] == h.unary[i][k]);
+  }
+  // A thin limb keeps its heat longer than the body at every time: its tip is far from the
+  // rest of the surface, and it is more curved.
+  const std::size_t first = h.unary[0].size();
+  for (std::size_t j = 0; j < times; ++j)
+    for (std::size_t limb = 1; limb < g.node_count(); ++limb) {
+      CAPTURE(j);
+      CHECK(g.unary[limb][first + j] > g.unary[0][first + j]);
+    }
+  // The object's signature is computed once for the parts and the whole: the same values as
+  // computing it for each.
+  const auto both = arges::object_arg(t, arges::default_segmentation{}, p, true);
+  const auto s = arges::default_segmentation{}(t);
+  CHECK(both.unary == arges::build_arg(t, arges::arg_labels(s), p).unary);
+  CHECK(both.whole.at(0) == arges::whole_attributes(t, p));
+  // A signature of another mesh's size is refused.
+  CHECK_THROWS_WITH_AS(arges::build_arg(t, c.labels, p, Eigen::MatrixXd::Zero(5, 12)),
+                       doctest::Contains("vertex signature"), arges::invalid_argument);
+}

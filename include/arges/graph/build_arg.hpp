@@ -9,6 +9,7 @@
 // part's closed surface and volume moments, and the object's.
 #pragma once
 
+#include <Eigen/Core>
 #include <concepts>
 #include <span>
 #include <string>
@@ -51,16 +52,29 @@ concept whole_attribute_policy =
       { p.whole_unary(part, object) } -> std::same_as<typename P::unary_type>;
     };
 
-/// The ARG of `t` segmented by `labels` (one per face: 0 = core, 1..k = protrusions, every
-/// label of 0..k used): node i is label i, `binary[i]` the edge core - i, `binary[0]`
-/// value-initialised, `area[i]` the share of the object's surface area of part i's faces (the
-/// segmentation's `segment_part::area_fraction`; node weights may follow it,
-/// matching/weighted_arg_distance.hpp). Throws `invalid_argument` on bad labels.
-/// (The return type is deduced, so that a policy that is not an `attribute_policy` is rejected
-/// by that concept rather than by `arg`'s.)
+/// The values per vertex of `t` that `policy` computes once per object for all its parts
+/// (`object_geometry::vertex_signature`: a policy's `vertex_signature(t)`, for example the
+/// heat-kernel signature of cgal/attributes/crsp_profile.hpp), or none.
 template <attribute_policy P>
-auto build_arg(const topology& t, std::span<const int> labels, const P& policy) {
-  const segmented_geometry s = make_part_geometry(t, labels);
+Eigen::MatrixXd object_signature(const topology& t, const P& policy) {
+  if constexpr (requires {
+                  { policy.vertex_signature(t) } -> std::same_as<Eigen::MatrixXd>;
+                }) {
+    return policy.vertex_signature(t);
+  } else {
+    return {};
+  }
+}
+
+/// `build_arg` below with the object's `signature` computed already (`object_signature`).
+template <attribute_policy P>
+auto build_arg(const topology& t, std::span<const int> labels, const P& policy,
+               Eigen::MatrixXd signature) {
+  if (signature.size() != 0 && signature.rows() != static_cast<Eigen::Index>(t.vertex_count()))
+    throw invalid_argument("build_arg: a vertex signature of " + std::to_string(signature.rows()) +
+                           " rows for a mesh of " + std::to_string(t.vertex_count()) + " vertices");
+  segmented_geometry s = make_part_geometry(t, labels);
+  s.object.vertex_signature = std::move(signature);
   arg<typename P::unary_type, typename P::binary_type> g;
   g.unary.reserve(s.parts.size());
   g.binary.reserve(s.parts.size());
@@ -72,6 +86,18 @@ auto build_arg(const topology& t, std::span<const int> labels, const P& policy) 
     g.area.push_back(s.parts[i].area / s.object.area);
   }
   return g;
+}
+
+/// The ARG of `t` segmented by `labels` (one per face: 0 = core, 1..k = protrusions, every
+/// label of 0..k used): node i is label i, `binary[i]` the edge core - i, `binary[0]`
+/// value-initialised, `area[i]` the share of the object's surface area of part i's faces (the
+/// segmentation's `segment_part::area_fraction`; node weights may follow it,
+/// matching/weighted_arg_distance.hpp). Throws `invalid_argument` on bad labels.
+/// (The return type is deduced, so that a policy that is not an `attribute_policy` is rejected
+/// by that concept rather than by `arg`'s.)
+template <attribute_policy P>
+auto build_arg(const topology& t, std::span<const int> labels, const P& policy) {
+  return build_arg(t, labels, policy, object_signature(t, policy));
 }
 
 }  // namespace arges

@@ -58,6 +58,7 @@ struct volume_moments {
 struct part_geometry {
   int label = 0;
   std::vector<Eigen::Vector3d> positions;
+  std::vector<index_t> mesh_vertices;  // the mesh's vertex of each positions[i], i < its size
   std::vector<std::array<index_t, 3>> triangles;
   std::size_t surface_triangles = 0;
   std::size_t loop_count = 0;
@@ -71,6 +72,9 @@ struct object_geometry {
   volume_moments moments;
   double area = 0;
   double radius = 0;
+  /// Values per mesh vertex (a row each) that the attribute policy computes once per object,
+  /// its `vertex_signature(t)` (graph/build_arg.hpp); empty when it has none.
+  Eigen::MatrixXd vertex_signature;
 };
 
 /// The parts of a segmented object as closed solids. `parts[i]` is label i (0 = core).

@@ -59,6 +59,7 @@ ARGES_INLINE part_geometry cap_part(const topology& t, std::span<const int> labe
       }
   g.positions.reserve(used.size() + 8);
   for (index_t v : used) g.positions.push_back(t.positions[v]);
+  g.mesh_vertices = used;
   g.triangles.reserve(part_faces.size() + 64);
   // Boundary half-edges a -> b (as the part's face traverses them), bucketed by a.
   std::vector<std::array<index_t, 2>> boundary;

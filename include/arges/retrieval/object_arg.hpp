@@ -13,14 +13,22 @@ namespace arges {
 
 /// The attributes of the whole mesh unsegmented, one part (`arg::whole`): the policy's
 /// `whole_unary` when it has one (`whole_attribute_policy`), else its `unary`.
+/// `signature`: the object's `object_signature(t, policy)`, computed already.
 template <attribute_policy P>
-typename P::unary_type whole_attributes(const topology& t, const P& policy) {
+typename P::unary_type whole_attributes(const topology& t, const P& policy,
+                                        Eigen::MatrixXd signature) {
+  const std::vector<int> labels = whole_object{}(t).labels;
   if constexpr (whole_attribute_policy<P>) {
-    const segmented_geometry s = make_part_geometry(t, whole_object{}(t).labels);
+    segmented_geometry s = make_part_geometry(t, labels);
+    s.object.vertex_signature = std::move(signature);
     return policy.whole_unary(s.parts[0], s.object);
   } else {
-    return build_arg(t, whole_object{}(t).labels, policy).unary[0];
+    return build_arg(t, labels, policy, std::move(signature)).unary[0];
   }
+}
+template <attribute_policy P>
+typename P::unary_type whole_attributes(const topology& t, const P& policy) {
+  return whole_attributes(t, policy, object_signature(t, policy));
 }
 
 /// The ARG of mesh `t` segmented as `s`, as the database builds it: `build_arg` on the
@@ -31,8 +39,10 @@ arg<typename P::unary_type, typename P::binary_type> object_arg(const topology& 
                                                                 const segmentation& s,
                                                                 const P& policy,
                                                                 bool whole = false) {
-  auto g = build_arg(t, arg_labels(s), policy);
-  if (whole) g.whole.push_back(whole_attributes(t, policy));
+  // The signature once for the parts and the whole (an eigenproblem for crsp+profile's).
+  Eigen::MatrixXd signature = object_signature(t, policy);
+  auto g = build_arg(t, arg_labels(s), policy, signature);
+  if (whole) g.whole.push_back(whole_attributes(t, policy, std::move(signature)));
   return g;
 }
 

@@ -12,7 +12,8 @@
 //
 // The histogram: for each of `times` log-spaced times in [t_min, t_max], the distribution over
 // the surface (by area) of log HKS less its area-weighted mean, in `bins` bins over
-// [-log_range, log_range] (values outside fall into the end bins). Each time's histogram sums
+// [-log_range, log_range] (values outside fall into the end bins), each value shared linearly
+// between the two bins nearest it. Each time's histogram sums
 // to 1; the L1 distance of two histograms compares two shapes. The first eigenpairs suffice:
 // exp(-lambda_k t_min) is below 2 % from k = 20 on a shape's surface (Weyl: lambda_k A ~ 4 pi k).
 // Why these values: docs/experiments/intrinsic.md.
@@ -101,37 +102,64 @@ struct heat_kernel_histogram {
     return t;
   }
 
-  /// The histogram of the closed surface `positions`, `triangles`: times x bins values, time
-  /// by time. A surface of fewer vertices than eigenpairs + 2 uses the eigenpairs it has (the
-  /// heat of the others, which decays fastest, is left out). Throws as
-  /// `laplace_beltrami_spectrum` does, and `invalid_argument` for a surface of under 4 vertices.
-  std::vector<double> operator()(std::span<const Eigen::Vector3d> positions,
-                                 std::span<const std::array<index_t, 3>> triangles) const {
+  /// log HKS less its area-weighted mean over the closed surface `positions`, `triangles`, per
+  /// vertex (rows) and time (columns). A surface of fewer vertices than eigenpairs + 2 uses
+  /// the eigenpairs it has (the heat of the others, which decays fastest, is left out). Throws
+  /// as `laplace_beltrami_spectrum` does, `invalid_argument` for a surface of under 4 vertices
+  /// and `numerical_error` for a signature that is not finite.
+  Eigen::MatrixXd centred_log_signature(std::span<const Eigen::Vector3d> positions,
+                                        std::span<const std::array<index_t, 3>> triangles) const {
     check();
     const auto n = static_cast<int>(std::min<std::size_t>(positions.size(), 1u << 30));
     if (n < 4)
       throw invalid_argument("heat_kernel_histogram: a surface of " + std::to_string(n) +
                              " vertices");
     const spectrum s = laplace_beltrami_spectrum(positions, triangles, std::min(opt.eigenpairs, n - 2));
-    const laplace_beltrami lb = make_laplace_beltrami(positions, triangles);
-    const double area = lb.mass.sum();
-    const std::vector<double> t = time_samples();
-    const Eigen::ArrayXXd log_hks = heat_kernel_signature(s, area, t).array().max(1e-300).log();
-    const Eigen::ArrayXd share = lb.mass.array() / area;
+    const Eigen::VectorXd mass = vertex_masses(positions, triangles);
+    const double area = mass.sum();
+    Eigen::MatrixXd out = heat_kernel_signature(s, area, time_samples()).array().max(1e-300).log().matrix();
+    const Eigen::RowVectorXd mean = (mass.transpose() * out) / area;
+    out.rowwise() -= mean;
+    if (!out.allFinite())
+      throw numerical_error("heat_kernel_histogram: a heat-kernel signature that is not finite");
+    return out;
+  }
+
+  /// The histogram (times x bins values, time by time) of the values `centred` (one row per
+  /// vertex, one column per time, as `centred_log_signature`), vertex v weighing `mass[v]`.
+  std::vector<double> histogram(const Eigen::MatrixXd& centred, const Eigen::VectorXd& mass) const {
+    check();
+    const double total = mass.sum();
     const auto bins = static_cast<std::size_t>(opt.bins);
     std::vector<double> out(descriptor_size(), 0.0);
-    for (std::size_t j = 0; j < t.size(); ++j) {
-      const auto column = log_hks.col(static_cast<Eigen::Index>(j));
-      const double mean = (column * share).sum();
+    if (centred.cols() != opt.times || centred.rows() != mass.size() || !(total > 0))
+      throw invalid_argument("heat_kernel_histogram: " + std::to_string(centred.rows()) + " x " +
+                             std::to_string(centred.cols()) + " values for " +
+                             std::to_string(mass.size()) + " vertices of mass " +
+                             std::to_string(total) + " and " + std::to_string(opt.times) + " times");
+    for (std::size_t j = 0; j < static_cast<std::size_t>(opt.times); ++j) {
+      const auto column = centred.col(static_cast<Eigen::Index>(j));
       for (Eigen::Index v = 0; v < column.size(); ++v) {
-        const double x = (column[v] - mean + opt.log_range) / (2 * opt.log_range);
-        if (!std::isfinite(x)) throw numerical_error("heat_kernel_histogram: a heat-kernel signature that is not finite");
-        const auto b = static_cast<std::size_t>(std::clamp(x * static_cast<double>(bins), 0.0,
-                                                           static_cast<double>(bins - 1)));
-        out[j * bins + b] += share[v];
+        // Linear binning: the value's mass shared between the two bins whose centres enclose
+        // it, so that the histogram moves continuously with the values (no jump where a value
+        // crosses a bin's edge). Bin b's centre is at b + 0.5 in units of bins.
+        const double x = std::clamp((column[v] + opt.log_range) / (2 * opt.log_range) *
+                                            static_cast<double>(bins) - 0.5,
+                                        0.0, static_cast<double>(bins - 1));
+        const auto b = std::min(static_cast<std::size_t>(x), bins - 2);
+        const double upper = x - static_cast<double>(b), share = mass[v] / total;
+        out[j * bins + b] += (1 - upper) * share;
+        out[j * bins + b + 1] += upper * share;
       }
     }
     return out;
+  }
+
+  /// The histogram of the closed surface `positions`, `triangles` (see the header comment);
+  /// throws as `centred_log_signature` does.
+  std::vector<double> operator()(std::span<const Eigen::Vector3d> positions,
+                                 std::span<const std::array<index_t, 3>> triangles) const {
+    return histogram(centred_log_signature(positions, triangles), vertex_masses(positions, triangles));
   }
 
   /// The block of each value for a lower bound that sums blocks (retrieval/block_sketch.hpp):

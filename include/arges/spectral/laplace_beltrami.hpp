@@ -5,17 +5,17 @@
 // two angles facing edge ij, the diagonal their negated sum) with the lumped (barycentric) mass
 // M, both from edge lengths only, so they depend on the intrinsic geometry alone. The
 // generalized problem L phi = lambda M phi is solved for its smallest eigenvalues by Spectra's
-// shift-invert Lanczos (SymGEigsShiftSolver, Debian's libspectra-dev): a sparse factorisation
-// once, then a few solves per iteration, on Eigen's own sparse matrices. The start vector is
+// shift-invert Lanczos (SymGEigsShiftSolver, Debian's libspectra-dev): one sparse LDL^T
+// factorisation of L - sigma M (Eigen's SimplicialLDLT), then a few solves per iteration. The start vector is
 // Spectra's fixed one (SimpleRandom seeded 0): the same eigenpairs on every run.
 // Eigenvalues are returned multiplied by the surface area, so that they do not depend on scale.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Spectra/MatOp/SparseSymMatProd.h>
-#include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
@@ -50,6 +50,22 @@ inline std::array<double, 3> corner_cotangents(double a, double b, double c, dou
   return cot;
 }
 
+/// The lumped mass of each of `n` vertices: a third of the area of each face of `triangles`
+/// at each of its corners.
+inline Eigen::VectorXd vertex_masses(std::span<const Eigen::Vector3d> positions,
+                                     std::span<const std::array<index_t, 3>> triangles) {
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(positions.size()));
+  for (const auto& f : triangles) {
+    const Eigen::Vector3d& p0 = positions[static_cast<std::size_t>(f[0])];
+    const double third = (positions[static_cast<std::size_t>(f[1])] - p0)
+                             .cross(positions[static_cast<std::size_t>(f[2])] - p0)
+                             .norm() /
+                         6;
+    for (const index_t v : f) mass[v] += third;
+  }
+  return mass;
+}
+
 struct laplace_beltrami {
   Eigen::SparseMatrix<double> stiffness;  // L, symmetric positive semi-definite
   Eigen::VectorXd mass;                   // the lumped mass, per vertex
@@ -65,7 +81,7 @@ inline laplace_beltrami make_laplace_beltrami(std::span<const Eigen::Vector3d> p
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(triangles.size() * 12);
   laplace_beltrami lb;
-  lb.mass = Eigen::VectorXd::Zero(n);
+  lb.mass = vertex_masses(positions, triangles);
   for (const auto& f : triangles) {
     const Eigen::Vector3d& p0 = positions[static_cast<std::size_t>(f[0])];
     const Eigen::Vector3d& p1 = positions[static_cast<std::size_t>(f[1])];
@@ -80,8 +96,6 @@ inline laplace_beltrami make_laplace_beltrami(std::span<const Eigen::Vector3d> p
       entries.emplace_back(i, i, w);
       entries.emplace_back(j, j, w);
     }
-    const double third = (p1 - p0).cross(p2 - p0).norm() / 6;
-    for (const index_t v : f) lb.mass[v] += third;
   }
   lb.stiffness.resize(n, n);
   lb.stiffness.setFromTriplets(entries.begin(), entries.end());
@@ -102,6 +116,27 @@ struct spectrum {
 };
 
 namespace detail {
+// (L - sigma M)^-1 x for Spectra's shift-invert mode, by a sparse LDL^T factorisation: L - sigma M
+// is symmetric positive definite for sigma < 0, where Spectra's own operator factorises by LU
+// (1.6 times slower on the PSB's median mesh: docs/performance.md).
+struct shift_invert_ldlt {
+  using Scalar = double;
+  const Eigen::SparseMatrix<double>& a;
+  const Eigen::SparseMatrix<double>& b;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver{};
+
+  Eigen::Index rows() const { return a.rows(); }
+  Eigen::Index cols() const { return a.cols(); }
+  void set_shift(double sigma) {
+    solver.compute(a - sigma * b);
+    if (solver.info() != Eigen::Success)
+      throw numerical_error("laplace_beltrami_spectrum: L - sigma M did not factorise");
+  }
+  void perform_op(const double* x, double* y) const {
+    Eigen::Map<Eigen::VectorXd>(y, a.rows()) = solver.solve(Eigen::Map<const Eigen::VectorXd>(x, a.rows()));
+  }
+};
+
 // The generalized problem's eigenpairs, ascending, sign-fixed and M-orthonormal; values times
 // `area`. Below `dense_below` vertices a dense solver (exact, and Spectra needs more Krylov
 // vectors than a small mesh has vertices); above, Spectra's shift-invert Lanczos.
@@ -123,9 +158,9 @@ inline spectrum solve_spectrum(const laplace_beltrami& lb, int count, double are
     std::vector<Eigen::Triplet<double>> d;
     for (Eigen::Index v = 0; v < n; ++v) d.emplace_back(v, v, lb.mass[v]);
     M.setFromTriplets(d.begin(), d.end());
-    using op_type = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
+    using op_type = shift_invert_ldlt;
     using b_op_type = Spectra::SparseSymMatProd<double>;
-    op_type op(lb.stiffness, M);
+    op_type op{lb.stiffness, M};
     b_op_type b_op(M);
     // A shift below 0, the smallest eigenvalue, keeps L - sigma M positive definite.
     const double sigma = -1e-3 / area;

@@ -15,11 +15,19 @@
 // retrieval/fusion.hpp) is described as a part is, followed by `hks_weight` times its
 // heat-kernel histogram (spectral/heat_kernel_signature.hpp), which sees the shape and not the
 // pose (its choice: docs/experiments/intrinsic.md). hks_weight 0 leaves the whole as a part.
+// A part's attributes end with `part_hks_weight` times its area-weighted mean log HKS at each
+// time, less the whole surface's: how much longer than the object's average its surface keeps
+// its heat (a thin limb's tip more, a thick body less). Both read the heat-kernel signature
+// of the whole mesh, computed once per object (`vertex_signature`): the parts' boundaries do
+// not change it.
 #pragma once
 
 #include "arges/cgal/component.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -31,6 +39,7 @@
 #include "arges/graph/geodesic_profile.hpp"
 #include "arges/graph/part_geometry.hpp"
 #include "arges/math/norms.hpp"
+#include "arges/mesh/topology.hpp"
 #include "arges/parameters.hpp"
 #include "arges/spectral/heat_kernel_signature.hpp"
 
@@ -47,6 +56,7 @@ struct crsp_profile {
   struct options {
     double profile_weight = 120;  // the profile's share against CRSP's
     double hks_weight = 8;        // the whole object's heat-kernel histogram's share
+    double part_hks_weight = 0;   // the parts' mean heat-kernel signatures' share
     /// The fields by name (parameters.hpp).
     template <class Self, class Visit>
     static void fields(Self& o, Visit&& visit) {
@@ -56,6 +66,10 @@ struct crsp_profile {
             option_spec{.range = {0, 1e6},
                         .help = "the whole object's heat-kernel histogram's weight in its "
                                 "global descriptor (0: none)"});
+      visit("part_hks_weight", o.part_hks_weight,
+            option_spec{.range = {0, 1e6},
+                        .help = "the weight of a part's mean heat-kernel signature against its "
+                                "CRSP (0: none)"});
     }
   };
   crsp shape{};
@@ -85,7 +99,7 @@ struct crsp_profile {
   }
 
   unary_type delete_unary() const {
-    return unary_type(shape.descriptor_size() + profile.descriptor_size(), 0.0);
+    return unary_type(shape.descriptor_size() + profile.descriptor_size() + part_hks_size(), 0.0);
   }
 
   /// crsp's blocks of a query's lower bound (retrieval/block_sketch.hpp), then one block per value
@@ -94,14 +108,34 @@ struct crsp_profile {
     std::vector<std::uint32_t> out = shape.sketch_blocks();
     std::uint32_t next = 0;
     for (auto b : out) next = std::max(next, b + 1);
-    for (std::size_t i = 0; i < profile.descriptor_size(); ++i) out.push_back(next++);
+    for (std::size_t i = 0; i < profile.descriptor_size() + part_hks_size(); ++i)
+      out.push_back(next++);
     return out;
+  }
+
+  /// The centred log heat-kernel signature of every vertex of `t` at the histogram's times
+  /// (`heat_kernel_histogram::centred_log_signature`), when a weight asks for it; else none.
+  Eigen::MatrixXd vertex_signature(const topology& t) const {
+    if (!(opt.hks_weight > 0) && !(opt.part_hks_weight > 0)) return {};
+    return intrinsic.centred_log_signature(t.positions, t.faces);
   }
 
   unary_type unary(const part_geometry& part, const object_geometry& object) const {
     check_options(opt, "crsp+profile");
     unary_type u = shape.unary(part, object);
     for (const double x : profile.unary(part, object)) u.push_back(opt.profile_weight * x);
+    if (opt.part_hks_weight > 0) {
+      // The mean over the part's own faces (caps left out) of the object's centred log HKS.
+      const Eigen::MatrixXd& hks = signature_of(object);
+      std::vector<std::array<index_t, 3>> own(part.triangles.begin(),
+                                              part.triangles.begin() + static_cast<std::ptrdiff_t>(part.surface_triangles));
+      const Eigen::VectorXd mass = vertex_masses(part.positions, own);
+      Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(hks.cols());
+      for (std::size_t i = 0; i < part.mesh_vertices.size(); ++i)
+        mean += mass[static_cast<Eigen::Index>(i)] * hks.row(part.mesh_vertices[i]);
+      mean /= mass.head(static_cast<Eigen::Index>(part.mesh_vertices.size())).sum();
+      for (const double x : mean) u.push_back(opt.part_hks_weight * x);
+    }
     return u;
   }
 
@@ -113,8 +147,15 @@ struct crsp_profile {
   /// `unary`, then hks_weight times its heat-kernel histogram when hks_weight > 0.
   unary_type whole_unary(const part_geometry& whole, const object_geometry& object) const {
     unary_type u = unary(whole, object);
-    if (opt.hks_weight > 0)
-      for (const double x : intrinsic(whole.positions, whole.triangles)) u.push_back(opt.hks_weight * x);
+    if (opt.hks_weight > 0) {
+      const Eigen::MatrixXd& hks = signature_of(object);
+      Eigen::MatrixXd rows(static_cast<Eigen::Index>(whole.mesh_vertices.size()), hks.cols());
+      for (std::size_t i = 0; i < whole.mesh_vertices.size(); ++i)
+        rows.row(static_cast<Eigen::Index>(i)) = hks.row(whole.mesh_vertices[i]);
+      const Eigen::VectorXd mass = vertex_masses(whole.positions, whole.triangles)
+                                       .head(static_cast<Eigen::Index>(whole.mesh_vertices.size()));
+      for (const double x : intrinsic.histogram(rows, mass)) u.push_back(opt.hks_weight * x);
+    }
     return u;
   }
   /// The blocks of `whole_unary`'s values: `sketch_blocks`, then the histogram's.
@@ -125,6 +166,19 @@ struct crsp_profile {
       for (const auto b : intrinsic.sketch_blocks(next)) out.push_back(b);
     }
     return out;
+  }
+
+ private:
+  std::size_t part_hks_size() const {
+    return opt.part_hks_weight > 0 ? static_cast<std::size_t>(intrinsic.opt.times) : 0;
+  }
+  // The object's `vertex_signature`, or `invalid_argument` when it was not computed (a part
+  // geometry built without `object_signature`, graph/build_arg.hpp).
+  const Eigen::MatrixXd& signature_of(const object_geometry& object) const {
+    if (object.vertex_signature.cols() != intrinsic.opt.times)
+      throw invalid_argument("crsp+profile: the object's heat-kernel signature is missing "
+                             "(build_arg computes it: object_signature)");
+    return object.vertex_signature;
   }
 };
 

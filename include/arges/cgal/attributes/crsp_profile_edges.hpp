@@ -71,6 +71,7 @@ struct crsp_profile_edges {
   unary_type unary(const part_geometry& part, const object_geometry& object) const {
     return parts.unary(part, object);
   }
+  Eigen::MatrixXd vertex_signature(const topology& t) const { return parts.vertex_signature(t); }
   unary_type whole_unary(const part_geometry& whole, const object_geometry& object) const {
     return parts.whole_unary(whole, object);
   }
