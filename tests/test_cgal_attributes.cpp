@@ -434,4 +434,6 @@ TEST_CASE("crsp+profile: a part's attributes end with part_hks_weight times its 
   // A signature of another mesh's size is refused.
   CHECK_THROWS_WITH_AS(arges::build_arg(t, c.labels, p, Eigen::MatrixXd::Zero(5, 12)),
                        doctest::Contains("vertex signature"), arges::invalid_argument);
+  CHECK_THROWS_WITH_AS(arges::whole_attributes(t, p, Eigen::MatrixXd::Zero(5, 12)),
+                       doctest::Contains("vertex signature"), arges::invalid_argument);
 }

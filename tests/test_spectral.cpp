@@ -3,6 +3,7 @@
 // invariance to scale and its determinism.
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <numbers>
 
 #include <arges/mesh/topology.hpp>
@@ -107,6 +108,12 @@ TEST_CASE("heat-kernel histogram: options out of range are refused, naming the o
   h = {};
   h.opt.bins = 1;
   CHECK_THROWS_WITH_AS(h(t.positions, t.faces), doctest::Contains("bins"), invalid_argument);
+  // Values that are not finite are refused, not binned.
+  h = {};
+  Eigen::MatrixXd bad = Eigen::MatrixXd::Zero(4, h.opt.times);
+  bad(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH_AS(h.histogram(bad, Eigen::VectorXd::Ones(4)), doctest::Contains("not finite"),
+                       invalid_argument);
   // A surface of fewer vertices than eigenpairs uses those it has.
   h = {};
   CHECK(h(t.positions, t.faces).size() == h.descriptor_size());

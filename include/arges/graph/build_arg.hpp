@@ -66,13 +66,20 @@ Eigen::MatrixXd object_signature(const topology& t, const P& policy) {
   }
 }
 
+namespace detail {
+// `invalid_argument` unless `signature` is empty or has a row per vertex of `t`.
+inline void check_signature(const topology& t, const Eigen::MatrixXd& signature) {
+  if (signature.size() != 0 && signature.rows() != static_cast<Eigen::Index>(t.vertex_count()))
+    throw invalid_argument("build_arg: a vertex signature of " + std::to_string(signature.rows()) +
+                           " rows for a mesh of " + std::to_string(t.vertex_count()) + " vertices");
+}
+}  // namespace detail
+
 /// `build_arg` below with the object's `signature` computed already (`object_signature`).
 template <attribute_policy P>
 auto build_arg(const topology& t, std::span<const int> labels, const P& policy,
                Eigen::MatrixXd signature) {
-  if (signature.size() != 0 && signature.rows() != static_cast<Eigen::Index>(t.vertex_count()))
-    throw invalid_argument("build_arg: a vertex signature of " + std::to_string(signature.rows()) +
-                           " rows for a mesh of " + std::to_string(t.vertex_count()) + " vertices");
+  detail::check_signature(t, signature);
   segmented_geometry s = make_part_geometry(t, labels);
   s.object.vertex_signature = std::move(signature);
   arg<typename P::unary_type, typename P::binary_type> g;

@@ -19,6 +19,7 @@ typename P::unary_type whole_attributes(const topology& t, const P& policy,
                                         Eigen::MatrixXd signature) {
   const std::vector<int> labels = whole_object{}(t).labels;
   if constexpr (whole_attribute_policy<P>) {
+    detail::check_signature(t, signature);
     segmented_geometry s = make_part_geometry(t, labels);
     s.object.vertex_signature = std::move(signature);
     return policy.whole_unary(s.parts[0], s.object);

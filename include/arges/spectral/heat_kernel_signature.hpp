@@ -132,6 +132,8 @@ struct heat_kernel_histogram {
     const double total = mass.sum();
     const auto bins = static_cast<std::size_t>(opt.bins);
     std::vector<double> out(descriptor_size(), 0.0);
+    if (!centred.allFinite())
+      throw invalid_argument("heat_kernel_histogram: values that are not finite");
     if (centred.cols() != opt.times || centred.rows() != mass.size() || !(total > 0))
       throw invalid_argument("heat_kernel_histogram: " + std::to_string(centred.rows()) + " x " +
                              std::to_string(centred.cols()) + " values for " +
