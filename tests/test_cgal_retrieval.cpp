@@ -419,16 +419,26 @@ TEST_CASE("parameters are recorded in their shortest text, and 17-digit records 
   CHECK_FALSE(detail::same_parameters(old + " clusters=5", segmenter<>{}));  // not an option
 }
 
+namespace {
+// The header of a file of `version` recording `name` with `text` in the field `field`
+// (segmentation_parameters or policy_parameters), as it reads after the upgrade.
+std::string upgraded_field(std::uint32_t version, std::string name, std::string text,
+                           std::string database_header::*field_name, std::string database_header::*field) {
+  database_header h;
+  h.version = version;
+  h.*field_name = std::move(name);
+  h.*field = std::move(text);
+  detail::upgrade_recorded_parameters(h);
+  return h.*field;
+}
+}  // namespace
+
 TEST_CASE("a version-8 merge-tree text lacking a key has its old meaning, a version-9 one today's default") {
   // A file of version 8 recorded before the keys fallback, step, neck, ... existed: its keys are
   // renamed (B) and the absent ones get the values they meant then, as the file is read.
   const auto upgraded = [](std::uint32_t version, std::string name, std::string text) {
-    database_header h;
-    h.version = version;
-    h.segmentation_name = std::move(name);
-    h.segmentation_parameters = std::move(text);
-    detail::upgrade_recorded_parameters(h);
-    return h.segmentation_parameters;
+    return upgraded_field(version, std::move(name), std::move(text),
+                          &database_header::segmentation_name, &database_header::segmentation_parameters);
   };
   const merge_tree_segmenter today;
   const auto old = merge_tree_segmenter::from_parameters(
@@ -473,12 +483,8 @@ TEST_CASE("a version-8 merge-tree text lacking a key has its old meaning, a vers
 
 TEST_CASE("a crsp+profile text before version 10 had no heat-kernel histogram: hks_weight 0") {
   const auto upgraded = [](std::uint32_t version, std::string name, std::string text) {
-    database_header h;
-    h.version = version;
-    h.policy_name = std::move(name);
-    h.policy_parameters = std::move(text);
-    detail::upgrade_recorded_parameters(h);
-    return h.policy_parameters;
+    return upgraded_field(version, std::move(name), std::move(text), &database_header::policy_name,
+                          &database_header::policy_parameters);
   };
   CHECK(upgraded(9, "crsp+profile", "profile_weight=120") == "profile_weight=120 hks_weight=0");
   CHECK(upgraded(9, "crsp+profile+edges", "edge_weight=100") == "edge_weight=100 hks_weight=0");

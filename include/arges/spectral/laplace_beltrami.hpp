@@ -118,7 +118,7 @@ struct spectrum {
 namespace detail {
 // (L - sigma M)^-1 x for Spectra's shift-invert mode, by a sparse LDL^T factorisation: L - sigma M
 // is symmetric positive definite for sigma < 0, where Spectra's own operator factorises by LU
-// (1.6 times slower on the PSB's median mesh: docs/performance.md).
+// (slower: docs/performance.md, "Measured choices cited by the code").
 struct shift_invert_ldlt {
   using Scalar = double;
   const Eigen::SparseMatrix<double>& a;

@@ -29,6 +29,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -127,9 +128,8 @@ struct crsp_profile {
     if (opt.part_hks_weight > 0) {
       // The mean over the part's own faces (caps left out) of the object's centred log HKS.
       const Eigen::MatrixXd& hks = signature_of(object);
-      std::vector<std::array<index_t, 3>> own(part.triangles.begin(),
-                                              part.triangles.begin() + static_cast<std::ptrdiff_t>(part.surface_triangles));
-      const Eigen::VectorXd mass = vertex_masses(part.positions, own);
+      const Eigen::VectorXd mass = vertex_masses(
+          part.positions, std::span(part.triangles).first(part.surface_triangles));
       Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(hks.cols());
       for (std::size_t i = 0; i < part.mesh_vertices.size(); ++i)
         mean += mass[static_cast<Eigen::Index>(i)] * hks.row(part.mesh_vertices[i]);
